@@ -1,0 +1,71 @@
+cmake_minimum_required(VERSION 3.16)
+project(m3g VERSION 0.1.0 LANGUAGES C CXX)
+
+# Options ---------------------------------------------------------------
+option(M3G_BUILD_JNI "Build the JNI library and the jar" ON)
+option(M3G_BUILD_TESTS "Build the tests" ON)
+option(M3G_BUILD_BENCH "Build the benchmarks" ON)
+option(M3G_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_C_STANDARD 11)
+set(CMAKE_C_STANDARD_REQUIRED ON)
+set(CMAKE_C_EXTENSIONS OFF)
+set(CMAKE_CXX_STANDARD 14)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_C_VISIBILITY_PRESET hidden)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "" FORCE)
+endif()
+
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
+  add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+endif()
+if(M3G_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# cglm is used header-only (no libcglm link), with unaligned types so the
+# core makes no alignment assumption about heap blocks (ARM, custom allocators).
+find_path(CGLM_INCLUDE_DIR cglm/cglm.h REQUIRED)
+
+# Core library ------------------------------------------------------------
+file(GLOB M3G_CORE_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_SOURCE_DIR}/native/core/*.c
+  ${CMAKE_SOURCE_DIR}/native/anim/*.c
+  ${CMAKE_SOURCE_DIR}/native/scene/*.c)
+
+add_library(m3g_objects OBJECT ${M3G_CORE_SOURCES})
+target_include_directories(m3g_objects
+  PUBLIC ${CMAKE_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_SOURCE_DIR}/native ${CGLM_INCLUDE_DIR})
+target_compile_definitions(m3g_objects PRIVATE CGLM_ALL_UNALIGNED M3G_SHARED_BUILD)
+
+add_library(m3g SHARED $<TARGET_OBJECTS:m3g_objects>)
+add_library(m3g_static STATIC $<TARGET_OBJECTS:m3g_objects>)
+set_target_properties(m3g_static PROPERTIES OUTPUT_NAME m3g)
+foreach(t m3g m3g_static)
+  target_include_directories(${t} PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  if(UNIX)
+    target_link_libraries(${t} PUBLIC m)
+  endif()
+endforeach()
+set_target_properties(m3g PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+
+install(TARGETS m3g m3g_static LIBRARY DESTINATION lib ARCHIVE DESTINATION lib)
+install(DIRECTORY include/m3g DESTINATION include)
+
+# JNI library and jar -------------------------------------------------------
+if(M3G_BUILD_JNI)
+  add_subdirectory(native/jni)
+  add_subdirectory(java)
+endif()
+
+# Tests and benchmarks ------------------------------------------------------
+if(M3G_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(M3G_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

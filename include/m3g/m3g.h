@@ -1,0 +1,26 @@
+/*
+ * m3g.h - umbrella header of the M3G 1.1 (JSR 184) C core.
+ *
+ * Threading: the library has no global mutable state besides the allocator
+ * and user-object hooks, but objects are not locked: a caller that shares a
+ * scene graph between threads serialises the calls (the JNI glue does).
+ */
+#ifndef M3G_H
+#define M3G_H
+
+#include "m3g_types.h"
+#include "m3g_memory.h"
+#include "object3d.h"
+#include "transform.h"
+#include "transformable.h"
+#include "node.h"
+#include "group.h"
+#include "world.h"
+#include "keyframe_sequence.h"
+#include "animation_controller.h"
+#include "animation_track.h"
+
+#define M3G_VERSION_MAJOR 1
+#define M3G_VERSION_MINOR 1
+
+#endif

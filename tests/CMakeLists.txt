@@ -1,0 +1,6 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+add_subdirectory(c)
+if(M3G_BUILD_JNI)
+  add_subdirectory(java)
+endif()
