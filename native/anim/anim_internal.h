@@ -1,0 +1,75 @@
+/*
+ * anim_internal.h - the animation layer's structs and the hot-path entry
+ * points shared by KeyframeSequence, AnimationTrack and animate().
+ */
+#ifndef M3G_ANIM_INTERNAL_H
+#define M3G_ANIM_INTERNAL_H
+
+#include "core/m3g_internal.h"
+
+/* Blend buffer size kept on the stack; wider properties use the object's
+ * anim_scratch, sized when the track is added (never per frame). */
+#define M3G_STACK_COMPONENTS 16
+
+enum { KS_DIRTY = 0, KS_VALID = 1, KS_INVALID = 2 };
+
+struct m3g_keyframe_sequence {
+    m3g_object base;
+    int keyframe_count;
+    int component_count;
+    int interpolation;
+    int repeat_mode;
+    int duration;
+    int first, last;
+    int32_t *times;  /* keyframe_count */
+    float *values;   /* keyframe_count * component_count */
+
+    /* Derived cache, rebuilt on the first sample after any change: the valid
+     * keyframes in range order, contiguous, and their tangents or SQUAD inner
+     * quaternions. vtimes/vvalues alias times/values when the range is the
+     * whole sequence in order. */
+    int state;
+    int valid_count;
+    const int32_t *vtimes;
+    const float *vvalues;
+    int32_t *range_times;  /* keyframe_count, allocated when needed */
+    float *range_values;   /* keyframe_count * component_count, when needed */
+    float *tangents;       /* 2 * keyframe_count * component_count: out, in per key */
+    int cursor;            /* segment cursor for m3g_keyframe_sequence_sample */
+};
+
+struct m3g_animation_controller {
+    m3g_object base;
+    int32_t start, end;
+    float weight;
+    float speed;
+    double ref_sequence_time;
+    int32_t ref_world_time;
+};
+
+struct m3g_animation_track {
+    m3g_object base;
+    m3g_keyframe_sequence *sequence;
+    m3g_animation_controller *controller;
+    int property;
+    int cursor; /* last segment hit: frame-to-frame coherence */
+};
+
+extern const m3g_class m3g_class_keyframe_sequence;
+extern const m3g_class m3g_class_animation_controller;
+extern const m3g_class m3g_class_animation_track;
+
+/*
+ * acc[0..C-1] += weight * value(time); *cursor is the segment hint (any
+ * value is safe). *validity receives the time in sequence units the value
+ * stays constant. Errors: M3G_INVALID_OPERATION (invalid sequence),
+ * M3G_NO_MEMORY (first use after a change could not build its cache).
+ */
+m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence *ks, int32_t time, float weight,
+                                            float *acc, int *cursor, int32_t *validity);
+
+/* Applies obj's own tracks, then animates what it references (section 4).
+ * *validity is lowered, never raised. */
+m3g_status m3g_animate_object(m3g_object *obj, int32_t world_time, int32_t *validity);
+
+#endif

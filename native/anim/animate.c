@@ -1,0 +1,186 @@
+/*
+ * animate.c - the animation part of Object3D: the sorted track list and
+ * animate(): per property, the weighted sum of the active tracks' samples,
+ * handed to the class's apply entry; then the referenced objects.
+ */
+#include "anim_internal.h"
+
+m3g_status m3g_object_add_animation_track(m3g_object *obj, m3g_animation_track *track)
+{
+    int i, pos, count;
+    if (!track)
+        return M3G_NULL_POINTER;
+    if (!obj->cls->is_compatible || !obj->cls->is_compatible(track->property))
+        return M3G_INVALID_VALUE;
+    count = track->sequence->component_count;
+    for (i = 0; i < obj->track_count; i++) {
+        const m3g_animation_track *t = obj->tracks[i];
+        if (t == track)
+            return M3G_INVALID_VALUE;
+        if (t->property == track->property && t->sequence->component_count != count)
+            return M3G_INVALID_VALUE;
+    }
+    if (count > M3G_STACK_COMPONENTS && count > obj->anim_scratch_size) {
+        float *s = (float *)m3g_alloc_array((size_t)count, sizeof(float));
+        if (!s)
+            return M3G_NO_MEMORY;
+        m3g_free_array(obj->anim_scratch, (size_t)obj->anim_scratch_size, sizeof(float));
+        obj->anim_scratch = s;
+        obj->anim_scratch_size = count;
+    }
+    if (obj->track_count == obj->track_capacity) {
+        int cap = obj->track_capacity ? obj->track_capacity * 2 : 4;
+        m3g_animation_track **a =
+            (m3g_animation_track **)m3g_alloc_array((size_t)cap, sizeof *a);
+        if (!a)
+            return M3G_NO_MEMORY;
+        if (obj->track_count)
+            memcpy(a, obj->tracks, (size_t)obj->track_count * sizeof *a);
+        m3g_free_array(obj->tracks, (size_t)obj->track_capacity, sizeof *a);
+        obj->tracks = a;
+        obj->track_capacity = cap;
+    }
+    /* After every track of a lower or equal property: same-property tracks
+     * stay adjacent and in insertion order. */
+    for (pos = obj->track_count; pos > 0 && obj->tracks[pos - 1]->property > track->property; pos--)
+        obj->tracks[pos] = obj->tracks[pos - 1];
+    obj->tracks[pos] = (m3g_animation_track *)m3g_object_ref(&track->base);
+    obj->track_count++;
+    return M3G_OK;
+}
+
+void m3g_object_remove_animation_track(m3g_object *obj, m3g_animation_track *track)
+{
+    int i;
+    if (!track)
+        return;
+    for (i = 0; i < obj->track_count; i++) {
+        if (obj->tracks[i] == track) {
+            memmove(obj->tracks + i, obj->tracks + i + 1,
+                    (size_t)(obj->track_count - i - 1) * sizeof *obj->tracks);
+            obj->track_count--;
+            m3g_object_unref(&track->base);
+            return;
+        }
+    }
+}
+
+int m3g_object_get_animation_track_count(const m3g_object *obj)
+{
+    return obj->track_count;
+}
+
+m3g_status m3g_object_get_animation_track(const m3g_object *obj, int index,
+                                          m3g_animation_track **track)
+{
+    if (index < 0 || index >= obj->track_count)
+        return M3G_INVALID_INDEX;
+    if (track)
+        *track = obj->tracks[index];
+    return M3G_OK;
+}
+
+static int32_t clamp_to_validity(int64_t v)
+{
+    if (v < 1)
+        return 1;
+    return v > M3G_VALIDITY_INFINITE ? M3G_VALIDITY_INFINITE : (int32_t)v;
+}
+
+/* Sequence validity (sequence units) in world units. Going backwards the
+ * forward-looking figure says nothing, so 1 is the safe hint; a stopped
+ * controller never changes its value. */
+static int32_t world_validity(int32_t seq_validity, float speed)
+{
+    if (speed == 0.0f)
+        return M3G_VALIDITY_INFINITE;
+    if (speed < 0.0f || !(speed == speed))
+        return 1;
+    if (seq_validity == M3G_VALIDITY_INFINITE)
+        return M3G_VALIDITY_INFINITE;
+    if (speed == 1.0f)
+        return seq_validity;
+    return clamp_to_validity((int64_t)((double)seq_validity / (double)speed));
+}
+
+/* One track's weighted sample into acc (section 3 and 4). */
+static m3g_status contribute(m3g_animation_track *track, int32_t t, float *acc, float *weight_sum,
+                             int32_t *validity)
+{
+    const m3g_animation_controller *c = track->controller;
+    int32_t seq_time, seq_validity, v;
+    m3g_status st;
+
+    if (!c)
+        return M3G_OK;
+    if (c->start != c->end) {
+        if (t < c->start) {
+            *validity = m3g_min_i32(*validity, clamp_to_validity((int64_t)c->start - t));
+            return M3G_OK;
+        }
+        if (t >= c->end)
+            return M3G_OK;
+    }
+    if (!(c->weight > 0.0f))
+        return M3G_OK;
+    seq_time = m3g_round_to_int(c->ref_sequence_time +
+                                (double)c->speed * ((double)t - c->ref_world_time));
+    st = m3g_keyframe_sequence_accumulate(track->sequence, seq_time, c->weight, acc,
+                                          &track->cursor, &seq_validity);
+    if (st != M3G_OK)
+        return st;
+    *weight_sum += c->weight;
+    v = world_validity(seq_validity, c->speed);
+    if (c->start != c->end)
+        v = m3g_min_i32(v, clamp_to_validity((int64_t)c->end - t));
+    *validity = m3g_min_i32(*validity, v);
+    return M3G_OK;
+}
+
+static m3g_status apply_tracks(m3g_object *obj, int32_t t, int32_t *validity)
+{
+    float stack_acc[M3G_STACK_COMPONENTS];
+    int i = 0, n = obj->track_count;
+
+    while (i < n) {
+        int property = obj->tracks[i]->property;
+        int count = obj->tracks[i]->sequence->component_count;
+        float *acc = count > M3G_STACK_COMPONENTS ? obj->anim_scratch : stack_acc;
+        float weight_sum = 0.0f;
+        int k;
+        for (k = 0; k < count; k++)
+            acc[k] = 0.0f;
+        for (; i < n && obj->tracks[i]->property == property; i++) {
+            m3g_status st = contribute(obj->tracks[i], t, acc, &weight_sum, validity);
+            if (st != M3G_OK)
+                return st;
+        }
+        /* No active contributor: the property keeps its value. */
+        if (weight_sum > 0.0f)
+            obj->cls->apply_animation(obj, property, acc, count);
+    }
+    return M3G_OK;
+}
+
+m3g_status m3g_animate_object(m3g_object *obj, int32_t world_time, int32_t *validity)
+{
+    if (obj->track_count) {
+        m3g_status st = apply_tracks(obj, world_time, validity);
+        if (st != M3G_OK)
+            return st;
+    }
+    return obj->cls->animate_references ? obj->cls->animate_references(obj, world_time, validity)
+                                        : M3G_OK;
+}
+
+m3g_status m3g_object_animate(m3g_object *obj, int32_t world_time, int32_t *validity)
+{
+    int32_t v = M3G_VALIDITY_INFINITE;
+    m3g_status st;
+    if (!obj)
+        return M3G_NULL_POINTER;
+    st = m3g_animate_object(obj, world_time, &v);
+    if (validity)
+        *validity = v;
+    return st;
+}

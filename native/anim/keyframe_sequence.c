@@ -1,0 +1,570 @@
+/*
+ * keyframe_sequence.c - KeyframeSequence: storage, lazy validation, the
+ * derived caches (range order, spline tangents, SQUAD inner quaternions) and
+ * the sampler with STEP, LINEAR, SPLINE, SLERP and SQUAD.
+ */
+#include "anim_internal.h"
+#include <math.h>
+
+/* --- object plumbing ------------------------------------------------------- */
+
+static size_t value_floats(const m3g_keyframe_sequence *ks)
+{
+    return (size_t)ks->keyframe_count * (size_t)ks->component_count;
+}
+
+static void ks_destroy(m3g_object *obj)
+{
+    m3g_keyframe_sequence *ks = (m3g_keyframe_sequence *)obj;
+    size_t n = (size_t)ks->keyframe_count;
+    m3g_free_array(ks->times, n, sizeof(int32_t));
+    m3g_free_array(ks->values, value_floats(ks), sizeof(float));
+    m3g_free_array(ks->range_times, n, sizeof(int32_t));
+    m3g_free_array(ks->range_values, value_floats(ks), sizeof(float));
+    m3g_free_array(ks->tangents, 2 * value_floats(ks), sizeof(float));
+}
+
+static m3g_status ks_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
+{
+    const m3g_keyframe_sequence *src = (const m3g_keyframe_sequence *)src_obj;
+    m3g_keyframe_sequence *dst = (m3g_keyframe_sequence *)dst_obj;
+    size_t n = (size_t)src->keyframe_count;
+    /* Caches are rebuilt on first use; only the keyframes are copied. */
+    dst->range_times = NULL;
+    dst->range_values = NULL;
+    dst->tangents = NULL;
+    dst->state = KS_DIRTY;
+    dst->cursor = 0;
+    dst->times = (int32_t *)m3g_alloc_array(n, sizeof(int32_t));
+    dst->values = (float *)m3g_alloc_array(value_floats(src), sizeof(float));
+    if (!dst->times || !dst->values) {
+        /* Leave dst destroyable: free what was allocated, forget the rest. */
+        m3g_free_array(dst->times, n, sizeof(int32_t));
+        m3g_free_array(dst->values, value_floats(src), sizeof(float));
+        dst->times = NULL;
+        dst->values = NULL;
+        return M3G_NO_MEMORY;
+    }
+    memcpy(dst->times, src->times, n * sizeof(int32_t));
+    memcpy(dst->values, src->values, value_floats(src) * sizeof(float));
+    return M3G_OK;
+}
+
+const m3g_class m3g_class_keyframe_sequence = {
+    M3G_CLASS_KEYFRAME_SEQUENCE, "KeyframeSequence", &m3g_class_object3d,
+    sizeof(m3g_keyframe_sequence), ks_destroy, NULL, ks_duplicate, NULL, NULL, NULL,
+};
+
+m3g_keyframe_sequence *m3g_as_keyframe_sequence(m3g_object *obj)
+{
+    return m3g_object_is_instance(obj, M3G_CLASS_KEYFRAME_SEQUENCE) ? (m3g_keyframe_sequence *)obj
+                                                                      : NULL;
+}
+
+m3g_status m3g_keyframe_sequence_create(int keyframe_count, int component_count,
+                                        int interpolation, m3g_keyframe_sequence **out)
+{
+    m3g_keyframe_sequence *ks;
+    if (!out)
+        return M3G_NULL_POINTER;
+    *out = NULL;
+    if (keyframe_count < 1 || component_count < 1)
+        return M3G_INVALID_VALUE;
+    if (interpolation < M3G_LINEAR || interpolation > M3G_STEP)
+        return M3G_INVALID_VALUE;
+    if ((interpolation == M3G_SLERP || interpolation == M3G_SQUAD) && component_count != 4)
+        return M3G_INVALID_VALUE;
+    if ((size_t)keyframe_count > ((size_t)-1) / 2 / sizeof(float) / (size_t)component_count)
+        return M3G_NO_MEMORY;
+
+    ks = (m3g_keyframe_sequence *)m3g_object_new(&m3g_class_keyframe_sequence);
+    if (!ks)
+        return M3G_NO_MEMORY;
+    ks->keyframe_count = keyframe_count;
+    ks->component_count = component_count;
+    ks->interpolation = interpolation;
+    ks->repeat_mode = M3G_CONSTANT;
+    ks->first = 0;
+    ks->last = keyframe_count - 1;
+    ks->times = (int32_t *)m3g_alloc_array((size_t)keyframe_count, sizeof(int32_t));
+    ks->values = (float *)m3g_alloc_array(value_floats(ks), sizeof(float));
+    if (!ks->times || !ks->values) {
+        m3g_object_unref(&ks->base);
+        return M3G_NO_MEMORY;
+    }
+    *out = ks;
+    return M3G_OK;
+}
+
+int m3g_keyframe_sequence_get_component_count(const m3g_keyframe_sequence *ks)
+{
+    return ks->component_count;
+}
+int m3g_keyframe_sequence_get_keyframe_count(const m3g_keyframe_sequence *ks)
+{
+    return ks->keyframe_count;
+}
+int m3g_keyframe_sequence_get_interpolation_type(const m3g_keyframe_sequence *ks)
+{
+    return ks->interpolation;
+}
+
+m3g_status m3g_keyframe_sequence_set_keyframe(m3g_keyframe_sequence *ks, int index, int time,
+                                              const float *value, int value_count)
+{
+    float *dst;
+    if (!value)
+        return M3G_NULL_POINTER;
+    if (value_count < ks->component_count || time < 0)
+        return M3G_INVALID_VALUE;
+    if (index < 0 || index >= ks->keyframe_count)
+        return M3G_INVALID_INDEX;
+    dst = ks->values + (size_t)index * (size_t)ks->component_count;
+    memcpy(dst, value, (size_t)ks->component_count * sizeof(float));
+    if (ks->interpolation == M3G_SLERP || ks->interpolation == M3G_SQUAD)
+        m3g_quat_normalize(dst);
+    ks->times[index] = time;
+    ks->state = KS_DIRTY;
+    return M3G_OK;
+}
+
+m3g_status m3g_keyframe_sequence_get_keyframe(const m3g_keyframe_sequence *ks, int index,
+                                              float *value, int value_count, int *time)
+{
+    if (index < 0 || index >= ks->keyframe_count)
+        return M3G_INVALID_INDEX;
+    if (value) {
+        if (value_count < ks->component_count)
+            return M3G_INVALID_VALUE;
+        memcpy(value, ks->values + (size_t)index * (size_t)ks->component_count,
+               (size_t)ks->component_count * sizeof(float));
+    }
+    if (time)
+        *time = ks->times[index];
+    return M3G_OK;
+}
+
+m3g_status m3g_keyframe_sequence_set_valid_range(m3g_keyframe_sequence *ks, int first, int last)
+{
+    if (first < 0 || first >= ks->keyframe_count || last < 0 || last >= ks->keyframe_count)
+        return M3G_INVALID_INDEX;
+    ks->first = first;
+    ks->last = last;
+    ks->state = KS_DIRTY;
+    return M3G_OK;
+}
+int m3g_keyframe_sequence_get_valid_range_first(const m3g_keyframe_sequence *ks)
+{
+    return ks->first;
+}
+int m3g_keyframe_sequence_get_valid_range_last(const m3g_keyframe_sequence *ks)
+{
+    return ks->last;
+}
+
+m3g_status m3g_keyframe_sequence_set_duration(m3g_keyframe_sequence *ks, int duration)
+{
+    if (duration <= 0)
+        return M3G_INVALID_VALUE;
+    ks->duration = duration;
+    ks->state = KS_DIRTY;
+    return M3G_OK;
+}
+int m3g_keyframe_sequence_get_duration(const m3g_keyframe_sequence *ks)
+{
+    return ks->duration;
+}
+
+m3g_status m3g_keyframe_sequence_set_repeat_mode(m3g_keyframe_sequence *ks, int mode)
+{
+    if (mode != M3G_CONSTANT && mode != M3G_LOOP)
+        return M3G_INVALID_VALUE;
+    ks->repeat_mode = mode;
+    ks->state = KS_DIRTY; /* end tangents differ between the modes */
+    return M3G_OK;
+}
+int m3g_keyframe_sequence_get_repeat_mode(const m3g_keyframe_sequence *ks)
+{
+    return ks->repeat_mode;
+}
+
+/* --- quaternion helpers (x, y, z, w) ---------------------------------------- */
+
+static void quat_mul(const float a[4], const float b[4], float out[4])
+{
+    float r[4];
+    r[0] = a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1];
+    r[1] = a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0];
+    r[2] = a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3];
+    r[3] = a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2];
+    memcpy(out, r, sizeof r);
+}
+
+/* log(q) of a unit quaternion: (atan2(|v|, w) / |v|) v, as a 3-vector. */
+static void quat_log(const float q[4], float out[3])
+{
+    float len = sqrtf(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+    float k = len > 1e-7f ? atan2f(len, q[3]) / len : 0.0f;
+    out[0] = q[0] * k;
+    out[1] = q[1] * k;
+    out[2] = q[2] * k;
+}
+
+/* exp(u) = (u/|u| sin|u|, cos|u|). */
+static void quat_exp(const float u[3], float out[4])
+{
+    float len = sqrtf(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+    float k = len > 1e-7f ? sinf(len) / len : 1.0f;
+    out[0] = u[0] * k;
+    out[1] = u[1] * k;
+    out[2] = u[2] * k;
+    out[3] = cosf(len);
+}
+
+/* L(a, b) = log(a^-1 b) for unit quaternions. */
+static void quat_log_diff(const float a[4], const float b[4], float out[3])
+{
+    float inv[4] = {-a[0], -a[1], -a[2], a[3]};
+    float d[4];
+    quat_mul(inv, b, d);
+    quat_log(d, out);
+}
+
+/* Spherical interpolation without a shortest-arc flip (the spec lead's
+ * behaviour); nearly equal keys are lerped, nearly opposite ones turn
+ * through a perpendicular quaternion. */
+static void quat_slerp(const float a[4], const float b[4], float s, float out[4])
+{
+    float c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+    float ka, kb;
+    int i;
+    if (c > 1.0f - 1e-5f) {
+        ka = 1.0f - s;
+        kb = s;
+    } else if (c < -1.0f + 1e-5f) {
+        const float pi = 3.14159265358979f;
+        float p[4] = {-a[1], a[0], -a[3], a[2]};
+        ka = sinf((0.5f - s) * pi);
+        kb = sinf(s * pi);
+        for (i = 0; i < 4; i++)
+            out[i] = ka * a[i] + kb * p[i];
+        return;
+    } else {
+        float theta = acosf(c);
+        float inv = 1.0f / sinf(theta);
+        ka = sinf((1.0f - s) * theta) * inv;
+        kb = sinf(s * theta) * inv;
+    }
+    for (i = 0; i < 4; i++)
+        out[i] = ka * a[i] + kb * b[i];
+}
+
+/* --- validation and caches --------------------------------------------------- */
+
+static int next_index(const m3g_keyframe_sequence *ks, int i)
+{
+    if (i == ks->last)
+        return ks->first;
+    return i == ks->keyframe_count - 1 ? 0 : i + 1;
+}
+
+/* Length of the segment starting at valid key k (wrapping in LOOP mode). */
+static int64_t segment_length(const m3g_keyframe_sequence *ks, int k)
+{
+    const int32_t *t = ks->vtimes;
+    if (k < ks->valid_count - 1)
+        return (int64_t)t[k + 1] - t[k];
+    return ks->repeat_mode == M3G_LOOP ? (int64_t)ks->duration - t[k] + t[0] : 0;
+}
+
+/* Incoming/outgoing tangent factors at valid key k (section 1.5); 0 at the
+ * open ends of a CONSTANT sequence and for two zero-length neighbours. */
+static void tangent_factors(const m3g_keyframe_sequence *ks, int k, float *f_in, float *f_out)
+{
+    int n = ks->valid_count;
+    int64_t d_prev, d_next;
+    if (ks->repeat_mode != M3G_LOOP && (k == 0 || k == n - 1)) {
+        *f_in = *f_out = 0.0f;
+        return;
+    }
+    d_prev = segment_length(ks, k == 0 ? n - 1 : k - 1);
+    d_next = segment_length(ks, k);
+    if (d_prev + d_next == 0) {
+        *f_in = *f_out = 0.0f;
+        return;
+    }
+    *f_in = (float)(2.0 * (double)d_prev / (double)(d_prev + d_next));
+    *f_out = (float)(2.0 * (double)d_next / (double)(d_prev + d_next));
+}
+
+static void build_spline_tangents(m3g_keyframe_sequence *ks)
+{
+    int n = ks->valid_count, c = ks->component_count, k, i;
+    for (k = 0; k < n; k++) {
+        const float *prev = ks->vvalues + (size_t)(k == 0 ? n - 1 : k - 1) * c;
+        const float *next = ks->vvalues + (size_t)(k == n - 1 ? 0 : k + 1) * c;
+        float *t_out = ks->tangents + (size_t)k * 2 * c;
+        float *t_in = t_out + c;
+        float f_in, f_out;
+        tangent_factors(ks, k, &f_in, &f_out);
+        for (i = 0; i < c; i++) {
+            float t = 0.5f * (next[i] - prev[i]);
+            t_out[i] = f_out * t;
+            t_in[i] = f_in * t;
+        }
+    }
+}
+
+/* a_k (outgoing) and b_k (incoming) inner quaternions for SQUAD. */
+static void build_squad_quats(m3g_keyframe_sequence *ks)
+{
+    int n = ks->valid_count, k, i;
+    int loop = ks->repeat_mode == M3G_LOOP;
+    for (k = 0; k < n; k++) {
+        const float *q = ks->vvalues + (size_t)k * 4;
+        const float *prev = ks->vvalues + (size_t)(k == 0 ? n - 1 : k - 1) * 4;
+        const float *next = ks->vvalues + (size_t)(k == n - 1 ? 0 : k + 1) * 4;
+        float *a = ks->tangents + (size_t)k * 8;
+        float *b = a + 4;
+        float l_next[3] = {0, 0, 0}, l_prev[3] = {0, 0, 0}, centre[3], u[3], e[4];
+        float f_in, f_out;
+        int has_next = loop || k < n - 1;
+        int has_prev = loop || k > 0;
+        if (has_next)
+            quat_log_diff(q, next, l_next);
+        if (has_prev)
+            quat_log_diff(prev, q, l_prev);
+        tangent_factors(ks, k, &f_in, &f_out);
+        for (i = 0; i < 3; i++)
+            centre[i] = 0.5f * (l_next[i] + l_prev[i]);
+        for (i = 0; i < 3; i++)
+            u[i] = 0.5f * (f_out * centre[i] - l_next[i]);
+        quat_exp(u, e);
+        quat_mul(q, e, a);
+        for (i = 0; i < 3; i++)
+            u[i] = 0.5f * (l_prev[i] - f_in * centre[i]);
+        quat_exp(u, e);
+        quat_mul(q, e, b);
+    }
+}
+
+/* Validates and (re)builds the caches. Allocation happens here at most once
+ * per sequence; the buffers are sized for the whole sequence and reused. */
+static m3g_status ks_prepare(m3g_keyframe_sequence *ks)
+{
+    int n = ks->keyframe_count, c = ks->component_count;
+    int i, count;
+    int32_t prev;
+
+    if (ks->state == KS_INVALID)
+        return M3G_INVALID_OPERATION;
+    /* Walk the valid range in order: times must never decrease. */
+    i = ks->first;
+    prev = ks->times[i];
+    count = 1;
+    while (i != ks->last) {
+        i = next_index(ks, i);
+        if (ks->times[i] < prev) {
+            ks->state = KS_INVALID;
+            return M3G_INVALID_OPERATION;
+        }
+        prev = ks->times[i];
+        count++;
+    }
+    if (ks->times[ks->last] > ks->duration ||
+        (ks->repeat_mode == M3G_LOOP && ks->duration <= 0)) {
+        ks->state = KS_INVALID;
+        return M3G_INVALID_OPERATION;
+    }
+
+    ks->valid_count = count;
+    if (ks->first == 0 && ks->last == n - 1) {
+        ks->vtimes = ks->times;
+        ks->vvalues = ks->values;
+    } else {
+        int k;
+        if (!ks->range_times) {
+            ks->range_times = (int32_t *)m3g_alloc_array((size_t)n, sizeof(int32_t));
+            ks->range_values = (float *)m3g_alloc_array(value_floats(ks), sizeof(float));
+            if (!ks->range_times || !ks->range_values) {
+                m3g_free_array(ks->range_times, (size_t)n, sizeof(int32_t));
+                m3g_free_array(ks->range_values, value_floats(ks), sizeof(float));
+                ks->range_times = NULL;
+                ks->range_values = NULL;
+                return M3G_NO_MEMORY;
+            }
+        }
+        for (k = 0, i = ks->first; k < count; k++, i = next_index(ks, i)) {
+            ks->range_times[k] = ks->times[i];
+            memcpy(ks->range_values + (size_t)k * c, ks->values + (size_t)i * c,
+                   (size_t)c * sizeof(float));
+        }
+        ks->vtimes = ks->range_times;
+        ks->vvalues = ks->range_values;
+    }
+
+    if (ks->interpolation == M3G_SPLINE || ks->interpolation == M3G_SQUAD) {
+        if (!ks->tangents) {
+            ks->tangents = (float *)m3g_alloc_array(2 * value_floats(ks), sizeof(float));
+            if (!ks->tangents)
+                return M3G_NO_MEMORY;
+        }
+        if (ks->interpolation == M3G_SPLINE)
+            build_spline_tangents(ks);
+        else
+            build_squad_quats(ks);
+    }
+    ks->state = KS_VALID;
+    return M3G_OK;
+}
+
+/* --- sampling ------------------------------------------------------------------ */
+
+/* Last valid key k with vt[k] <= t (t >= vt[0] is guaranteed), starting from
+ * the cursor: the same or the next segment in the common case. */
+static int find_segment(const int32_t *vt, int n, int64_t t, int cursor)
+{
+    int lo, hi;
+    if (cursor < 0 || cursor >= n)
+        cursor = 0;
+    if (vt[cursor] <= t) {
+        if (cursor + 1 >= n || t < vt[cursor + 1])
+            return cursor;
+        cursor++;
+        if (cursor + 1 >= n || t < vt[cursor + 1])
+            return cursor;
+        lo = cursor + 1;
+        hi = n - 1;
+    } else {
+        lo = 0;
+        hi = cursor - 1;
+    }
+    while (lo < hi) {
+        int mid = lo + (hi - lo + 1) / 2;
+        if (vt[mid] <= t)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return lo;
+}
+
+static int32_t clamp_validity(int64_t v)
+{
+    if (v < 1)
+        return 1;
+    return v > M3G_VALIDITY_INFINITE ? M3G_VALIDITY_INFINITE : (int32_t)v;
+}
+
+static void add_scaled(float *acc, const float *v, float w, int c)
+{
+    int i;
+    for (i = 0; i < c; i++)
+        acc[i] += w * v[i];
+}
+
+m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence *ks, int32_t time, float weight,
+                                            float *acc, int *cursor, int32_t *validity)
+{
+    const int32_t *vt;
+    const float *vv;
+    int n, c, i, j;
+    int64_t t = time, t_i, span;
+    float s;
+
+    if (ks->state != KS_VALID) {
+        m3g_status st = ks_prepare(ks);
+        if (st != M3G_OK)
+            return st;
+    }
+    vt = ks->vtimes;
+    vv = ks->vvalues;
+    n = ks->valid_count;
+    c = ks->component_count;
+
+    if (ks->repeat_mode == M3G_LOOP) {
+        t %= ks->duration;
+        if (t < 0)
+            t += ks->duration;
+        if (t < vt[0])
+            t += ks->duration;
+    } else if (t < vt[0]) {
+        add_scaled(acc, vv, weight, c);
+        *validity = clamp_validity((int64_t)vt[0] - t);
+        return M3G_OK;
+    } else if (t >= vt[n - 1]) {
+        add_scaled(acc, vv + (size_t)(n - 1) * c, weight, c);
+        *validity = M3G_VALIDITY_INFINITE;
+        return M3G_OK;
+    }
+
+    i = find_segment(vt, n, t, *cursor);
+    *cursor = i;
+    t_i = vt[i];
+    j = i + 1 < n ? i + 1 : 0;
+    span = segment_length(ks, i);
+
+    if (t == t_i || ks->interpolation == M3G_STEP) {
+        add_scaled(acc, vv + (size_t)i * c, weight, c);
+        *validity = ks->interpolation == M3G_STEP ? clamp_validity(span - (t - t_i)) : 1;
+        return M3G_OK;
+    }
+    *validity = 1;
+    s = (float)((double)(t - t_i) / (double)span);
+
+    switch (ks->interpolation) {
+    case M3G_LINEAR: {
+        const float *a = vv + (size_t)i * c, *b = vv + (size_t)j * c;
+        int k;
+        for (k = 0; k < c; k++)
+            acc[k] += weight * (a[k] + s * (b[k] - a[k]));
+        break;
+    }
+    case M3G_SPLINE: {
+        const float *a = vv + (size_t)i * c, *b = vv + (size_t)j * c;
+        const float *t_out = ks->tangents + (size_t)i * 2 * c;
+        const float *t_in = ks->tangents + (size_t)j * 2 * c + c;
+        float s2 = s * s, s3 = s2 * s;
+        float h00 = 2 * s3 - 3 * s2 + 1, h01 = -2 * s3 + 3 * s2;
+        float h10 = s3 - 2 * s2 + s, h11 = s3 - s2;
+        int k;
+        for (k = 0; k < c; k++)
+            acc[k] += weight * (h00 * a[k] + h01 * b[k] + h10 * t_out[k] + h11 * t_in[k]);
+        break;
+    }
+    case M3G_SLERP: {
+        float q[4];
+        quat_slerp(vv + (size_t)i * 4, vv + (size_t)j * 4, s, q);
+        add_scaled(acc, q, weight, 4);
+        break;
+    }
+    case M3G_SQUAD: {
+        float q1[4], q2[4], q[4];
+        quat_slerp(vv + (size_t)i * 4, vv + (size_t)j * 4, s, q1);
+        quat_slerp(ks->tangents + (size_t)i * 8, ks->tangents + (size_t)j * 8 + 4, s, q2);
+        quat_slerp(q1, q2, 2.0f * s * (1.0f - s), q);
+        add_scaled(acc, q, weight, 4);
+        break;
+    }
+    }
+    return M3G_OK;
+}
+
+m3g_status m3g_keyframe_sequence_sample(m3g_keyframe_sequence *ks, int32_t time, float *out,
+                                        int out_count, int32_t *validity)
+{
+    int32_t v;
+    if (!out)
+        return M3G_NULL_POINTER;
+    if (out_count < ks->component_count)
+        return M3G_INVALID_VALUE;
+    memset(out, 0, (size_t)ks->component_count * sizeof(float));
+    {
+        m3g_status st = m3g_keyframe_sequence_accumulate(ks, time, 1.0f, out, &ks->cursor, &v);
+        if (st != M3G_OK)
+            return st;
+    }
+    if (validity)
+        *validity = v;
+    return M3G_OK;
+}

@@ -1,0 +1,86 @@
+/*
+ * m3g_internal.h - what every layer of the core shares: allocation, the
+ * object header and the class table. Not installed.
+ */
+#ifndef M3G_INTERNAL_H
+#define M3G_INTERNAL_H
+
+#include <m3g/m3g.h>
+#include <string.h>
+
+/* --- allocation (memory.c) ------------------------------------------------ */
+
+/* Zero-filled block of `size` bytes, or NULL. */
+void *m3g_alloc(size_t size);
+/* Releases a block from m3g_alloc; NULL is ignored. `size` must be the size
+ * that was asked for (custom allocators may rely on it). */
+void m3g_free(void *block, size_t size);
+/* Zero-filled array of n elements of `elem` bytes, or NULL (also on overflow). */
+void *m3g_alloc_array(size_t n, size_t elem);
+void m3g_free_array(void *block, size_t n, size_t elem);
+
+/* --- class table -------------------------------------------------------- */
+
+typedef struct m3g_class m3g_class;
+struct m3g_class {
+    m3g_class_id id;
+    const char *name;
+    const m3g_class *base; /* NULL for Object3D */
+    size_t size;           /* sizeof the concrete struct; 0 for abstract classes */
+
+    /* Releases what the class-specific part owns (not the header). NULL: nothing. */
+    void (*destroy)(m3g_object *obj);
+    /* Class-specific references (after the animation tracks): writes them to
+     * refs when non-NULL, returns their number. NULL: none. */
+    int (*get_references)(m3g_object *obj, m3g_object **refs);
+    /* Fixes up `dst`, a byte copy of `src` whose header is already done: takes
+     * the references and deep copies the class-specific part owns. On error,
+     * `dst` must be left destroyable (owned pointers NULL or valid). */
+    m3g_status (*duplicate)(m3g_object *src, m3g_object *dst);
+    /* 1 when `property` (M3G_ALPHA..M3G_VISIBILITY) is animatable here. */
+    int (*is_compatible)(int property);
+    /* Writes a blended animation value (`count` components, count valid for
+     * the property) with the class's clamping rules. */
+    void (*apply_animation)(m3g_object *obj, int property, const float *value, int count);
+    /* Animates the objects this one references (spec section 4), lowering
+     * *validity. NULL: none. */
+    m3g_status (*animate_references)(m3g_object *obj, int32_t world_time, int32_t *validity);
+};
+
+/* --- object header -------------------------------------------------------- */
+
+struct m3g_object {
+    const m3g_class *cls;
+    int32_t ref_count;
+    int32_t user_id;
+    m3g_animation_track **tracks; /* owning, sorted by property */
+    int track_count;
+    int track_capacity;
+    float *anim_scratch; /* blend buffer for properties wider than the stack one */
+    int anim_scratch_size;
+    void *user_object;
+    void *peer;
+};
+
+/* Allocates a zeroed object of cls->size with one reference. NULL on failure. */
+m3g_object *m3g_object_new(const m3g_class *cls);
+/* 1 when cls is `id` or derives from it. */
+int m3g_class_is(const m3g_class *cls, m3g_class_id id);
+
+extern const m3g_class m3g_class_object3d;
+
+/* Small helpers */
+static inline float m3g_clampf(float x, float lo, float hi)
+{
+    return x < lo ? lo : (x > hi ? hi : x);
+}
+static inline int32_t m3g_min_i32(int32_t a, int32_t b)
+{
+    return a < b ? a : b;
+}
+/* Round half away from zero, saturating to the int32 range; NaN gives 0. */
+int32_t m3g_round_to_int(double x);
+/* Normalises q in place; a (near-)zero quaternion becomes (0,0,0,1). */
+void m3g_quat_normalize(float q[4]);
+
+#endif

@@ -1,0 +1,230 @@
+/*
+ * object3d.c - Object3D: reference counts, class checks, user ID, user
+ * object, peer slot, getReferences, find and duplicate. The animation part of
+ * Object3D (tracks, animate) lives in native/anim/animate.c.
+ */
+#include "m3g_internal.h"
+
+const m3g_class m3g_class_object3d = {
+    M3G_CLASS_OBJECT3D, "Object3D", NULL, 0, NULL, NULL, NULL, NULL, NULL, NULL,
+};
+
+static m3g_user_object_hooks g_user_hooks;
+
+void m3g_set_user_object_hooks(const m3g_user_object_hooks *hooks)
+{
+    if (hooks)
+        g_user_hooks = *hooks;
+    else
+        memset(&g_user_hooks, 0, sizeof g_user_hooks);
+}
+
+static void release_user_object(void *user)
+{
+    if (user && g_user_hooks.release)
+        g_user_hooks.release(user, g_user_hooks.ctx);
+}
+
+m3g_object *m3g_object_new(const m3g_class *cls)
+{
+    m3g_object *obj = (m3g_object *)m3g_alloc(cls->size);
+    if (!obj)
+        return NULL;
+    obj->cls = cls;
+    obj->ref_count = 1;
+    return obj;
+}
+
+int m3g_class_is(const m3g_class *cls, m3g_class_id id)
+{
+    for (; cls; cls = cls->base)
+        if (cls->id == id)
+            return 1;
+    return 0;
+}
+
+m3g_object *m3g_object_ref(m3g_object *obj)
+{
+    if (obj)
+        obj->ref_count++;
+    return obj;
+}
+
+static void destroy_object(m3g_object *obj)
+{
+    int i;
+    if (obj->cls->destroy)
+        obj->cls->destroy(obj);
+    for (i = 0; i < obj->track_count; i++)
+        m3g_object_unref((m3g_object *)obj->tracks[i]);
+    m3g_free_array(obj->tracks, (size_t)obj->track_capacity, sizeof *obj->tracks);
+    m3g_free_array(obj->anim_scratch, (size_t)obj->anim_scratch_size, sizeof(float));
+    release_user_object(obj->user_object);
+    m3g_free(obj, obj->cls->size);
+}
+
+void m3g_object_unref(m3g_object *obj)
+{
+    if (obj && --obj->ref_count == 0)
+        destroy_object(obj);
+}
+
+int m3g_object_get_ref_count(const m3g_object *obj)
+{
+    return obj->ref_count;
+}
+
+m3g_class_id m3g_object_get_class(const m3g_object *obj)
+{
+    return obj->cls->id;
+}
+
+int m3g_object_is_instance(const m3g_object *obj, m3g_class_id cls)
+{
+    return obj && m3g_class_is(obj->cls, cls);
+}
+
+int32_t m3g_object_get_user_id(const m3g_object *obj)
+{
+    return obj->user_id;
+}
+
+void m3g_object_set_user_id(m3g_object *obj, int32_t user_id)
+{
+    obj->user_id = user_id;
+}
+
+void *m3g_object_get_user_object(const m3g_object *obj)
+{
+    return obj->user_object;
+}
+
+void m3g_object_set_user_object(m3g_object *obj, void *user)
+{
+    void *old = obj->user_object;
+    if (old == user)
+        return;
+    obj->user_object = user;
+    release_user_object(old);
+}
+
+void *m3g_object_get_peer(const m3g_object *obj)
+{
+    return obj->peer;
+}
+
+void m3g_object_set_peer(m3g_object *obj, void *peer)
+{
+    obj->peer = peer;
+}
+
+/* Number of direct references; fills refs when non-NULL (caller sized it). */
+static int collect_references(m3g_object *obj, m3g_object **refs)
+{
+    int n = obj->track_count;
+    if (refs) {
+        int i;
+        for (i = 0; i < n; i++)
+            refs[i] = (m3g_object *)obj->tracks[i];
+    }
+    if (obj->cls->get_references)
+        n += obj->cls->get_references(obj, refs ? refs + n : NULL);
+    return n;
+}
+
+m3g_status m3g_object_get_references(m3g_object *obj, m3g_object **refs, int capacity, int *count)
+{
+    int n = collect_references(obj, NULL);
+    if (count)
+        *count = n;
+    if (refs) {
+        if (capacity < n)
+            return M3G_INVALID_VALUE;
+        collect_references(obj, refs);
+    }
+    return M3G_OK;
+}
+
+m3g_object *m3g_object_find(m3g_object *obj, int32_t user_id)
+{
+    m3g_object *small[16];
+    m3g_object **refs = small;
+    m3g_object *found = NULL;
+    int n, i;
+
+    if (obj->user_id == user_id)
+        return obj;
+    n = collect_references(obj, NULL);
+    if (n == 0)
+        return NULL;
+    if (n > (int)(sizeof small / sizeof small[0])) {
+        refs = (m3g_object **)m3g_alloc_array((size_t)n, sizeof *refs);
+        if (!refs)
+            return NULL;
+    }
+    collect_references(obj, refs);
+    for (i = 0; i < n && !found; i++)
+        if (refs[i])
+            found = m3g_object_find(refs[i], user_id);
+    if (refs != small)
+        m3g_free_array(refs, (size_t)n, sizeof *refs);
+    return found;
+}
+
+m3g_status m3g_object_duplicate(m3g_object *obj, m3g_object **out)
+{
+    m3g_object *dst;
+    m3g_status st;
+    int i;
+
+    if (!out)
+        return M3G_NULL_POINTER;
+    *out = NULL;
+    if (!obj)
+        return M3G_NULL_POINTER;
+    dst = (m3g_object *)m3g_alloc(obj->cls->size);
+    if (!dst)
+        return M3G_NO_MEMORY;
+    memcpy(dst, obj, obj->cls->size);
+
+    /* Header: fresh count, own track array and scratch, shared user object.
+     * The class fix-up runs first and always leaves dst destroyable, so any
+     * failure below is undone by one unref. */
+    dst->ref_count = 1;
+    dst->peer = NULL;
+    dst->tracks = NULL;
+    dst->track_count = dst->track_capacity = 0;
+    dst->anim_scratch = NULL;
+    dst->anim_scratch_size = 0;
+    dst->user_object = NULL;
+    st = obj->cls->duplicate ? obj->cls->duplicate(obj, dst) : M3G_OK;
+    if (st == M3G_OK && obj->track_count > 0) {
+        dst->tracks = (m3g_animation_track **)m3g_alloc_array((size_t)obj->track_capacity,
+                                                               sizeof *dst->tracks);
+        if (!dst->tracks) {
+            st = M3G_NO_MEMORY;
+        } else {
+            dst->track_capacity = obj->track_capacity;
+            for (i = 0; i < obj->track_count; i++)
+                dst->tracks[i] = (m3g_animation_track *)m3g_object_ref((m3g_object *)obj->tracks[i]);
+            dst->track_count = obj->track_count;
+        }
+    }
+    if (st == M3G_OK && obj->anim_scratch_size > 0) {
+        dst->anim_scratch = (float *)m3g_alloc_array((size_t)obj->anim_scratch_size, sizeof(float));
+        if (!dst->anim_scratch)
+            st = M3G_NO_MEMORY;
+        else
+            dst->anim_scratch_size = obj->anim_scratch_size;
+    }
+    if (st != M3G_OK) {
+        m3g_object_unref(dst);
+        return st;
+    }
+    if (obj->user_object)
+        dst->user_object = g_user_hooks.retain
+                               ? g_user_hooks.retain(obj->user_object, g_user_hooks.ctx)
+                               : obj->user_object;
+    *out = dst;
+    return M3G_OK;
+}

@@ -1,0 +1,68 @@
+/*
+ * scene_internal.h - structs of the scene-graph classes and the class-table
+ * entries that derived classes chain to.
+ */
+#ifndef M3G_SCENE_INTERNAL_H
+#define M3G_SCENE_INTERNAL_H
+
+#include "anim/anim_internal.h"
+#include <cglm/cglm.h>
+
+/* A column-major m3g_transform seen as cglm's mat4. */
+#define M3G_MAT4(t) ((vec4 *)(t)->m)
+#define M3G_CMAT4(t) ((vec4 *)(t)->m)
+
+struct m3g_transformable {
+    m3g_object base;
+    float translation[3];
+    float orientation[4]; /* unit quaternion x, y, z, w */
+    float scale[3];
+    m3g_transform matrix; /* M */
+};
+
+struct m3g_node {
+    m3g_transformable transformable;
+    m3g_node *parent; /* not counted: the parent holds the child */
+    uint16_t alpha;   /* 16-bit fixed point, 65535 = 1.0 */
+    uint8_t rendering_enabled;
+    uint8_t picking_enabled;
+    int32_t scope;
+};
+
+struct m3g_group {
+    m3g_node node;
+    m3g_node **children; /* counted */
+    int child_count;
+    int child_capacity;
+};
+
+struct m3g_world {
+    m3g_group group;
+    m3g_object *active_camera; /* counted */
+    m3g_object *background;    /* counted */
+};
+
+extern const m3g_class m3g_class_transformable;
+extern const m3g_class m3g_class_node;
+extern const m3g_class m3g_class_group;
+extern const m3g_class m3g_class_world;
+
+/* Initialises the Transformable part to identity. */
+void m3g_transformable_init(m3g_transformable *t);
+int m3g_transformable_is_compatible(int property);
+void m3g_transformable_apply_animation(m3g_object *obj, int property, const float *v, int n);
+/* out <- T R S M (no checks). */
+void m3g_transformable_composite(const m3g_transformable *t, m3g_transform *out);
+
+void m3g_node_init(m3g_node *n);
+int m3g_node_is_compatible(int property);
+void m3g_node_apply_animation(m3g_object *obj, int property, const float *v, int n);
+/* The duplicate fix-up of a Node: a copy has no parent. */
+m3g_status m3g_node_duplicate(m3g_object *src, m3g_object *dst);
+
+void m3g_group_destroy(m3g_object *obj);
+int m3g_group_references(m3g_object *obj, m3g_object **refs);
+m3g_status m3g_group_duplicate(m3g_object *src, m3g_object *dst);
+m3g_status m3g_group_animate_references(m3g_object *obj, int32_t t, int32_t *validity);
+
+#endif

@@ -1,0 +1,105 @@
+/* world.c - World: a Group with an active camera and a background. */
+#include "scene_internal.h"
+
+static void world_destroy(m3g_object *obj)
+{
+    m3g_world *w = (m3g_world *)obj;
+    m3g_object_unref(w->active_camera);
+    m3g_object_unref(w->background);
+    m3g_group_destroy(obj);
+}
+
+static int world_references(m3g_object *obj, m3g_object **refs)
+{
+    m3g_world *w = (m3g_world *)obj;
+    int n = m3g_group_references(obj, refs);
+    if (w->active_camera) {
+        if (refs)
+            refs[n] = w->active_camera;
+        n++;
+    }
+    if (w->background) {
+        if (refs)
+            refs[n] = w->background;
+        n++;
+    }
+    return n;
+}
+
+static m3g_status world_duplicate(m3g_object *src, m3g_object *dst)
+{
+    m3g_world *w = (m3g_world *)dst;
+    /* Camera and background are shared references; the camera normally is a
+     * child too, so a copy keeps pointing at the original one (as the spec
+     * lead's engine does). */
+    m3g_object_ref(w->active_camera);
+    m3g_object_ref(w->background);
+    return m3g_group_duplicate(src, dst);
+}
+
+static m3g_status world_animate_references(m3g_object *obj, int32_t t, int32_t *validity)
+{
+    m3g_world *w = (m3g_world *)obj;
+    m3g_status st = m3g_group_animate_references(obj, t, validity);
+    if (st == M3G_OK && w->background)
+        st = m3g_animate_object(w->background, t, validity);
+    return st;
+}
+
+const m3g_class m3g_class_world = {
+    M3G_CLASS_WORLD, "World", &m3g_class_group, sizeof(m3g_world),
+    world_destroy, world_references, world_duplicate,
+    m3g_node_is_compatible, m3g_node_apply_animation, world_animate_references,
+};
+
+m3g_world *m3g_as_world(m3g_object *obj)
+{
+    return m3g_object_is_instance(obj, M3G_CLASS_WORLD) ? (m3g_world *)obj : NULL;
+}
+
+m3g_status m3g_world_create(m3g_world **out)
+{
+    m3g_world *w;
+    if (!out)
+        return M3G_NULL_POINTER;
+    w = (m3g_world *)m3g_object_new(&m3g_class_world);
+    *out = w;
+    if (!w)
+        return M3G_NO_MEMORY;
+    m3g_node_init(&w->group.node);
+    return M3G_OK;
+}
+
+m3g_status m3g_world_set_active_camera(m3g_world *w, m3g_camera *camera)
+{
+    m3g_object *c = (m3g_object *)camera;
+    if (!c)
+        return M3G_NULL_POINTER;
+    if (!m3g_object_is_instance(c, M3G_CLASS_CAMERA))
+        return M3G_INVALID_VALUE;
+    m3g_object_ref(c);
+    m3g_object_unref(w->active_camera);
+    w->active_camera = c;
+    return M3G_OK;
+}
+
+m3g_camera *m3g_world_get_active_camera(const m3g_world *w)
+{
+    return (m3g_camera *)w->active_camera;
+}
+
+m3g_status m3g_world_set_background(m3g_world *w, m3g_background *background)
+{
+    m3g_object *b = (m3g_object *)background;
+    if (b && !m3g_object_is_instance(b, M3G_CLASS_BACKGROUND))
+        return M3G_INVALID_VALUE;
+    m3g_object_ref(b);
+    m3g_object_unref(w->background);
+    w->background = b;
+    return M3G_OK;
+}
+
+m3g_background *m3g_world_get_background(const m3g_world *w)
+{
+    return (m3g_background *)w->background;
+}
