@@ -1,0 +1,34 @@
+# Benchmarks: print figures, never fail on speed, not registered as tests.
+# Run them all with bench/run.sh (Release build in build-bench/).
+
+# The clip generator, usable on its own by an outside harness that links
+# libm3g.a: public C API only.
+add_library(m3g_bench_clip STATIC m3g_bench_clip.c)
+target_include_directories(m3g_bench_clip PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(m3g_bench_clip PUBLIC m3g_static)
+
+foreach(b bench_animate bench_sequence)
+  add_executable(${b} ${b}.c)
+  target_link_libraries(${b} PRIVATE m3g_bench_clip)
+endforeach()
+
+# Java: AnimateBench.jar next to the executables, against m3g.jar.
+if(TARGET m3g_jar)
+  find_package(Java 1.8 COMPONENTS Development)
+  if(Java_FOUND)
+    include(UseJava)
+    get_target_property(M3G_BENCH_M3G_JAR m3g_jar JAR_FILE)
+    if(NOT M3G_BENCH_M3G_JAR)
+      set(M3G_BENCH_M3G_JAR ${CMAKE_BINARY_DIR}/m3g.jar)
+    endif()
+    set(CMAKE_JAVA_COMPILE_FLAGS --release 8 -Xlint:-options)
+    add_jar(m3g_bench_java
+      SOURCES java/AnimateBench.java
+      INCLUDE_JARS ${M3G_BENCH_M3G_JAR}
+      OUTPUT_NAME AnimateBench
+      OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+    add_dependencies(m3g_bench_java m3g_jar)
+  else()
+    message(STATUS "bench: no Java compiler, AnimateBench not built")
+  endif()
+endif()
