@@ -228,8 +228,8 @@ int main(int argc, char **argv)
            M3G_BENCH_KEY_COUNT, M3G_BENCH_KEY_RATE, M3G_BENCH_DURATION,
            M3G_BENCH_TIME_TABLE_LENGTH, o.runs, o.cell_ms,
            o.quick ? "  [--quick: figures are NOT meaningful]" : "");
-    printf("%6s  %-7s %-8s %6s %10s %12s %8s %10s\n", "joints", "kind", "table", "tracks",
-           "ns/track", "ns/animate", "spread", "alloc/call");
+    printf("%6s  %-7s %-8s %6s %10s %10s %12s %8s %10s\n", "joints", "kind", "table", "tracks",
+           "ns/track", "best", "ns/animate", "spread", "alloc/call");
 
     headline h;
     memset(&h, 0, sizeof h);
@@ -266,10 +266,10 @@ int main(int argc, char **argv)
                     continue;
                 }
                 double per_track = c.ns_call / clip.track_count;
-                printf("%6d  %-7s %-8s %6d %10.2f %12.1f %7.1f%% %10.2f\n", n,
+                printf("%6d  %-7s %-8s %6d %10.2f %10.2f %12.1f %7.1f%% %10.2f\n", n,
                        m3g_bench_kind_name(kind), m3g_bench_times_name(t), clip.track_count,
-                       per_track, c.ns_call, 100.0 * (c.max_ns - c.min_ns) / c.ns_call,
-                       c.allocs_per_call);
+                       per_track, c.min_ns / clip.track_count, c.ns_call,
+                       100.0 * (c.max_ns - c.min_ns) / c.ns_call, c.allocs_per_call);
                 fflush(stdout);
                 if (t == M3G_BENCH_TIMES_FORWARD && n >= h.joints[kind]) {
                     h.joints[kind] = n;
@@ -280,17 +280,19 @@ int main(int argc, char **argv)
         }
     }
 
-    printf("\nspread = (slowest run - fastest run) / median; alloc/call = core allocations per "
-           "animate() call\n");
+    printf("\nns/track = median ns per animate() / tracks; best = fastest run; spread = "
+           "(slowest - fastest) / median\n(a large spread means the machine was busy: trust best "
+           "then); alloc/call = core allocations per animate() call\n");
     printf("\nreference core ~57-73 ns/track, ozz-animation ~12 ns/track, goal <= 6 ns/track\n");
+    printf("(ratio = our ns/track / theirs: below 1 is faster)\n");
     for (int kind = 0; kind < M3G_BENCH_KIND_COUNT; kind++) {
         if (!h.joints[kind])
             continue;
         double x = h.ns_track[kind];
-        printf("  %-7s N=%-5d forward: %7.2f ns/track = %.3f-%.3f x reference (reference is "
-               "%.1f-%.1f x slower), %.2f x ozz, %.2f x goal%s\n",
-               m3g_bench_kind_name(kind), h.joints[kind], x, x / 73.0, x / 57.0, 57.0 / x,
-               73.0 / x, x / 12.0, x / 6.0, x <= 6.0 ? "  (goal met)" : "");
+        printf("  %-7s N=%-5d forward: %7.2f ns/track = %.2f-%.2f x reference, %.2f x ozz, "
+               "%.2f x goal%s\n",
+               m3g_bench_kind_name(kind), h.joints[kind], x, x / 73.0, x / 57.0, x / 12.0,
+               x / 6.0, x <= 6.0 ? "  (goal met)" : "");
     }
     if (mismatches)
         printf("\nsanity: %d animated values differ from their key values  <-- CHECK THE CORE\n",

@@ -143,8 +143,8 @@ int main(int argc, char **argv)
            "runs, ~%.0f ms/cell%s\n\n",
            M3G_BENCH_DURATION, o.runs, o.cell_ms,
            o.quick ? "  [--quick: figures are NOT meaningful]" : "");
-    printf("%6s  %-7s %-8s %10s %8s %10s\n", "keys", "interp", "table", "ns/sample", "spread",
-           "alloc/call");
+    printf("%6s  %-7s %-8s %10s %10s %8s %10s\n", "keys", "interp", "table", "ns/sample", "best",
+           "spread", "alloc/call");
 
     int failures = 0;
     for (int ki = 0; ki < KEY_COUNTS; ki++) {
@@ -167,16 +167,17 @@ int main(int argc, char **argv)
                     failures++;
                     continue;
                 }
-                printf("%6d  %-7s %-8s %10.2f %7.1f%% %10.2f\n", key_counts[ki],
-                       interpolation_names[ii], m3g_bench_times_name(t), c.ns,
+                printf("%6d  %-7s %-8s %10.2f %10.2f %7.1f%% %10.2f\n", key_counts[ki],
+                       interpolation_names[ii], m3g_bench_times_name(t), c.ns, c.min_ns,
                        100.0 * (c.max_ns - c.min_ns) / c.ns, c.allocs_per_call);
                 fflush(stdout);
             }
             m3g_object_unref(M3G_OBJECT(ks));
         }
     }
-    printf("\nspread = (slowest run - fastest run) / median; alloc/call = core allocations per "
-           "sample() call\n");
+    printf("\nns/sample = median over the runs; best = fastest run; spread = (slowest - fastest) "
+           "/ median\n(a large spread means the machine was busy: trust best then); alloc/call = "
+           "core allocations per sample() call\n");
     int leak = bench_report_allocator();
     return (failures || leak) ? 1 : 0;
 }

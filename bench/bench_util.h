@@ -42,7 +42,7 @@ static inline double bench_median(double *v, int n)
 typedef struct bench_options {
     int quick;      /* --quick: a handful of calls per cell (sanitizer/CI check) */
     double cell_ms; /* --cell-ms=X: measuring time per cell (default 250) */
-    int runs;       /* --runs=N: timed runs per cell, median reported (default 5) */
+    int runs;       /* --runs=N: timed runs per cell, median reported (default 11) */
 } bench_options;
 
 static inline void bench_usage(const char *prog, const char *extra)
@@ -51,7 +51,7 @@ static inline void bench_usage(const char *prog, const char *extra)
             "usage: %s [--quick] [--cell-ms=MS] [--runs=N]%s\n"
             "  --quick      run every cell a few calls only (checks, not figures)\n"
             "  --cell-ms=MS time spent measuring each cell (default 250)\n"
-            "  --runs=N     timed runs per cell; the median is printed (default 5)\n",
+            "  --runs=N     timed runs per cell; the median is printed (default 11)\n",
             prog, extra ? extra : "");
 }
 
@@ -63,7 +63,7 @@ static inline int bench_parse(int argc, char **argv, bench_options *o,
 {
     o->quick = 0;
     o->cell_ms = 250.0;
-    o->runs = 5;
+    o->runs = 11;
     for (int i = 1; i < argc; i++) {
         const char *a = argv[i];
         if (!strcmp(a, "--quick"))

@@ -1,0 +1,47 @@
+#!/bin/sh
+# bench/run.sh - Release build in build-bench/ (or $M3G_BENCH_BUILD_DIR), then
+# every benchmark: bench_animate, bench_sequence and, when the jar is built,
+# the Java AnimateBench. Arguments go to every benchmark (e.g. --quick,
+# --cell-ms=100, --runs=7). Prints figures only; never fails on speed.
+# About 1.5-2 minutes on a 2-core machine (build included).
+set -eu
+
+root=$(cd "$(dirname "$0")/.." && pwd)
+build=${M3G_BENCH_BUILD_DIR:-$root/build-bench}
+jobs=$(nproc 2>/dev/null || echo 2)
+mkdir -p "$build"
+log=$build/bench-run
+
+echo "== configure ($build, Release)"
+if ! cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DM3G_BUILD_TESTS=OFF \
+        -DM3G_BUILD_BENCH=ON >"$log.configure.log" 2>&1; then
+    # The JNI/jar part may not configure on this machine: benchmark the C core alone.
+    echo "   configure failed (see $log.configure.log); retrying without JNI"
+    cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DM3G_BUILD_TESTS=OFF \
+        -DM3G_BUILD_BENCH=ON -DM3G_BUILD_JNI=OFF >"$log.configure.log" 2>&1 || {
+        cat "$log.configure.log"; exit 1; }
+fi
+
+echo "== build"
+cmake --build "$build" -j "$jobs" --target bench_animate bench_sequence >"$log.build.log" 2>&1 || {
+    tail -40 "$log.build.log"; exit 1; }
+java_ok=0
+if cmake --build "$build" -j "$jobs" --target m3g_bench_java >>"$log.build.log" 2>&1; then
+    java_ok=1
+else
+    echo "   (no Java benchmark: target m3g_bench_java missing or failed, see $log.build.log)"
+fi
+
+# A benchmark exits non-zero only on a core error, a wrong value or a leak;
+# the others still run.
+status=0
+echo
+"$build/bench/bench_animate" "$@" || status=1
+echo
+"$build/bench/bench_sequence" "$@" || status=1
+
+if [ "$java_ok" = 1 ] && [ -f "$build/bench/AnimateBench.jar" ] && [ -f "$build/m3g.jar" ]; then
+    echo
+    java -cp "$build/m3g.jar:$build/bench/AnimateBench.jar" AnimateBench "$@" || status=1
+fi
+exit $status
