@@ -12,9 +12,15 @@ jobs=$(nproc 2>/dev/null || echo 2)
 mkdir -p "$build"
 log=$build/bench-run
 
+# CMake's FindJNI may miss the JDK behind /usr/bin/javac; point it there.
+if [ -z "${JAVA_HOME:-}" ] && command -v javac >/dev/null 2>&1; then
+    JAVA_HOME=$(dirname "$(dirname "$(readlink -f "$(command -v javac)")")")
+    export JAVA_HOME
+fi
+
 echo "== configure ($build, Release)"
 if ! cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DM3G_BUILD_TESTS=OFF \
-        -DM3G_BUILD_BENCH=ON >"$log.configure.log" 2>&1; then
+        -DM3G_BUILD_BENCH=ON -DM3G_BUILD_JNI=ON >"$log.configure.log" 2>&1; then
     # The JNI/jar part may not configure on this machine: benchmark the C core alone.
     echo "   configure failed (see $log.configure.log); retrying without JNI"
     cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DM3G_BUILD_TESTS=OFF \
