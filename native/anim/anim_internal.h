@@ -13,6 +13,25 @@
 
 enum { KS_DIRTY = 0, KS_VALID = 1, KS_INVALID = 2 };
 
+/* Per-track sampling state: frame-to-frame coherence, never required for
+ * correctness (any value gives the right sample). */
+typedef struct m3g_ks_cursor {
+    int key;             /* last segment hit */
+    int64_t loop_offset; /* LOOP: a multiple of the duration; time - offset is
+                          * the looped time while it stays in range */
+} m3g_ks_cursor;
+
+/* How a segment's quaternions are interpolated (slerp has three regimes). */
+enum { SLERP_LERP = 0, SLERP_ARC = 1, SLERP_OPPOSITE = 2 };
+
+/* Derived per-segment data, so that a sample does no division and no acos. */
+typedef struct m3g_ks_segment {
+    float inv_span;    /* 1 / segment length; 0 for a zero-length segment */
+    float theta[2];    /* slerp angle: [0] keys k -> k+1, [1] SQUAD a_k -> b_k+1 */
+    float inv_sin[2];  /* 1 / sin(theta) */
+    uint8_t mode[2];   /* SLERP_* */
+} m3g_ks_segment;
+
 struct m3g_keyframe_sequence {
     m3g_object base;
     int keyframe_count;
@@ -35,7 +54,8 @@ struct m3g_keyframe_sequence {
     int32_t *range_times;  /* keyframe_count, allocated when needed */
     float *range_values;   /* keyframe_count * component_count, when needed */
     float *tangents;       /* 2 * keyframe_count * component_count: out, in per key */
-    int cursor;            /* segment cursor for m3g_keyframe_sequence_sample */
+    m3g_ks_segment *segments; /* keyframe_count, one per valid key */
+    m3g_ks_cursor cursor;  /* for m3g_keyframe_sequence_sample */
 };
 
 struct m3g_animation_controller {
@@ -52,7 +72,7 @@ struct m3g_animation_track {
     m3g_keyframe_sequence *sequence;
     m3g_animation_controller *controller;
     int property;
-    int cursor; /* last segment hit: frame-to-frame coherence */
+    m3g_ks_cursor cursor;
 };
 
 extern const m3g_class m3g_class_keyframe_sequence;
@@ -60,13 +80,14 @@ extern const m3g_class m3g_class_animation_controller;
 extern const m3g_class m3g_class_animation_track;
 
 /*
- * acc[0..C-1] += weight * value(time); *cursor is the segment hint (any
- * value is safe). *validity receives the time in sequence units the value
+ * acc[0..C-1] += weight * value(time); *cursor is the track's coherence state
+ * (any value is safe). *validity receives the time in sequence units the value
  * stays constant. Errors: M3G_INVALID_OPERATION (invalid sequence),
  * M3G_NO_MEMORY (first use after a change could not build its cache).
  */
 m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence *ks, int32_t time, float weight,
-                                            float *acc, int *cursor, int32_t *validity);
+                                            float *acc, m3g_ks_cursor *cursor,
+                                            int32_t *validity);
 
 /* Applies obj's own tracks, then animates what it references (section 4).
  * *validity is lowered, never raised. */

@@ -148,7 +148,9 @@ static m3g_status apply_tracks(m3g_object *obj, int32_t t, int32_t *validity)
         float *acc = count > M3G_STACK_COMPONENTS ? obj->anim_scratch : stack_acc;
         float weight_sum = 0.0f;
         int k;
-        for (k = 0; k < count; k++)
+        /* Most properties have at most 4 components: clear those inline. */
+        acc[0] = acc[1] = acc[2] = acc[3] = 0.0f;
+        for (k = 4; k < count; k++)
             acc[k] = 0.0f;
         for (; i < n && obj->tracks[i]->property == property; i++) {
             m3g_status st = contribute(obj->tracks[i], t, acc, &weight_sum, validity);

@@ -29,7 +29,7 @@ static m3g_status track_duplicate(m3g_object *src, m3g_object *dst)
     (void)src;
     m3g_object_ref(&t->sequence->base);
     m3g_object_ref((m3g_object *)t->controller);
-    t->cursor = 0;
+    memset(&t->cursor, 0, sizeof t->cursor);
     return M3G_OK;
 }
 

@@ -22,6 +22,7 @@ static void ks_destroy(m3g_object *obj)
     m3g_free_array(ks->range_times, n, sizeof(int32_t));
     m3g_free_array(ks->range_values, value_floats(ks), sizeof(float));
     m3g_free_array(ks->tangents, 2 * value_floats(ks), sizeof(float));
+    m3g_free_array(ks->segments, n, sizeof(m3g_ks_segment));
 }
 
 static m3g_status ks_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
@@ -33,8 +34,9 @@ static m3g_status ks_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
     dst->range_times = NULL;
     dst->range_values = NULL;
     dst->tangents = NULL;
+    dst->segments = NULL;
     dst->state = KS_DIRTY;
-    dst->cursor = 0;
+    memset(&dst->cursor, 0, sizeof dst->cursor);
     dst->times = (int32_t *)m3g_alloc_array(n, sizeof(int32_t));
     dst->values = (float *)m3g_alloc_array(value_floats(src), sizeof(float));
     if (!dst->times || !dst->values) {
@@ -230,18 +232,38 @@ static void quat_log_diff(const float a[4], const float b[4], float out[3])
     quat_log(d, out);
 }
 
-/* Spherical interpolation without a shortest-arc flip (the spec lead's
- * behaviour); nearly equal keys are lerped, nearly opposite ones turn
+/* Slerp set-up for a -> b without a shortest-arc flip (the spec lead's
+ * behaviour): nearly equal keys are lerped, nearly opposite ones turn
  * through a perpendicular quaternion. */
-static void quat_slerp(const float a[4], const float b[4], float s, float out[4])
+static void slerp_setup(const float a[4], const float b[4], float *theta, float *inv_sin,
+                        uint8_t *mode)
 {
     float c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+    *theta = 0.0f;
+    *inv_sin = 0.0f;
+    if (c > 1.0f - 1e-5f) {
+        *mode = SLERP_LERP;
+    } else if (c < -1.0f + 1e-5f) {
+        *mode = SLERP_OPPOSITE;
+    } else {
+        *mode = SLERP_ARC;
+        *theta = acosf(c);
+        *inv_sin = 1.0f / sinf(*theta);
+    }
+}
+
+static void slerp_apply(const float a[4], const float b[4], float s, float theta, float inv_sin,
+                        int mode, float out[4])
+{
     float ka, kb;
     int i;
-    if (c > 1.0f - 1e-5f) {
+    if (mode == SLERP_ARC) {
+        ka = sinf((1.0f - s) * theta) * inv_sin;
+        kb = sinf(s * theta) * inv_sin;
+    } else if (mode == SLERP_LERP) {
         ka = 1.0f - s;
         kb = s;
-    } else if (c < -1.0f + 1e-5f) {
+    } else {
         const float pi = 3.14159265358979f;
         float p[4] = {-a[1], a[0], -a[3], a[2]};
         ka = sinf((0.5f - s) * pi);
@@ -249,14 +271,17 @@ static void quat_slerp(const float a[4], const float b[4], float s, float out[4]
         for (i = 0; i < 4; i++)
             out[i] = ka * a[i] + kb * p[i];
         return;
-    } else {
-        float theta = acosf(c);
-        float inv = 1.0f / sinf(theta);
-        ka = sinf((1.0f - s) * theta) * inv;
-        kb = sinf(s * theta) * inv;
     }
     for (i = 0; i < 4; i++)
         out[i] = ka * a[i] + kb * b[i];
+}
+
+static void quat_slerp(const float a[4], const float b[4], float s, float out[4])
+{
+    float theta, inv_sin;
+    uint8_t mode;
+    slerp_setup(a, b, &theta, &inv_sin, &mode);
+    slerp_apply(a, b, s, theta, inv_sin, mode, out);
 }
 
 /* --- validation and caches --------------------------------------------------- */
@@ -269,7 +294,7 @@ static int next_index(const m3g_keyframe_sequence *ks, int i)
 }
 
 /* Length of the segment starting at valid key k (wrapping in LOOP mode). */
-static int64_t segment_length(const m3g_keyframe_sequence *ks, int k)
+static inline int64_t segment_length(const m3g_keyframe_sequence *ks, int k)
 {
     const int32_t *t = ks->vtimes;
     if (k < ks->valid_count - 1)
@@ -348,6 +373,25 @@ static void build_squad_quats(m3g_keyframe_sequence *ks)
     }
 }
 
+static void build_segments(m3g_keyframe_sequence *ks)
+{
+    int n = ks->valid_count, k;
+    int quat = ks->interpolation == M3G_SLERP || ks->interpolation == M3G_SQUAD;
+    for (k = 0; k < n; k++) {
+        m3g_ks_segment *seg = &ks->segments[k];
+        int64_t span = segment_length(ks, k);
+        int next = k + 1 < n ? k + 1 : 0;
+        memset(seg, 0, sizeof *seg);
+        seg->inv_span = span > 0 ? (float)(1.0 / (double)span) : 0.0f;
+        if (quat)
+            slerp_setup(ks->vvalues + (size_t)k * 4, ks->vvalues + (size_t)next * 4,
+                        &seg->theta[0], &seg->inv_sin[0], &seg->mode[0]);
+        if (ks->interpolation == M3G_SQUAD)
+            slerp_setup(ks->tangents + (size_t)k * 8, ks->tangents + (size_t)next * 8 + 4,
+                        &seg->theta[1], &seg->inv_sin[1], &seg->mode[1]);
+    }
+}
+
 /* Validates and (re)builds the caches. Allocation happens here at most once
  * per sequence; the buffers are sized for the whole sequence and reused. */
 static m3g_status ks_prepare(m3g_keyframe_sequence *ks)
@@ -403,6 +447,11 @@ static m3g_status ks_prepare(m3g_keyframe_sequence *ks)
         ks->vvalues = ks->range_values;
     }
 
+    if (!ks->segments) {
+        ks->segments = (m3g_ks_segment *)m3g_alloc_array((size_t)n, sizeof(m3g_ks_segment));
+        if (!ks->segments)
+            return M3G_NO_MEMORY;
+    }
     if (ks->interpolation == M3G_SPLINE || ks->interpolation == M3G_SQUAD) {
         if (!ks->tangents) {
             ks->tangents = (float *)m3g_alloc_array(2 * value_floats(ks), sizeof(float));
@@ -414,6 +463,7 @@ static m3g_status ks_prepare(m3g_keyframe_sequence *ks)
         else
             build_squad_quats(ks);
     }
+    build_segments(ks);
     ks->state = KS_VALID;
     return M3G_OK;
 }
@@ -456,20 +506,48 @@ static int32_t clamp_validity(int64_t v)
     return v > M3G_VALIDITY_INFINITE ? M3G_VALIDITY_INFINITE : (int32_t)v;
 }
 
-static void add_scaled(float *acc, const float *v, float w, int c)
+/* acc += w v, unrolled for the common widths (3: vectors, 4: quaternions). */
+static inline void add_scaled(float *acc, const float *v, float w, int c)
 {
     int i;
-    for (i = 0; i < c; i++)
-        acc[i] += w * v[i];
+    if (c == 3) {
+        acc[0] += w * v[0];
+        acc[1] += w * v[1];
+        acc[2] += w * v[2];
+    } else if (c == 4) {
+        acc[0] += w * v[0];
+        acc[1] += w * v[1];
+        acc[2] += w * v[2];
+        acc[3] += w * v[3];
+    } else {
+        for (i = 0; i < c; i++)
+            acc[i] += w * v[i];
+    }
+}
+
+/* acc += w lerp(a, b, s), unrolled likewise. */
+static inline void add_lerp(float *acc, const float *a, const float *b, float s, float w, int c)
+{
+    int i;
+    if (c == 3) {
+        acc[0] += w * (a[0] + s * (b[0] - a[0]));
+        acc[1] += w * (a[1] + s * (b[1] - a[1]));
+        acc[2] += w * (a[2] + s * (b[2] - a[2]));
+    } else {
+        for (i = 0; i < c; i++)
+            acc[i] += w * (a[i] + s * (b[i] - a[i]));
+    }
 }
 
 m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence *ks, int32_t time, float weight,
-                                            float *acc, int *cursor, int32_t *validity)
+                                            float *acc, m3g_ks_cursor *cursor,
+                                            int32_t *validity)
 {
     const int32_t *vt;
     const float *vv;
+    const m3g_ks_segment *seg;
     int n, c, i, j;
-    int64_t t = time, t_i, span;
+    int64_t t, t_i;
     float s;
 
     if (ks->state != KS_VALID) {
@@ -483,43 +561,50 @@ m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence *ks, int32_t t
     c = ks->component_count;
 
     if (ks->repeat_mode == M3G_LOOP) {
-        t %= ks->duration;
-        if (t < 0)
-            t += ks->duration;
-        if (t < vt[0])
-            t += ks->duration;
-    } else if (t < vt[0]) {
-        add_scaled(acc, vv, weight, c);
-        *validity = clamp_validity((int64_t)vt[0] - t);
-        return M3G_OK;
-    } else if (t >= vt[n - 1]) {
-        add_scaled(acc, vv + (size_t)(n - 1) * c, weight, c);
-        *validity = M3G_VALIDITY_INFINITE;
-        return M3G_OK;
+        /* Looped time in [t_0, t_0 + D); the cursor's offset spares the
+         * division while playback stays within one period. */
+        int64_t d = ks->duration;
+        t = (int64_t)time - cursor->loop_offset;
+        if (t < vt[0] || t >= vt[0] + d) {
+            t = (int64_t)time % d;
+            if (t < 0)
+                t += d;
+            if (t < vt[0])
+                t += d;
+            cursor->loop_offset = (int64_t)time - t;
+        }
+    } else {
+        t = time;
+        if (t < vt[0]) {
+            add_scaled(acc, vv, weight, c);
+            *validity = clamp_validity((int64_t)vt[0] - t);
+            return M3G_OK;
+        }
+        if (t >= vt[n - 1]) {
+            add_scaled(acc, vv + (size_t)(n - 1) * c, weight, c);
+            *validity = M3G_VALIDITY_INFINITE;
+            return M3G_OK;
+        }
     }
 
-    i = find_segment(vt, n, t, *cursor);
-    *cursor = i;
+    i = find_segment(vt, n, t, cursor->key);
+    cursor->key = i;
     t_i = vt[i];
-    j = i + 1 < n ? i + 1 : 0;
-    span = segment_length(ks, i);
-
     if (t == t_i || ks->interpolation == M3G_STEP) {
         add_scaled(acc, vv + (size_t)i * c, weight, c);
-        *validity = ks->interpolation == M3G_STEP ? clamp_validity(span - (t - t_i)) : 1;
+        *validity = ks->interpolation == M3G_STEP ? clamp_validity(segment_length(ks, i) - (t - t_i))
+                                                  : 1;
         return M3G_OK;
     }
     *validity = 1;
-    s = (float)((double)(t - t_i) / (double)span);
+    j = i + 1 < n ? i + 1 : 0;
+    seg = &ks->segments[i];
+    s = (float)(t - t_i) * seg->inv_span;
 
     switch (ks->interpolation) {
-    case M3G_LINEAR: {
-        const float *a = vv + (size_t)i * c, *b = vv + (size_t)j * c;
-        int k;
-        for (k = 0; k < c; k++)
-            acc[k] += weight * (a[k] + s * (b[k] - a[k]));
+    case M3G_LINEAR:
+        add_lerp(acc, vv + (size_t)i * c, vv + (size_t)j * c, s, weight, c);
         break;
-    }
     case M3G_SPLINE: {
         const float *a = vv + (size_t)i * c, *b = vv + (size_t)j * c;
         const float *t_out = ks->tangents + (size_t)i * 2 * c;
@@ -534,14 +619,17 @@ m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence *ks, int32_t t
     }
     case M3G_SLERP: {
         float q[4];
-        quat_slerp(vv + (size_t)i * 4, vv + (size_t)j * 4, s, q);
+        slerp_apply(vv + (size_t)i * 4, vv + (size_t)j * 4, s, seg->theta[0], seg->inv_sin[0],
+                    seg->mode[0], q);
         add_scaled(acc, q, weight, 4);
         break;
     }
     case M3G_SQUAD: {
         float q1[4], q2[4], q[4];
-        quat_slerp(vv + (size_t)i * 4, vv + (size_t)j * 4, s, q1);
-        quat_slerp(ks->tangents + (size_t)i * 8, ks->tangents + (size_t)j * 8 + 4, s, q2);
+        slerp_apply(vv + (size_t)i * 4, vv + (size_t)j * 4, s, seg->theta[0], seg->inv_sin[0],
+                    seg->mode[0], q1);
+        slerp_apply(ks->tangents + (size_t)i * 8, ks->tangents + (size_t)j * 8 + 4, s,
+                    seg->theta[1], seg->inv_sin[1], seg->mode[1], q2);
         quat_slerp(q1, q2, 2.0f * s * (1.0f - s), q);
         add_scaled(acc, q, weight, 4);
         break;

@@ -78,8 +78,16 @@ static inline int32_t m3g_min_i32(int32_t a, int32_t b)
 {
     return a < b ? a : b;
 }
-/* Round half away from zero, saturating to the int32 range; NaN gives 0. */
-int32_t m3g_round_to_int(double x);
+/* Round half away from zero, saturating to the int32 range; NaN gives 0.
+ * Inline and without floor(): it runs once per animated track. */
+static inline int32_t m3g_round_to_int(double x)
+{
+    if (x >= 0.0)
+        return x < 2147483646.5 ? (int32_t)(x + 0.5) : INT32_MAX;
+    if (x < 0.0)
+        return x > -2147483647.5 ? -(int32_t)(-x + 0.5) : INT32_MIN;
+    return 0; /* NaN */
+}
 /* Normalises q in place; a (near-)zero quaternion becomes (0,0,0,1). */
 void m3g_quat_normalize(float q[4]);
 

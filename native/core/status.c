@@ -17,19 +17,6 @@ const char *m3g_status_string(m3g_status status)
     return "unknown status";
 }
 
-int32_t m3g_round_to_int(double x)
-{
-    double r;
-    if (x != x)
-        return 0;
-    r = x >= 0.0 ? floor(x + 0.5) : -floor(-x + 0.5);
-    if (r >= 2147483647.0)
-        return INT32_MAX;
-    if (r <= -2147483648.0)
-        return INT32_MIN;
-    return (int32_t)r;
-}
-
 void m3g_quat_normalize(float q[4])
 {
     float n2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3];

@@ -1,0 +1,46 @@
+# JNI glue: libm3gjni, one shared library carrying the static core, placed in
+# the top build folder (next to m3g.jar, where the jar looks first).
+find_package(JNI REQUIRED)
+
+add_library(m3gjni SHARED
+  m3g_jni_errors.c
+  m3g_jni_peer.c
+  object3d_jni.c
+  transform_jni.c
+  transformable_jni.c
+  node_jni.c
+  group_jni.c
+  world_jni.c
+  keyframe_sequence_jni.c
+  animation_controller_jni.c
+  animation_track_jni.c)
+
+target_include_directories(m3gjni PRIVATE ${JNI_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(m3gjni PRIVATE m3g_static)
+set_target_properties(m3gjni PROPERTIES
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
+  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
+  # Export only the JNI entry points (JNIEXPORT); keep the core's symbols
+  # private so the .so cannot clash with another libm3g in the process.
+  target_link_options(m3gjni PRIVATE "LINKER:--exclude-libs,ALL" "LINKER:--no-undefined")
+endif()
+
+# <os>-<arch> folder name used inside the jar; must match
+# org.openm3g.desktop.NativeLoader.platform().
+string(TOLOWER "${CMAKE_SYSTEM_NAME}" _m3g_os)
+if(_m3g_os STREQUAL "darwin")
+  set(_m3g_os macos)
+endif()
+string(TOLOWER "${CMAKE_SYSTEM_PROCESSOR}" _m3g_arch)
+if(_m3g_arch MATCHES "^(amd64|x86_64|x64)$")
+  set(_m3g_arch x86_64)
+elseif(_m3g_arch MATCHES "^(arm64|aarch64)$")
+  set(_m3g_arch aarch64)
+elseif(_m3g_arch MATCHES "^i[3-6]86$|^x86$")
+  set(_m3g_arch x86)
+elseif(_m3g_arch MATCHES "^arm")
+  set(_m3g_arch arm)
+endif()
+set(M3G_JNI_PLATFORM "${_m3g_os}-${_m3g_arch}" CACHE INTERNAL "jar folder of the JNI library")

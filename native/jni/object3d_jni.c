@@ -1,0 +1,214 @@
+/* object3d_jni.c - natives of Object3D (tracks, animate, find, references,
+ * duplicate, user ID and user object). */
+#include "m3g_jni_errors.h"
+#include "m3g_jni_peer.h"
+#include "m3g_jni_util.h"
+
+#include <stdlib.h>
+
+/* Explains an addAnimationTrack refusal; only runs after the core said no. */
+static void add_track_failed(JNIEnv *env, m3g_status s, m3g_object *o, m3g_animation_track *t)
+{
+    const char *where = "Object3D.addAnimationTrack";
+    if (s != M3G_INVALID_VALUE || t == NULL) {
+        m3gjni_check(env, s, where, t == NULL ? "track is null" : NULL);
+        return;
+    }
+    int property = m3g_animation_track_get_target_property(t);
+    int comps = m3g_keyframe_sequence_get_component_count(
+        m3g_animation_track_get_keyframe_sequence(t));
+    int n = m3g_object_get_animation_track_count(o);
+    for (int i = 0; i < n; i++) {
+        m3g_animation_track *other = NULL;
+        if (m3g_object_get_animation_track(o, i, &other) != M3G_OK || other == NULL) {
+            continue;
+        }
+        if (other == t) {
+            m3gjni_check(env, s, where, "track is already attached to this object");
+            return;
+        }
+        if (m3g_animation_track_get_target_property(other) == property) {
+            int oc = m3g_keyframe_sequence_get_component_count(
+                m3g_animation_track_get_keyframe_sequence(other));
+            if (oc != comps) {
+                m3gjni_check(env, s, where,
+                             "another track on property %d has %d components, this one %d",
+                             property, oc, comps);
+                return;
+            }
+        }
+    }
+    m3gjni_check(env, s, where, "property %d is not animatable on this object", property);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(object3dAddAnimationTrack)(JNIEnv *env, jclass cls, jobject jo,
+                                                            jobject jt)
+{
+    (void)cls;
+    const char *where = "Object3D.addAnimationTrack";
+    m3g_object *o = m3gjni_object(env, jo);
+    m3g_animation_track *t = m3gjni_animation_track(env, jt, where);
+    if ((*env)->ExceptionCheck(env)) {
+        return;
+    }
+    m3g_status s = m3g_object_add_animation_track(o, t);
+    if (s != M3G_OK) {
+        add_track_failed(env, s, o, t);
+    }
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(object3dRemoveAnimationTrack)(JNIEnv *env, jclass cls,
+                                                               jobject jo, jobject jt)
+{
+    (void)cls;
+    m3g_object *o = m3gjni_object(env, jo);
+    m3g_animation_track *t = m3gjni_animation_track(env, jt, "Object3D.removeAnimationTrack");
+    if ((*env)->ExceptionCheck(env)) {
+        return;
+    }
+    m3g_object_remove_animation_track(o, t);
+}
+
+JNIEXPORT jint JNICALL M3GJNI_FN(object3dGetAnimationTrackCount)(JNIEnv *env, jclass cls,
+                                                                 jobject jo)
+{
+    (void)cls;
+    return m3g_object_get_animation_track_count(m3gjni_object(env, jo));
+}
+
+JNIEXPORT jobject JNICALL M3GJNI_FN(object3dGetAnimationTrack)(JNIEnv *env, jclass cls,
+                                                               jobject jo, jint index)
+{
+    (void)cls;
+    m3g_object *o = m3gjni_object(env, jo);
+    m3g_animation_track *t = NULL;
+    m3g_status s = m3g_object_get_animation_track(o, index, &t);
+    if (!m3gjni_check(env, s, "Object3D.getAnimationTrack", "index %d, track count %d",
+                      (int)index, m3g_object_get_animation_track_count(o))) {
+        return NULL;
+    }
+    return m3gjni_peer(env, M3G_OBJECT(t));
+}
+
+JNIEXPORT jint JNICALL M3GJNI_FN(object3dAnimate)(JNIEnv *env, jclass cls, jobject jo,
+                                                  jint world_time)
+{
+    (void)cls;
+    int32_t validity = 0;
+    m3g_status s = m3g_object_animate(m3gjni_object(env, jo), world_time, &validity);
+    if (!m3gjni_check(env, s, "Object3D.animate",
+                      s == M3G_INVALID_OPERATION
+                          ? "an invalid KeyframeSequence was reached: valid keyframe times "
+                            "decrease in valid-range order, or the last valid time exceeds "
+                            "the duration"
+                          : NULL)) {
+        return 0;
+    }
+    return validity;
+}
+
+JNIEXPORT jobject JNICALL M3GJNI_FN(object3dDuplicate)(JNIEnv *env, jclass cls, jobject jo)
+{
+    (void)cls;
+    m3g_object *copy = NULL;
+    m3g_status s = m3g_object_duplicate(m3gjni_object(env, jo), &copy);
+    if (!m3gjni_check(env, s, "Object3D.duplicate", NULL)) {
+        return NULL;
+    }
+    /* A user-object retain hook that ran out of memory may have left an
+     * exception; the copy is still dropped below. */
+    jobject peer = (*env)->ExceptionCheck(env) ? NULL : m3gjni_peer(env, copy);
+    m3g_object_unref(copy); /* the peer holds its own reference */
+    return peer;
+}
+
+JNIEXPORT jobject JNICALL M3GJNI_FN(object3dFind)(JNIEnv *env, jclass cls, jobject jo,
+                                                  jint user_id)
+{
+    (void)cls;
+    return m3gjni_peer(env, m3g_object_find(m3gjni_object(env, jo), user_id));
+}
+
+JNIEXPORT jint JNICALL M3GJNI_FN(object3dGetReferences)(JNIEnv *env, jclass cls, jobject jo,
+                                                        jobjectArray jrefs)
+{
+    (void)cls;
+    const char *where = "Object3D.getReferences";
+    m3g_object *o = m3gjni_object(env, jo);
+    int count = 0;
+    if (!m3gjni_check(env, m3g_object_get_references(o, NULL, 0, &count), where, NULL)) {
+        return 0;
+    }
+    if (jrefs == NULL) {
+        return count;
+    }
+    jsize len = (*env)->GetArrayLength(env, jrefs);
+    /* Room for every reference even when the array is too short, so the
+     * core (not the glue) decides the short-array error. */
+    m3g_object *small[16];
+    m3g_object **refs = small;
+    if (count > (int)(sizeof small / sizeof small[0])) {
+        refs = malloc((size_t)count * sizeof *refs);
+        if (refs == NULL) {
+            m3gjni_throw_oom(env, where);
+            return 0;
+        }
+    }
+    int filled = 0;
+    m3g_status s = m3g_object_get_references(o, refs, len < count ? (int)len : count, &filled);
+    if (m3gjni_check(env, s, where, "array length %d < reference count %d", (int)len, count)) {
+        /* Borrowed pointers: every one is held by o, which this call's
+         * receiver keeps alive, and peer creation never frees objects. */
+        for (int i = 0; i < filled && i < count; i++) {
+            jobject p = m3gjni_peer(env, refs[i]);
+            if (p == NULL) {
+                break; /* exception pending */
+            }
+            (*env)->SetObjectArrayElement(env, jrefs, i, p); /* may raise ArrayStoreException */
+            (*env)->DeleteLocalRef(env, p);
+            if ((*env)->ExceptionCheck(env)) {
+                break;
+            }
+        }
+    }
+    if (refs != small) {
+        free(refs);
+    }
+    return (*env)->ExceptionCheck(env) ? 0 : filled;
+}
+
+JNIEXPORT jint JNICALL M3GJNI_FN(object3dGetUserID)(JNIEnv *env, jclass cls, jobject jo)
+{
+    (void)cls;
+    return m3g_object_get_user_id(m3gjni_object(env, jo));
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(object3dSetUserID)(JNIEnv *env, jclass cls, jobject jo, jint id)
+{
+    (void)cls;
+    m3g_object_set_user_id(m3gjni_object(env, jo), id);
+}
+
+JNIEXPORT jobject JNICALL M3GJNI_FN(object3dGetUserObject)(JNIEnv *env, jclass cls, jobject jo)
+{
+    (void)cls;
+    jobject user = (jobject)m3g_object_get_user_object(m3gjni_object(env, jo));
+    return user == NULL ? NULL : (*env)->NewLocalRef(env, user);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(object3dSetUserObject)(JNIEnv *env, jclass cls, jobject jo,
+                                                        jobject user)
+{
+    (void)cls;
+    /* The core owns the global ref from here on and frees it through the
+     * release hook (on replacement and on destruction). */
+    jobject ref = NULL;
+    if (user != NULL) {
+        ref = (*env)->NewGlobalRef(env, user);
+        if (ref == NULL) {
+            m3gjni_throw_oom(env, "Object3D.setUserObject");
+            return;
+        }
+    }
+    m3g_object_set_user_object(m3gjni_object(env, jo), (void *)ref);
+}

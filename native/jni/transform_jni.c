@@ -1,0 +1,228 @@
+/*
+ * transform_jni.c - natives of Transform. The matrix lives in the Java
+ * Transform (float[16], the m3g_transform layout); each call copies it in,
+ * lets the core operate, and copies it back.
+ */
+#include "m3g_jni_errors.h"
+#include "m3g_jni_peer.h"
+#include "m3g_jni_util.h"
+
+/* Loads the receiver's matrix; NPE for a missing one (never from Transform itself). */
+static int load(JNIEnv *env, jfloatArray m, m3g_transform *t, const char *where)
+{
+    if (m == NULL) {
+        m3gjni_throw_npe(env, where, "no matrix");
+        return 0;
+    }
+    return m3gjni_load_matrix(env, m, t);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(transformSetIdentity)(JNIEnv *env, jclass cls, jfloatArray m)
+{
+    (void)cls;
+    m3g_transform t;
+    m3g_transform_set_identity(&t);
+    if (m == NULL) {
+        m3gjni_throw_npe(env, "Transform.setIdentity", "no matrix");
+        return;
+    }
+    m3gjni_store_matrix(env, m, &t);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(transformSet)(JNIEnv *env, jclass cls, jfloatArray m,
+                                               jfloatArray src)
+{
+    (void)cls;
+    const char *where = "Transform.set";
+    if (src == NULL) {
+        m3gjni_throw_npe(env, where, "transform is null");
+        return;
+    }
+    m3g_transform s, t;
+    if (!load(env, src, &s, where)) {
+        return;
+    }
+    m3g_transform_set(&t, &s);
+    if (m == NULL) {
+        m3gjni_throw_npe(env, where, "no matrix");
+        return;
+    }
+    m3gjni_store_matrix(env, m, &t);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(transformSetMatrix)(JNIEnv *env, jclass cls, jfloatArray m,
+                                                     jfloatArray row_major)
+{
+    (void)cls;
+    const char *where = "Transform.set";
+    m3g_transform t;
+    if (!load(env, m, &t, where)) {
+        return;
+    }
+    jsize len = m3gjni_length(env, row_major);
+    float buf[16];
+    jsize n = m3gjni_min(len, 16);
+    if (n > 0) {
+        (*env)->GetFloatArrayRegion(env, row_major, 0, n, buf);
+    }
+    m3g_status s = m3g_transform_set_matrix(&t, row_major == NULL ? NULL : buf, (int)n);
+    if (!m3gjni_check(env, s, where,
+                      row_major == NULL ? "matrix is null" : "array length %d < 16", (int)len)) {
+        return;
+    }
+    m3gjni_store_matrix(env, m, &t);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(transformGet)(JNIEnv *env, jclass cls, jfloatArray m,
+                                               jfloatArray row_major)
+{
+    (void)cls;
+    const char *where = "Transform.get";
+    m3g_transform t;
+    if (!load(env, m, &t, where)) {
+        return;
+    }
+    jsize len = m3gjni_length(env, row_major);
+    float buf[16];
+    m3g_status s = m3g_transform_get(&t, row_major == NULL ? NULL : buf, (int)m3gjni_min(len, 16));
+    if (!m3gjni_check(env, s, where,
+                      row_major == NULL ? "matrix is null" : "array length %d < 16", (int)len)) {
+        return;
+    }
+    (*env)->SetFloatArrayRegion(env, row_major, 0, 16, buf);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(transformInvert)(JNIEnv *env, jclass cls, jfloatArray m)
+{
+    (void)cls;
+    const char *where = "Transform.invert";
+    m3g_transform t;
+    if (!load(env, m, &t, where)) {
+        return;
+    }
+    if (m3gjni_check(env, m3g_transform_invert(&t), where, "the matrix is singular")) {
+        m3gjni_store_matrix(env, m, &t);
+    }
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(transformTranspose)(JNIEnv *env, jclass cls, jfloatArray m)
+{
+    (void)cls;
+    m3g_transform t;
+    if (!load(env, m, &t, "Transform.transpose")) {
+        return;
+    }
+    m3g_transform_transpose(&t);
+    m3gjni_store_matrix(env, m, &t);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(transformPostMultiply)(JNIEnv *env, jclass cls, jfloatArray m,
+                                                        jfloatArray b)
+{
+    (void)cls;
+    const char *where = "Transform.postMultiply";
+    if (b == NULL) {
+        m3gjni_throw_npe(env, where, "transform is null");
+        return;
+    }
+    m3g_transform t, tb;
+    if (!load(env, m, &t, where) || !load(env, b, &tb, where)) {
+        return;
+    }
+    m3g_transform_post_multiply(&t, &tb);
+    m3gjni_store_matrix(env, m, &t);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(transformPostScale)(JNIEnv *env, jclass cls, jfloatArray m,
+                                                     jfloat sx, jfloat sy, jfloat sz)
+{
+    (void)cls;
+    m3g_transform t;
+    if (!load(env, m, &t, "Transform.postScale")) {
+        return;
+    }
+    m3g_transform_post_scale(&t, sx, sy, sz);
+    m3gjni_store_matrix(env, m, &t);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(transformPostTranslate)(JNIEnv *env, jclass cls, jfloatArray m,
+                                                         jfloat tx, jfloat ty, jfloat tz)
+{
+    (void)cls;
+    m3g_transform t;
+    if (!load(env, m, &t, "Transform.postTranslate")) {
+        return;
+    }
+    m3g_transform_post_translate(&t, tx, ty, tz);
+    m3gjni_store_matrix(env, m, &t);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(transformPostRotate)(JNIEnv *env, jclass cls, jfloatArray m,
+                                                      jfloat angle, jfloat ax, jfloat ay,
+                                                      jfloat az)
+{
+    (void)cls;
+    const char *where = "Transform.postRotate";
+    m3g_transform t;
+    if (!load(env, m, &t, where)) {
+        return;
+    }
+    if (m3gjni_check(env, m3g_transform_post_rotate(&t, angle, ax, ay, az), where,
+                     "angle %g with a zero axis", (double)angle)) {
+        m3gjni_store_matrix(env, m, &t);
+    }
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(transformPostRotateQuat)(JNIEnv *env, jclass cls,
+                                                          jfloatArray m, jfloat qx, jfloat qy,
+                                                          jfloat qz, jfloat qw)
+{
+    (void)cls;
+    const char *where = "Transform.postRotateQuat";
+    m3g_transform t;
+    if (!load(env, m, &t, where)) {
+        return;
+    }
+    if (m3gjni_check(env, m3g_transform_post_rotate_quat(&t, qx, qy, qz, qw), where,
+                     "zero quaternion")) {
+        m3gjni_store_matrix(env, m, &t);
+    }
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(transformTransform)(JNIEnv *env, jclass cls, jfloatArray m,
+                                                     jfloatArray v)
+{
+    (void)cls;
+    const char *where = "Transform.transform";
+    m3g_transform t;
+    if (!load(env, m, &t, where)) {
+        return;
+    }
+    float buf[1024]; /* a multiple of 4: whole vectors per chunk */
+    if (v == NULL) {
+        m3gjni_check(env, m3g_transform_transform(&t, NULL, 0), where, "vectors are null");
+        return;
+    }
+    jsize len = (*env)->GetArrayLength(env, v);
+    if (len % 4 != 0) {
+        /* Let the core judge the length (same residue mod 4, no data). */
+        m3gjni_check(env, m3g_transform_transform(&t, buf, (int)(len % 4)), where,
+                     "array length %d is not a multiple of 4", (int)len);
+        return;
+    }
+    /* Chunks, so a huge array needs no native allocation. */
+    jsize done = 0;
+    do {
+        jsize n = m3gjni_min(len - done, (jsize)(sizeof buf / sizeof buf[0]));
+        if (n > 0) {
+            (*env)->GetFloatArrayRegion(env, v, done, n, buf);
+        }
+        if (!m3gjni_check(env, m3g_transform_transform(&t, buf, (int)n), where, NULL)) {
+            return;
+        }
+        if (n > 0) {
+            (*env)->SetFloatArrayRegion(env, v, done, n, buf);
+        }
+        done += n;
+    } while (done < len);
+}
