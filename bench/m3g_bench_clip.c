@@ -314,7 +314,7 @@ m3g_status m3g_bench_time_table(int table, int32_t *out, int count)
     for (int k = 0; k < count; k++) {
         switch (table) {
         case M3G_BENCH_TIMES_FORWARD:
-            out[k] = (int32_t)(((int64_t)k * 1000 + 30) / 60);
+            out[k] = M3G_BENCH_TIMES_FORWARD_PHASE + (int32_t)(((int64_t)k * 1000 + 30) / 60);
             break;
         case M3G_BENCH_TIMES_RANDOM:
             out[k] = span ? (int32_t)(m3g_bench_xorshift32(&rng) % span) : 0;

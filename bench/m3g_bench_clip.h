@@ -50,8 +50,11 @@
  *
  * Sample-time tables (m3g_bench_time_table): caller-owned arrays of world
  * times in ms, deterministic:
- *   M3G_BENCH_TIMES_FORWARD  60 Hz playback, t_k = (k * 1000 + 30) / 60
- *                            (16.667 ms steps), over several 4 s loops;
+ *   M3G_BENCH_TIMES_FORWARD  60 Hz playback, t_k = 7 + (k * 1000 + 30) / 60
+ *                            (16.667 ms steps), over several 4 s loops. The
+ *                            7 ms phase keeps frames off the 30 Hz keys: at
+ *                            phase 0 every other frame would hit a key exactly
+ *                            and skip interpolation, flattering the figure;
  *   M3G_BENCH_TIMES_RANDOM   uniform in [0, span of FORWARD) = [0, 16000) for
  *                            the standard length, fixed seed;
  *   M3G_BENCH_TIMES_SAME     one time (1234 ms, between keys) repeated.
@@ -164,7 +167,8 @@ typedef enum m3g_bench_times {
 /* Entries in each table: 4 loops of 4 s at 60 Hz. */
 #define M3G_BENCH_TIME_TABLE_LENGTH 960
 #define M3G_BENCH_TIMES_SEED 0x9E3779B9u
-#define M3G_BENCH_TIMES_SAME_VALUE 1234
+#define M3G_BENCH_TIMES_SAME_VALUE 1234 /* 1 ms after key 37 (1233 ms) */
+#define M3G_BENCH_TIMES_FORWARD_PHASE 7 /* ms */
 
 /* "forward", "random", "same"; "?" when out of range. */
 const char *m3g_bench_times_name(int table);

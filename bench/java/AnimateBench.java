@@ -29,6 +29,7 @@ public final class AnimateBench {
     static final int TIMES_SEED = 0x9E3779B9;
     static final int TABLE_LENGTH = 960;
     static final int SAME_TIME = 1234;
+    static final int FORWARD_PHASE = 7;
 
     static final String[] KIND_NAMES = {"step", "linear", "spline", "slerp", "squad"};
     static final String[] TABLE_NAMES = {"forward", "random", "same"};
@@ -36,7 +37,7 @@ public final class AnimateBench {
 
     static boolean quick = false;
     static double cellMs = 250.0;
-    static int runs = 5;
+    static int runs = 11;
     static long sink;
 
     // PRNG: xorshift32, as in m3g_bench_clip.h.
@@ -182,7 +183,7 @@ public final class AnimateBench {
         rng = TIMES_SEED;
         for (int k = 0; k < TABLE_LENGTH; k++) {
             if (table == 0)
-                t[k] = (k * 1000 + 30) / 60;
+                t[k] = FORWARD_PHASE + (k * 1000 + 30) / 60;
             else if (table == 1)
                 t[k] = (int) ((next() & 0xFFFFFFFFL) % span);
             else
@@ -335,11 +336,16 @@ public final class AnimateBench {
         }
         System.out.println();
         System.out.println("reference core ~57-73 ns/track, ozz-animation ~12 ns/track, goal <= 6 ns/track");
-        for (int kind = 0; kind < KIND_NAMES.length; kind++)
-            System.out.printf("  %-7s N=1024 forward from Java: %7.2f ns/track = %.2f x goal "
-                    + "(JNI crossing %.0f ns amortised over %d tracks: %.3f ns/track)%n",
-                    KIND_NAMES[kind], headline[kind], headline[kind] / 6.0, nsEmpty,
-                    1024 * (kind <= 2 ? 3 : 1), nsEmpty / (1024 * (kind <= 2 ? 3 : 1)));
-        System.out.println("sink " + (sink == 42 ? "!" : "."));
+        System.out.println("(ratio = our ns/track / theirs: below 1 is faster)");
+        for (int kind = 0; kind < KIND_NAMES.length; kind++) {
+            double x = headline[kind];
+            int tracks = JOINTS[JOINTS.length - 1] * (kind <= 2 ? 3 : 1);
+            System.out.printf("  %-7s N=%d forward from Java: %7.2f ns/track = %.2f-%.2f x reference, "
+                    + "%.2f x ozz, %.2f x goal; empty-World animate %.0f ns over %d tracks = "
+                    + "%.3f ns/track%n", KIND_NAMES[kind], JOINTS[JOINTS.length - 1], x, x / 73.0,
+                    x / 57.0, x / 12.0, x / 6.0, nsEmpty, tracks, nsEmpty / tracks);
+        }
+        if (sink == 42)
+            System.out.println(); // keeps the sampled values alive
     }
 }
