@@ -79,16 +79,6 @@ extern const m3g_class m3g_class_keyframe_sequence;
 extern const m3g_class m3g_class_animation_controller;
 extern const m3g_class m3g_class_animation_track;
 
-/*
- * acc[0..C-1] += weight * value(time); *cursor is the track's coherence state
- * (any value is safe). *validity receives the time in sequence units the value
- * stays constant. Errors: M3G_INVALID_OPERATION (invalid sequence),
- * M3G_NO_MEMORY (first use after a change could not build its cache).
- */
-m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence *ks, int32_t time, float weight,
-                                            float *acc, m3g_ks_cursor *cursor,
-                                            int32_t *validity);
-
 /* Applies obj's own tracks, then animates what it references (section 4).
  * *validity is lowered, never raised. */
 m3g_status m3g_animate_object(m3g_object *obj, int32_t world_time, int32_t *validity);

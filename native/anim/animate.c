@@ -3,7 +3,7 @@
  * animate(): per property, the weighted sum of the active tracks' samples,
  * handed to the class's apply entry; then the referenced objects.
  */
-#include "anim_internal.h"
+#include "keyframe_sampler.h"
 
 m3g_status m3g_object_add_animation_track(m3g_object *obj, m3g_animation_track *track)
 {

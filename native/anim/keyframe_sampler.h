@@ -1,0 +1,253 @@
+/*
+ * keyframe_sampler.h - the KeyframeSequence sampler, inline: it runs once per
+ * animated track per animate() call, from animate.c, and from
+ * m3g_keyframe_sequence_sample. The caches it reads are built by
+ * m3g_keyframe_sequence_prepare (keyframe_sequence.c).
+ */
+#ifndef M3G_KEYFRAME_SAMPLER_H
+#define M3G_KEYFRAME_SAMPLER_H
+
+#include "anim_internal.h"
+#include <math.h>
+
+/* Validates the sequence and rebuilds its caches after a change.
+ * Errors: M3G_INVALID_OPERATION (invalid sequence), M3G_NO_MEMORY. */
+m3g_status m3g_keyframe_sequence_prepare(m3g_keyframe_sequence *ks);
+
+/* Slerp set-up for a -> b without a shortest-arc flip (the spec lead's
+ * behaviour): nearly equal keys are lerped, nearly opposite ones turn
+ * through a perpendicular quaternion. */
+static inline void slerp_setup(const float a[4], const float b[4], float *theta, float *inv_sin,
+                        uint8_t *mode)
+{
+    float c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+    *theta = 0.0f;
+    *inv_sin = 0.0f;
+    if (c > 1.0f - 1e-5f) {
+        *mode = SLERP_LERP;
+    } else if (c < -1.0f + 1e-5f) {
+        *mode = SLERP_OPPOSITE;
+    } else {
+        *mode = SLERP_ARC;
+        *theta = acosf(c);
+        *inv_sin = 1.0f / sinf(*theta);
+    }
+}
+
+static inline void slerp_apply(const float a[4], const float b[4], float s, float theta, float inv_sin,
+                        int mode, float out[4])
+{
+    float ka, kb;
+    int i;
+    if (mode == SLERP_ARC) {
+        ka = sinf((1.0f - s) * theta) * inv_sin;
+        kb = sinf(s * theta) * inv_sin;
+    } else if (mode == SLERP_LERP) {
+        ka = 1.0f - s;
+        kb = s;
+    } else {
+        const float pi = 3.14159265358979f;
+        float p[4] = {-a[1], a[0], -a[3], a[2]};
+        ka = sinf((0.5f - s) * pi);
+        kb = sinf(s * pi);
+        for (i = 0; i < 4; i++)
+            out[i] = ka * a[i] + kb * p[i];
+        return;
+    }
+    for (i = 0; i < 4; i++)
+        out[i] = ka * a[i] + kb * b[i];
+}
+
+static inline void quat_slerp(const float a[4], const float b[4], float s, float out[4])
+{
+    float theta, inv_sin;
+    uint8_t mode;
+    slerp_setup(a, b, &theta, &inv_sin, &mode);
+    slerp_apply(a, b, s, theta, inv_sin, mode, out);
+}
+
+/* Length of the segment starting at valid key k (wrapping in LOOP mode). */
+static inline int64_t segment_length(const m3g_keyframe_sequence *ks, int k)
+{
+    const int32_t *t = ks->vtimes;
+    if (k < ks->valid_count - 1)
+        return (int64_t)t[k + 1] - t[k];
+    return ks->repeat_mode == M3G_LOOP ? (int64_t)ks->duration - t[k] + t[0] : 0;
+}
+
+/* Last valid key k with vt[k] <= t (t >= vt[0] is guaranteed), starting from
+ * the cursor: the same or the next segment in the common case. */
+static inline int find_segment(const int32_t *vt, int n, int64_t t, int cursor)
+{
+    int lo, hi;
+    if (cursor < 0 || cursor >= n)
+        cursor = 0;
+    if (vt[cursor] <= t) {
+        if (cursor + 1 >= n || t < vt[cursor + 1])
+            return cursor;
+        cursor++;
+        if (cursor + 1 >= n || t < vt[cursor + 1])
+            return cursor;
+        lo = cursor + 1;
+        hi = n - 1;
+    } else {
+        lo = 0;
+        hi = cursor - 1;
+    }
+    while (lo < hi) {
+        int mid = lo + (hi - lo + 1) / 2;
+        if (vt[mid] <= t)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return lo;
+}
+
+static inline int32_t clamp_validity(int64_t v)
+{
+    if (v < 1)
+        return 1;
+    return v > M3G_VALIDITY_INFINITE ? M3G_VALIDITY_INFINITE : (int32_t)v;
+}
+
+/* acc += w v, unrolled for the common widths (3: vectors, 4: quaternions). */
+static inline void add_scaled(float *acc, const float *v, float w, int c)
+{
+    int i;
+    if (c == 3) {
+        acc[0] += w * v[0];
+        acc[1] += w * v[1];
+        acc[2] += w * v[2];
+    } else if (c == 4) {
+        acc[0] += w * v[0];
+        acc[1] += w * v[1];
+        acc[2] += w * v[2];
+        acc[3] += w * v[3];
+    } else {
+        for (i = 0; i < c; i++)
+            acc[i] += w * v[i];
+    }
+}
+
+/* acc += w lerp(a, b, s), unrolled likewise. */
+static inline void add_lerp(float *acc, const float *a, const float *b, float s, float w, int c)
+{
+    int i;
+    if (c == 3) {
+        acc[0] += w * (a[0] + s * (b[0] - a[0]));
+        acc[1] += w * (a[1] + s * (b[1] - a[1]));
+        acc[2] += w * (a[2] + s * (b[2] - a[2]));
+    } else {
+        for (i = 0; i < c; i++)
+            acc[i] += w * (a[i] + s * (b[i] - a[i]));
+    }
+}
+
+/*
+ * acc[0..C-1] += weight * value(time) (section 1.4-1.5). *cursor is the
+ * track's coherence state (any value is safe). *validity receives the time in
+ * sequence units the value stays constant. Errors: those of
+ * m3g_keyframe_sequence_prepare, on the first sample after a change.
+ */
+static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence *ks, int32_t time,
+                                                          float weight, float *acc,
+                                                          m3g_ks_cursor *cursor,
+                                                          int32_t *validity)
+{
+    const int32_t *vt;
+    const float *vv;
+    const m3g_ks_segment *seg;
+    int n, c, i, j;
+    int64_t t, t_i;
+    float s;
+
+    if (ks->state != KS_VALID) {
+        m3g_status st = m3g_keyframe_sequence_prepare(ks);
+        if (st != M3G_OK)
+            return st;
+    }
+    vt = ks->vtimes;
+    vv = ks->vvalues;
+    n = ks->valid_count;
+    c = ks->component_count;
+
+    if (ks->repeat_mode == M3G_LOOP) {
+        /* Looped time in [t_0, t_0 + D); the cursor's offset spares the
+         * division while playback stays within one period. */
+        int64_t d = ks->duration;
+        t = (int64_t)time - cursor->loop_offset;
+        if (t < vt[0] || t >= vt[0] + d) {
+            t = (int64_t)time % d;
+            if (t < 0)
+                t += d;
+            if (t < vt[0])
+                t += d;
+            cursor->loop_offset = (int64_t)time - t;
+        }
+    } else {
+        t = time;
+        if (t < vt[0]) {
+            add_scaled(acc, vv, weight, c);
+            *validity = clamp_validity((int64_t)vt[0] - t);
+            return M3G_OK;
+        }
+        if (t >= vt[n - 1]) {
+            add_scaled(acc, vv + (size_t)(n - 1) * c, weight, c);
+            *validity = M3G_VALIDITY_INFINITE;
+            return M3G_OK;
+        }
+    }
+
+    i = find_segment(vt, n, t, cursor->key);
+    cursor->key = i;
+    t_i = vt[i];
+    if (t == t_i || ks->interpolation == M3G_STEP) {
+        add_scaled(acc, vv + (size_t)i * c, weight, c);
+        *validity = ks->interpolation == M3G_STEP ? clamp_validity(segment_length(ks, i) - (t - t_i))
+                                                  : 1;
+        return M3G_OK;
+    }
+    *validity = 1;
+    j = i + 1 < n ? i + 1 : 0;
+    seg = &ks->segments[i];
+    s = (float)(t - t_i) * seg->inv_span;
+
+    switch (ks->interpolation) {
+    case M3G_LINEAR:
+        add_lerp(acc, vv + (size_t)i * c, vv + (size_t)j * c, s, weight, c);
+        break;
+    case M3G_SPLINE: {
+        const float *a = vv + (size_t)i * c, *b = vv + (size_t)j * c;
+        const float *t_out = ks->tangents + (size_t)i * 2 * c;
+        const float *t_in = ks->tangents + (size_t)j * 2 * c + c;
+        float s2 = s * s, s3 = s2 * s;
+        float h00 = 2 * s3 - 3 * s2 + 1, h01 = -2 * s3 + 3 * s2;
+        float h10 = s3 - 2 * s2 + s, h11 = s3 - s2;
+        int k;
+        for (k = 0; k < c; k++)
+            acc[k] += weight * (h00 * a[k] + h01 * b[k] + h10 * t_out[k] + h11 * t_in[k]);
+        break;
+    }
+    case M3G_SLERP: {
+        float q[4];
+        slerp_apply(vv + (size_t)i * 4, vv + (size_t)j * 4, s, seg->theta[0], seg->inv_sin[0],
+                    seg->mode[0], q);
+        add_scaled(acc, q, weight, 4);
+        break;
+    }
+    case M3G_SQUAD: {
+        float q1[4], q2[4], q[4];
+        slerp_apply(vv + (size_t)i * 4, vv + (size_t)j * 4, s, seg->theta[0], seg->inv_sin[0],
+                    seg->mode[0], q1);
+        slerp_apply(ks->tangents + (size_t)i * 8, ks->tangents + (size_t)j * 8 + 4, s,
+                    seg->theta[1], seg->inv_sin[1], seg->mode[1], q2);
+        quat_slerp(q1, q2, 2.0f * s * (1.0f - s), q);
+        add_scaled(acc, q, weight, 4);
+        break;
+    }
+    }
+    return M3G_OK;
+}
+
+#endif
