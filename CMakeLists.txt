@@ -27,7 +27,16 @@ endif()
 
 # cglm is used header-only (no libcglm link), with unaligned types so the
 # core makes no alignment assumption about heap blocks (ARM, custom allocators).
-find_path(CGLM_INCLUDE_DIR cglm/cglm.h REQUIRED)
+# cglm's headers are architecture-independent: a cross build takes the host's
+# copy, copied into the build tree so that the host's /usr/include (and its
+# glibc headers) never lands on the target's include path.
+if(CMAKE_CROSSCOMPILING)
+  find_path(CGLM_HOST_INCLUDE_DIR cglm/cglm.h NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+  file(COPY ${CGLM_HOST_INCLUDE_DIR}/cglm DESTINATION ${CMAKE_BINARY_DIR}/cglm-include)
+  set(CGLM_INCLUDE_DIR ${CMAKE_BINARY_DIR}/cglm-include)
+else()
+  find_path(CGLM_INCLUDE_DIR cglm/cglm.h REQUIRED)
+endif()
 
 # Core library ------------------------------------------------------------
 file(GLOB M3G_CORE_SOURCES CONFIGURE_DEPENDS
@@ -57,6 +66,17 @@ install(DIRECTORY include/m3g DESTINATION include)
 
 # JNI library and jar -------------------------------------------------------
 if(M3G_BUILD_JNI)
+  # FindJava/FindJNI look at JAVA_HOME; Debian sets none, so take the JDK
+  # that owns the javac on PATH.
+  if(NOT DEFINED ENV{JAVA_HOME})
+    find_program(M3G_JAVAC javac)
+    if(M3G_JAVAC)
+      get_filename_component(_m3g_jdk "${M3G_JAVAC}" REALPATH)
+      get_filename_component(_m3g_jdk "${_m3g_jdk}" DIRECTORY)
+      get_filename_component(_m3g_jdk "${_m3g_jdk}" DIRECTORY)
+      set(ENV{JAVA_HOME} "${_m3g_jdk}")
+    endif()
+  endif()
   add_subdirectory(native/jni)
   add_subdirectory(java)
 endif()

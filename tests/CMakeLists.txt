@@ -1,4 +1,15 @@
-find_package(GTest REQUIRED)
+# GoogleTest: the installed one natively; for a cross build, Debian's
+# googletest sources compiled for the target.
+if(CMAKE_CROSSCOMPILING)
+  set(M3G_GTEST_SOURCE /usr/src/googletest CACHE PATH "GoogleTest sources for cross builds")
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  add_subdirectory(${M3G_GTEST_SOURCE} ${CMAKE_BINARY_DIR}/googletest EXCLUDE_FROM_ALL)
+  add_library(GTest::gtest ALIAS gtest)
+  add_library(GTest::gtest_main ALIAS gtest_main)
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 add_subdirectory(c)
 if(M3G_BUILD_JNI)
