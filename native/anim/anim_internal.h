@@ -65,6 +65,12 @@ struct m3g_animation_controller {
     float speed;
     double ref_sequence_time;
     int32_t ref_world_time;
+    /* Per-world-time cache for the tracks that share this controller: the
+     * rounded sequence time at cached_world_time. Cleared by setSpeed and
+     * setPosition, the only calls that change the mapping. */
+    int cache_valid;
+    int32_t cached_world_time;
+    int32_t cached_sequence_time;
 };
 
 struct m3g_animation_track {

@@ -123,8 +123,14 @@ static m3g_status contribute(m3g_animation_track *track, int32_t t, float *acc, 
     }
     if (!(c->weight > 0.0f))
         return M3G_OK;
-    seq_time = m3g_round_to_int(c->ref_sequence_time +
-                                (double)c->speed * ((double)t - c->ref_world_time));
+    if (!c->cache_valid || c->cached_world_time != t) {
+        m3g_animation_controller *mc = track->controller;
+        mc->cached_sequence_time = m3g_round_to_int(
+            c->ref_sequence_time + (double)c->speed * ((double)t - c->ref_world_time));
+        mc->cached_world_time = t;
+        mc->cache_valid = 1;
+    }
+    seq_time = c->cached_sequence_time;
     st = m3g_keyframe_sequence_accumulate(track->sequence, seq_time, c->weight, acc,
                                           &track->cursor, &seq_validity);
     if (st != M3G_OK)

@@ -70,6 +70,7 @@ void m3g_animation_controller_set_speed(m3g_animation_controller *c, float speed
     c->ref_sequence_time = position(c, world_time);
     c->ref_world_time = world_time;
     c->speed = speed;
+    c->cache_valid = 0;
 }
 float m3g_animation_controller_get_speed(const m3g_animation_controller *c)
 {
@@ -81,6 +82,7 @@ void m3g_animation_controller_set_position(m3g_animation_controller *c, float se
 {
     c->ref_sequence_time = sequence_time;
     c->ref_world_time = world_time;
+    c->cache_valid = 0;
 }
 
 float m3g_animation_controller_get_position(const m3g_animation_controller *c,
