@@ -24,13 +24,13 @@ typedef struct m3g_ks_cursor {
 /* How a segment's quaternions are interpolated (slerp has three regimes). */
 enum { SLERP_LERP = 0, SLERP_ARC = 1, SLERP_OPPOSITE = 2 };
 
-/* Derived per-segment data, so that a sample does no division and no acos. */
-typedef struct m3g_ks_segment {
-    float inv_span;    /* 1 / segment length; 0 for a zero-length segment */
-    float theta[2];    /* slerp angle: [0] keys k -> k+1, [1] SQUAD a_k -> b_k+1 */
+/* Derived slerp set-up per segment (SLERP and SQUAD only), so that a sample
+ * does no acos. */
+typedef struct m3g_ks_slerp {
+    float theta[2];    /* angle: [0] keys k -> k+1, [1] SQUAD a_k -> b_k+1 */
     float inv_sin[2];  /* 1 / sin(theta) */
     uint8_t mode[2];   /* SLERP_* */
-} m3g_ks_segment;
+} m3g_ks_slerp;
 
 struct m3g_keyframe_sequence {
     m3g_object base;
@@ -54,7 +54,9 @@ struct m3g_keyframe_sequence {
     int32_t *range_times;  /* keyframe_count, allocated when needed */
     float *range_values;   /* keyframe_count * component_count, when needed */
     float *tangents;       /* 2 * keyframe_count * component_count: out, in per key */
-    m3g_ks_segment *segments; /* keyframe_count, one per valid key */
+    float *inv_spans;      /* keyframe_count: 1 / length of the segment from each
+                            * valid key (0 if empty); all but STEP */
+    m3g_ks_slerp *slerps;  /* keyframe_count: SLERP and SQUAD */
     m3g_ks_cursor cursor;  /* for m3g_keyframe_sequence_sample */
 };
 

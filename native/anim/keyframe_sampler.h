@@ -157,7 +157,6 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
 {
     const int32_t *vt;
     const float *vv;
-    const m3g_ks_segment *seg;
     int n, c, i, j;
     int64_t t, t_i;
     float s;
@@ -210,8 +209,7 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
     }
     *validity = 1;
     j = i + 1 < n ? i + 1 : 0;
-    seg = &ks->segments[i];
-    s = (float)(t - t_i) * seg->inv_span;
+    s = (float)(t - t_i) * ks->inv_spans[i];
 
     switch (ks->interpolation) {
     case M3G_LINEAR:
@@ -231,17 +229,19 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
     }
     case M3G_SLERP: {
         float q[4];
-        slerp_apply(vv + (size_t)i * 4, vv + (size_t)j * 4, s, seg->theta[0], seg->inv_sin[0],
-                    seg->mode[0], q);
+        const m3g_ks_slerp *sl = &ks->slerps[i];
+        slerp_apply(vv + (size_t)i * 4, vv + (size_t)j * 4, s, sl->theta[0], sl->inv_sin[0],
+                    sl->mode[0], q);
         add_scaled(acc, q, weight, 4);
         break;
     }
     case M3G_SQUAD: {
+        const m3g_ks_slerp *sl = &ks->slerps[i];
         float q1[4], q2[4], q[4];
-        slerp_apply(vv + (size_t)i * 4, vv + (size_t)j * 4, s, seg->theta[0], seg->inv_sin[0],
-                    seg->mode[0], q1);
+        slerp_apply(vv + (size_t)i * 4, vv + (size_t)j * 4, s, sl->theta[0], sl->inv_sin[0],
+                    sl->mode[0], q1);
         slerp_apply(ks->tangents + (size_t)i * 8, ks->tangents + (size_t)j * 8 + 4, s,
-                    seg->theta[1], seg->inv_sin[1], seg->mode[1], q2);
+                    sl->theta[1], sl->inv_sin[1], sl->mode[1], q2);
         quat_slerp(q1, q2, 2.0f * s * (1.0f - s), q);
         add_scaled(acc, q, weight, 4);
         break;

@@ -21,7 +21,8 @@ static void ks_destroy(m3g_object *obj)
     m3g_free_array(ks->range_times, n, sizeof(int32_t));
     m3g_free_array(ks->range_values, value_floats(ks), sizeof(float));
     m3g_free_array(ks->tangents, 2 * value_floats(ks), sizeof(float));
-    m3g_free_array(ks->segments, n, sizeof(m3g_ks_segment));
+    m3g_free_array(ks->inv_spans, n, sizeof(float));
+    m3g_free_array(ks->slerps, n, sizeof(m3g_ks_slerp));
 }
 
 static m3g_status ks_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
@@ -33,7 +34,8 @@ static m3g_status ks_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
     dst->range_times = NULL;
     dst->range_values = NULL;
     dst->tangents = NULL;
-    dst->segments = NULL;
+    dst->inv_spans = NULL;
+    dst->slerps = NULL;
     dst->state = KS_DIRTY;
     memset(&dst->cursor, 0, sizeof dst->cursor);
     dst->times = (int32_t *)m3g_alloc_array(n, sizeof(int32_t));
@@ -314,19 +316,20 @@ static void build_squad_quats(m3g_keyframe_sequence *ks)
 static void build_segments(m3g_keyframe_sequence *ks)
 {
     int n = ks->valid_count, k;
-    int quat = ks->interpolation == M3G_SLERP || ks->interpolation == M3G_SQUAD;
     for (k = 0; k < n; k++) {
-        m3g_ks_segment *seg = &ks->segments[k];
         int64_t span = segment_length(ks, k);
         int next = k + 1 < n ? k + 1 : 0;
-        memset(seg, 0, sizeof *seg);
-        seg->inv_span = span > 0 ? (float)(1.0 / (double)span) : 0.0f;
-        if (quat)
+        if (ks->inv_spans)
+            ks->inv_spans[k] = span > 0 ? (float)(1.0 / (double)span) : 0.0f;
+        if (ks->slerps) {
+            m3g_ks_slerp *q = &ks->slerps[k];
+            memset(q, 0, sizeof *q);
             slerp_setup(ks->vvalues + (size_t)k * 4, ks->vvalues + (size_t)next * 4,
-                        &seg->theta[0], &seg->inv_sin[0], &seg->mode[0]);
-        if (ks->interpolation == M3G_SQUAD)
-            slerp_setup(ks->tangents + (size_t)k * 8, ks->tangents + (size_t)next * 8 + 4,
-                        &seg->theta[1], &seg->inv_sin[1], &seg->mode[1]);
+                        &q->theta[0], &q->inv_sin[0], &q->mode[0]);
+            if (ks->interpolation == M3G_SQUAD)
+                slerp_setup(ks->tangents + (size_t)k * 8, ks->tangents + (size_t)next * 8 + 4,
+                            &q->theta[1], &q->inv_sin[1], &q->mode[1]);
+        }
     }
 }
 
@@ -385,9 +388,14 @@ m3g_status m3g_keyframe_sequence_prepare(m3g_keyframe_sequence *ks)
         ks->vvalues = ks->range_values;
     }
 
-    if (!ks->segments) {
-        ks->segments = (m3g_ks_segment *)m3g_alloc_array((size_t)n, sizeof(m3g_ks_segment));
-        if (!ks->segments)
+    if (ks->interpolation != M3G_STEP && !ks->inv_spans) {
+        ks->inv_spans = (float *)m3g_alloc_array((size_t)n, sizeof(float));
+        if (!ks->inv_spans)
+            return M3G_NO_MEMORY;
+    }
+    if ((ks->interpolation == M3G_SLERP || ks->interpolation == M3G_SQUAD) && !ks->slerps) {
+        ks->slerps = (m3g_ks_slerp *)m3g_alloc_array((size_t)n, sizeof(m3g_ks_slerp));
+        if (!ks->slerps)
             return M3G_NO_MEMORY;
     }
     if (ks->interpolation == M3G_SPLINE || ks->interpolation == M3G_SQUAD) {
