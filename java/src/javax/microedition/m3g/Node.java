@@ -1,0 +1,58 @@
+package javax.microedition.m3g;
+
+/**
+ * A scene graph node. Alignment (setAlignment, align, getAlignment*) is not
+ * here yet: the C core has no alignment API so far.
+ */
+public abstract class Node extends Transformable {
+
+    public static final int NONE = 144;
+    public static final int ORIGIN = 145;
+    public static final int X_AXIS = 146;
+    public static final int Y_AXIS = 147;
+    public static final int Z_AXIS = 148;
+
+    Node(long handle, boolean created) {
+        super(handle, created);
+    }
+
+    public float getAlphaFactor() {
+        return Native.nodeGetAlphaFactor(this);
+    }
+
+    public Node getParent() {
+        return Native.nodeGetParent(this);
+    }
+
+    public int getScope() {
+        return Native.nodeGetScope(this);
+    }
+
+    public boolean getTransformTo(Node target, Transform transform) {
+        return Native.nodeGetTransformTo(this, target, Transform.matrixOf(transform));
+    }
+
+    public boolean isPickingEnabled() {
+        return Native.nodeIsPickingEnabled(this);
+    }
+
+    public boolean isRenderingEnabled() {
+        return Native.nodeIsRenderingEnabled(this);
+    }
+
+    public void setAlphaFactor(float alphaFactor) {
+        Native.nodeSetAlphaFactor(this, alphaFactor);
+    }
+
+    public void setPickingEnable(boolean enable) {
+        Native.nodeSetPickingEnable(this, enable);
+    }
+
+    public void setRenderingEnable(boolean enable) {
+        Native.nodeSetRenderingEnable(this, enable);
+    }
+
+    public void setScope(int scope) {
+        Native.nodeSetScope(this, scope);
+    }
+}

@@ -1,0 +1,44 @@
+# JUnit 4 tests of the Java API, run against ${CMAKE_BINARY_DIR}/m3g.jar with
+# no java.library.path: the jar must find libm3gjni by itself.
+find_package(Java 1.8 REQUIRED COMPONENTS Runtime Development)
+include(UseJava)
+
+find_jar(JUNIT4_JAR NAMES junit4 junit PATHS /usr/share/java)
+find_jar(HAMCREST_JAR NAMES hamcrest-core hamcrest PATHS /usr/share/java)
+if(NOT JUNIT4_JAR OR NOT HAMCREST_JAR)
+  message(FATAL_ERROR "JUnit 4 and hamcrest-core are needed for tests/java "
+                      "(Debian: apt-get install junit4 libhamcrest-java)")
+endif()
+
+set(CMAKE_JAVA_COMPILE_FLAGS --release 8 -Xlint:all -encoding UTF-8)
+file(GLOB M3G_JAVA_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/m3gtest/*.java)
+get_target_property(_m3g_jar m3g_jar JAR_FILE)
+
+add_jar(m3g_java_tests
+  SOURCES ${M3G_JAVA_TEST_SOURCES}
+  INCLUDE_JARS m3g_jar ${JUNIT4_JAR} ${HAMCREST_JAR}
+  OUTPUT_NAME m3g-java-tests
+  OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
+get_target_property(_tests_jar m3g_java_tests JAR_FILE)
+
+set(_cp "${_m3g_jar}:${_tests_jar}:${JUNIT4_JAR}:${HAMCREST_JAR}")
+foreach(src IN LISTS M3G_JAVA_TEST_SOURCES)
+  get_filename_component(cls ${src} NAME_WE)
+  if(cls MATCHES "Test$")
+    add_test(NAME java_${cls}
+             COMMAND ${Java_JAVA_EXECUTABLE} -Xcheck:jni -cp ${_cp}
+                     org.junit.runner.JUnitCore m3gtest.${cls})
+    set_tests_properties(java_${cls} PROPERTIES TIMEOUT 300 LABELS java)
+  endif()
+endforeach()
+
+# The jar copied alone into an empty folder must still load its library (from
+# the copy packed inside it) and run the demo.
+add_test(NAME java_jar_standalone
+         COMMAND ${CMAKE_COMMAND}
+                 -DJAVA=${Java_JAVA_EXECUTABLE}
+                 -DM3G_JAR=${_m3g_jar}
+                 -DDEMO_JAR=${CMAKE_BINARY_DIR}/m3g-demo.jar
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/standalone
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/standalone_jar.cmake)
+set_tests_properties(java_jar_standalone PROPERTIES TIMEOUT 120 LABELS java)
