@@ -804,6 +804,104 @@ TEST_F(AnimationTest, SequenceEditedBetweenAnimateCalls) {
     EXPECT_VEC_NEAR(translation(g.obj()), kEps, 10, 0, 0);
 }
 
+TEST_F(AnimationTest, DurationEditedBetweenAnimateCalls) {
+    // LOOP ramp 0@0 -> 10@10, D=20: world 25 -> t'=5 -> 5.
+    // D=30: t'=25, wrap seg 10 -> 30 (Δ=20), s=0.75 -> 2.5 (the track's own
+    // looped-time cache must not survive the change).
+    Ref<m3g_group> g = make_group();
+    Ref<m3g_keyframe_sequence> s = ramp10(M3G_LOOP);
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(s, 20), M3G_OK);
+    Ref<m3g_animation_controller> c = make_controller();
+    Ref<m3g_animation_track> t = attach(g.obj(), s, M3G_TRANSLATION, c);
+    animate_ok(g.obj(), 25);
+    EXPECT_VEC_NEAR(translation(g.obj()), kEps, 5, 0, 0);
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(s, 30), M3G_OK);
+    animate_ok(g.obj(), 25);
+    EXPECT_VEC_NEAR(translation(g.obj()), kEps, 2.5f, 0, 0);
+}
+
+TEST_F(AnimationTest, ValidRangeEditedBetweenAnimateCalls) {
+    // keys 0@0 -> 0, 10@10 -> 10, 20@20 -> 20, 30@30 -> 30 (CONSTANT, D=30).
+    // world 25 -> 25. Range 0..1: 25 is past the last valid key -> 10.
+    Ref<m3g_group> g = make_group();
+    Ref<m3g_keyframe_sequence> s = make_seq(4, 3, M3G_LINEAR);
+    for (int i = 0; i < 4; ++i) key(s, i, 10 * i, {10.0f * i, 0, 0});
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(s, 30), M3G_OK);
+    Ref<m3g_animation_controller> c = make_controller();
+    Ref<m3g_animation_track> t = attach(g.obj(), s, M3G_TRANSLATION, c);
+    animate_ok(g.obj(), 25);
+    EXPECT_VEC_NEAR(translation(g.obj()), kEps, 25, 0, 0);
+    ASSERT_EQ(m3g_keyframe_sequence_set_valid_range(s, 0, 1), M3G_OK);
+    animate_ok(g.obj(), 25);
+    EXPECT_VEC_NEAR(translation(g.obj()), kEps, 10, 0, 0);
+    animate_ok(g.obj(), 5);
+    EXPECT_VEC_NEAR(translation(g.obj()), kEps, 5, 0, 0);
+}
+
+TEST_F(AnimationTest, ControllerEditedBetweenAnimateCallsAtTheSameWorldTime) {
+    // Two tracks share one controller. animate(5) -> x = 5 on both.
+    // setPosition(2, 5): animate(5) samples t=2. setSpeed(0, 5) keeps t(5)=2;
+    // then setPosition(8, 0) with speed 0: t(5) = 8.
+    Ref<m3g_group> g = make_group();
+    Ref<m3g_group> h = make_group();
+    Ref<m3g_keyframe_sequence> s = ramp10();
+    Ref<m3g_animation_controller> c = make_controller();
+    Ref<m3g_animation_track> t1 = attach(g.obj(), s, M3G_TRANSLATION, c);
+    Ref<m3g_animation_track> t2 = attach(h.obj(), s, M3G_TRANSLATION, c);
+    animate_ok(g.obj(), 5);
+    animate_ok(h.obj(), 5);
+    EXPECT_VEC_NEAR(translation(g.obj()), kEps, 5, 0, 0);
+    EXPECT_VEC_NEAR(translation(h.obj()), kEps, 5, 0, 0);
+    m3g_animation_controller_set_position(c, 2.0f, 5);
+    animate_ok(g.obj(), 5);
+    animate_ok(h.obj(), 5);
+    EXPECT_VEC_NEAR(translation(g.obj()), kEps, 2, 0, 0);
+    EXPECT_VEC_NEAR(translation(h.obj()), kEps, 2, 0, 0);
+    m3g_animation_controller_set_speed(c, 0.0f, 5);
+    animate_ok(g.obj(), 5);
+    EXPECT_VEC_NEAR(translation(g.obj()), kEps, 2, 0, 0);
+    m3g_animation_controller_set_position(c, 8.0f, 0);
+    animate_ok(g.obj(), 5);
+    EXPECT_VEC_NEAR(translation(g.obj()), kEps, 8, 0, 0);
+    // weight and interval edits also show at the same world time
+    ASSERT_EQ(m3g_animation_controller_set_weight(c, 0.5f), M3G_OK);
+    animate_ok(g.obj(), 5);
+    EXPECT_VEC_NEAR(translation(g.obj()), kEps, 4, 0, 0);
+    m3g_transformable_set_translation(tf(g), -1, -1, -1);
+    ASSERT_EQ(m3g_animation_controller_set_active_interval(c, 6, 7), M3G_OK);
+    EXPECT_EQ(animate_ok(g.obj(), 5), 1); // becomes active in 6 - 5 = 1
+    EXPECT_VEC_NEAR(translation(g.obj()), 0.0f, -1, -1, -1);
+}
+
+TEST_F(AnimationTest, OneSequenceManyTracksAtDifferentTimes) {
+    // A sequence shared by tracks on two objects with their own controllers:
+    // each object gets its own sample. c2 runs 20 ahead (setPosition(20, 0)).
+    // LOOP ramp D=20: g at world 3 -> 3; h at world 3 -> t=23 -> t'=3 -> 3;
+    // g at 15 -> wrap seg 10 -> 20 (Δ=10), s=.5 -> 5; h at 15 -> 35 -> 15 -> 5.
+    // Then g at 7 -> 7 and h at 12 -> 32 -> 12 -> s=.2 -> 8.
+    Ref<m3g_group> g = make_group();
+    Ref<m3g_group> h = make_group();
+    Ref<m3g_keyframe_sequence> s = ramp10(M3G_LOOP);
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(s, 20), M3G_OK);
+    Ref<m3g_animation_controller> c1 = make_controller();
+    Ref<m3g_animation_controller> c2 = make_controller();
+    m3g_animation_controller_set_position(c2, 20.0f, 0);
+    Ref<m3g_animation_track> t1 = attach(g.obj(), s, M3G_TRANSLATION, c1);
+    Ref<m3g_animation_track> t2 = attach(h.obj(), s, M3G_TRANSLATION, c2);
+    animate_ok(g.obj(), 3);
+    animate_ok(h.obj(), 3);
+    EXPECT_VEC_NEAR(translation(g.obj()), kEps, 3, 0, 0);
+    EXPECT_VEC_NEAR(translation(h.obj()), kEps, 3, 0, 0);
+    animate_ok(g.obj(), 15);
+    animate_ok(h.obj(), 15);
+    EXPECT_VEC_NEAR(translation(g.obj()), kEps, 5, 0, 0);
+    EXPECT_VEC_NEAR(translation(h.obj()), kEps, 5, 0, 0);
+    animate_ok(g.obj(), 7);
+    animate_ok(h.obj(), 12);
+    EXPECT_VEC_NEAR(translation(g.obj()), kEps, 7, 0, 0);
+    EXPECT_VEC_NEAR(translation(h.obj()), kEps, 8, 0, 0);
+}
+
 /* ---- errors ------------------------------------------------------------------ */
 
 TEST_F(AnimationTest, InvalidSequenceFailsAnimate) {

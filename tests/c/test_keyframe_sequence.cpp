@@ -752,6 +752,37 @@ TEST_F(KeyframeSequenceTest, DurationChangeAfterSampling) {
     EXPECT_VEC_NEAR(sample(ks, 25), kEps, 2.5f);
 }
 
+TEST_F(KeyframeSequenceTest, DurationChangeAfterSamplingInALaterPeriod) {
+    // LOOP 0@0 -> 10@10. D=20: t=25 -> t'=5 -> 5.
+    // D=30: t=25 -> t'=25, wrap seg 10 -> 30 (Δ=20), s=15/20 -> 10*(1-0.75) = 2.5.
+    // (A looped-time cache kept from D=20 would still say t'=5.)
+    Ref<m3g_keyframe_sequence> ks = make_seq(2, 1, M3G_LINEAR);
+    key(ks, 0, 0, {0});
+    key(ks, 1, 10, {10});
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(ks, 20), M3G_OK);
+    ASSERT_EQ(m3g_keyframe_sequence_set_repeat_mode(ks, M3G_LOOP), M3G_OK);
+    EXPECT_VEC_NEAR(sample(ks, 25), kEps, 5);
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(ks, 30), M3G_OK);
+    EXPECT_VEC_NEAR(sample(ks, 25), kEps, 2.5f);
+    // D=15: t=25 -> t'=10 -> exact key 1 -> 10
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(ks, 15), M3G_OK);
+    EXPECT_VEC_NEAR(sample(ks, 25), kEps, 10);
+}
+
+TEST_F(KeyframeSequenceTest, FirstKeyTimeChangeAfterSamplingInALaterPeriod) {
+    // LOOP, D=20, keys 0@0 -> 0, 10@10 -> 10: t=45 -> t'=5 -> 5.
+    // Key 0 moves to t=8: t'=5 < 8 -> 25: wrap seg 10 -> 28 (Δ=(20-10)+8=18),
+    // s=15/18 -> 10 + (0-10)*0.833333 = 1.666667.
+    Ref<m3g_keyframe_sequence> ks = make_seq(2, 1, M3G_LINEAR);
+    key(ks, 0, 0, {0});
+    key(ks, 1, 10, {10});
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(ks, 20), M3G_OK);
+    ASSERT_EQ(m3g_keyframe_sequence_set_repeat_mode(ks, M3G_LOOP), M3G_OK);
+    EXPECT_VEC_NEAR(sample(ks, 45), kEps, 5);
+    key(ks, 0, 8, {0});
+    EXPECT_VEC_NEAR(sample(ks, 45), kEps, 1.666667f);
+}
+
 TEST_F(KeyframeSequenceTest, SplineDurationChangeAfterSampling) {
     // §9 spline LOOP, then D = 60 (= t_l): Δ2 = 0 + 0 = 0. Key 0: Δprev = 0, Δ0 = 20:
     // F+ = 2*20/20 = 2 -> T0+ = 2*5 = 10 (T0 = (10 - 0)/2 = 5).
