@@ -202,6 +202,7 @@ static int sanity(const m3g_bench_clip *clip, int kind)
 
 typedef struct headline {
     double ns_track[M3G_BENCH_KIND_COUNT]; /* largest N measured, forward table */
+    double best[M3G_BENCH_KIND_COUNT];
     int joints[M3G_BENCH_KIND_COUNT];
 } headline;
 
@@ -274,6 +275,7 @@ int main(int argc, char **argv)
                 if (t == M3G_BENCH_TIMES_FORWARD && n >= h.joints[kind]) {
                     h.joints[kind] = n;
                     h.ns_track[kind] = per_track;
+                    h.best[kind] = c.min_ns / clip.track_count;
                 }
             }
             m3g_bench_clip_destroy(&clip);
@@ -289,10 +291,10 @@ int main(int argc, char **argv)
         if (!h.joints[kind])
             continue;
         double x = h.ns_track[kind];
-        printf("  %-7s N=%-5d forward: %7.2f ns/track = %.2f-%.2f x reference, %.2f x ozz, "
-               "%.2f x goal%s\n",
-               m3g_bench_kind_name(kind), h.joints[kind], x, x / 73.0, x / 57.0, x / 12.0,
-               x / 6.0, x <= 6.0 ? "  (goal met)" : "");
+        printf("  %-7s N=%-5d forward: %7.2f ns/track (best run %.2f) = %.2f-%.2f x reference, "
+               "%.2f x ozz, %.2f x goal%s\n",
+               m3g_bench_kind_name(kind), h.joints[kind], x, h.best[kind], x / 73.0, x / 57.0,
+               x / 12.0, x / 6.0, x <= 6.0 ? "  (goal met)" : "");
     }
     if (mismatches)
         printf("\nsanity: %d animated values differ from their key values  <-- CHECK THE CORE\n",

@@ -227,8 +227,14 @@ public final class AnimateBench {
             ns[r] = (double) (System.nanoTime() - s) / perRun;
         }
         sink += vsum;
+        double best = ns[0];
+        for (double x : ns)
+            best = Math.min(best, x);
+        lastBest = best;
         return median(ns);
     }
+
+    static double lastBest;
 
     interface Call {
         long run(long n);
@@ -313,19 +319,23 @@ public final class AnimateBench {
         System.out.printf("World.animate() on an empty World            %8.1f ns/call%n%n", nsEmpty);
 
         int[][] tables = {timeTable(0), timeTable(1)};
-        System.out.printf("%6s  %-7s %-8s %6s %10s %12s%n", "joints", "kind", "table", "tracks",
-                "ns/track", "ns/animate");
+        System.out.printf("%6s  %-7s %-8s %6s %10s %10s %12s%n", "joints", "kind", "table", "tracks",
+                "ns/track", "best", "ns/animate");
         double[] headline = new double[KIND_NAMES.length];
+        double[] headlineBest = new double[KIND_NAMES.length];
         try {
             for (int n : JOINTS) {
                 for (int kind = 0; kind < KIND_NAMES.length; kind++) {
                     Clip clip = buildClip(n, kind);
                     for (int t = 0; t < tables.length; t++) {
                         double ns = timeAnimate(clip.world, tables[t]);
-                        System.out.printf("%6d  %-7s %-8s %6d %10.2f %12.1f%n", n, KIND_NAMES[kind],
-                                TABLE_NAMES[t], clip.tracks, ns / clip.tracks, ns);
-                        if (t == 0)
+                        System.out.printf("%6d  %-7s %-8s %6d %10.2f %10.2f %12.1f%n", n,
+                                KIND_NAMES[kind], TABLE_NAMES[t], clip.tracks, ns / clip.tracks,
+                                lastBest / clip.tracks, ns);
+                        if (t == 0) {
                             headline[kind] = ns / clip.tracks;
+                            headlineBest[kind] = lastBest / clip.tracks;
+                        }
                     }
                 }
             }
@@ -340,10 +350,11 @@ public final class AnimateBench {
         for (int kind = 0; kind < KIND_NAMES.length; kind++) {
             double x = headline[kind];
             int tracks = JOINTS[JOINTS.length - 1] * (kind <= 2 ? 3 : 1);
-            System.out.printf("  %-7s N=%d forward from Java: %7.2f ns/track = %.2f-%.2f x reference, "
-                    + "%.2f x ozz, %.2f x goal; empty-World animate %.0f ns over %d tracks = "
-                    + "%.3f ns/track%n", KIND_NAMES[kind], JOINTS[JOINTS.length - 1], x, x / 73.0,
-                    x / 57.0, x / 12.0, x / 6.0, nsEmpty, tracks, nsEmpty / tracks);
+            System.out.printf("  %-7s N=%d forward from Java: %7.2f ns/track (best run %.2f) = "
+                    + "%.2f-%.2f x reference, %.2f x ozz, %.2f x goal; empty-World animate %.0f ns "
+                    + "over %d tracks = %.3f ns/track%n", KIND_NAMES[kind], JOINTS[JOINTS.length - 1],
+                    x, headlineBest[kind], x / 73.0, x / 57.0, x / 12.0, x / 6.0, nsEmpty, tracks,
+                    nsEmpty / tracks);
         }
         if (sink == 42)
             System.out.println(); // keeps the sampled values alive
