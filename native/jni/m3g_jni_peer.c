@@ -122,7 +122,13 @@ m3g_object *m3gjni_object(JNIEnv *env, jobject peer)
     if (peer == NULL) {
         return NULL;
     }
-    return m3gjni_from_handle((*env)->GetLongField(env, peer, g_handle_field));
+    m3g_object *o = m3gjni_from_handle((*env)->GetLongField(env, peer, g_handle_field));
+    if (o == NULL) {
+        /* Only reachable by a peer whose construction failed (resurrected by a
+         * finalizer) or one made without a constructor: refuse, never crash. */
+        m3gjni_throw_internal(env, "Object3D", "this object has no native counterpart");
+    }
+    return o;
 }
 
 jobject m3gjni_peer(JNIEnv *env, m3g_object *obj)

@@ -15,7 +15,8 @@
 
 #define M3GJNI_FN(name) Java_javax_microedition_m3g_Native_##name
 
-/* The native object of a peer (NULL for a null peer). */
+/* The native object of a peer: NULL for a null peer (no exception), or NULL
+ * with IllegalStateException pending for a peer that has none. */
 m3g_object *m3gjni_object(JNIEnv *env, jobject peer);
 
 /*

@@ -73,7 +73,8 @@ JNIEXPORT jint JNICALL M3GJNI_FN(object3dGetAnimationTrackCount)(JNIEnv *env, jc
                                                                  jobject jo)
 {
     (void)cls;
-    return m3g_object_get_animation_track_count(m3gjni_object(env, jo));
+    m3g_object *o = m3gjni_object(env, jo);
+    return o == NULL ? 0 : m3g_object_get_animation_track_count(o);
 }
 
 JNIEXPORT jobject JNICALL M3GJNI_FN(object3dGetAnimationTrack)(JNIEnv *env, jclass cls,
@@ -81,6 +82,9 @@ JNIEXPORT jobject JNICALL M3GJNI_FN(object3dGetAnimationTrack)(JNIEnv *env, jcla
 {
     (void)cls;
     m3g_object *o = m3gjni_object(env, jo);
+    if (o == NULL) {
+        return NULL;
+    }
     m3g_animation_track *t = NULL;
     m3g_status s = m3g_object_get_animation_track(o, index, &t);
     if (!m3gjni_check(env, s, "Object3D.getAnimationTrack", "index %d, track count %d",
@@ -94,8 +98,12 @@ JNIEXPORT jint JNICALL M3GJNI_FN(object3dAnimate)(JNIEnv *env, jclass cls, jobje
                                                   jint world_time)
 {
     (void)cls;
+    m3g_object *o = m3gjni_object(env, jo);
+    if (o == NULL) {
+        return 0;
+    }
     int32_t validity = 0;
-    m3g_status s = m3g_object_animate(m3gjni_object(env, jo), world_time, &validity);
+    m3g_status s = m3g_object_animate(o, world_time, &validity);
     if (!m3gjni_check(env, s, "Object3D.animate",
                       s == M3G_INVALID_OPERATION
                           ? "an invalid KeyframeSequence was reached: valid keyframe times "
@@ -110,8 +118,12 @@ JNIEXPORT jint JNICALL M3GJNI_FN(object3dAnimate)(JNIEnv *env, jclass cls, jobje
 JNIEXPORT jobject JNICALL M3GJNI_FN(object3dDuplicate)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
+    m3g_object *o = m3gjni_object(env, jo);
+    if (o == NULL) {
+        return NULL;
+    }
     m3g_object *copy = NULL;
-    m3g_status s = m3g_object_duplicate(m3gjni_object(env, jo), &copy);
+    m3g_status s = m3g_object_duplicate(o, &copy);
     if (!m3gjni_check(env, s, "Object3D.duplicate", NULL)) {
         return NULL;
     }
@@ -126,7 +138,8 @@ JNIEXPORT jobject JNICALL M3GJNI_FN(object3dFind)(JNIEnv *env, jclass cls, jobje
                                                   jint user_id)
 {
     (void)cls;
-    return m3gjni_peer(env, m3g_object_find(m3gjni_object(env, jo), user_id));
+    m3g_object *o = m3gjni_object(env, jo);
+    return o == NULL ? NULL : m3gjni_peer(env, m3g_object_find(o, user_id));
 }
 
 JNIEXPORT jint JNICALL M3GJNI_FN(object3dGetReferences)(JNIEnv *env, jclass cls, jobject jo,
@@ -135,6 +148,9 @@ JNIEXPORT jint JNICALL M3GJNI_FN(object3dGetReferences)(JNIEnv *env, jclass cls,
     (void)cls;
     const char *where = "Object3D.getReferences";
     m3g_object *o = m3gjni_object(env, jo);
+    if (o == NULL) {
+        return 0;
+    }
     int count = 0;
     if (!m3gjni_check(env, m3g_object_get_references(o, NULL, 0, &count), where, NULL)) {
         return 0;
@@ -180,19 +196,27 @@ JNIEXPORT jint JNICALL M3GJNI_FN(object3dGetReferences)(JNIEnv *env, jclass cls,
 JNIEXPORT jint JNICALL M3GJNI_FN(object3dGetUserID)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    return m3g_object_get_user_id(m3gjni_object(env, jo));
+    m3g_object *o = m3gjni_object(env, jo);
+    return o == NULL ? 0 : m3g_object_get_user_id(o);
 }
 
 JNIEXPORT void JNICALL M3GJNI_FN(object3dSetUserID)(JNIEnv *env, jclass cls, jobject jo, jint id)
 {
     (void)cls;
-    m3g_object_set_user_id(m3gjni_object(env, jo), id);
+    m3g_object *o = m3gjni_object(env, jo);
+    if (o != NULL) {
+        m3g_object_set_user_id(o, id);
+    }
 }
 
 JNIEXPORT jobject JNICALL M3GJNI_FN(object3dGetUserObject)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    jobject user = (jobject)m3g_object_get_user_object(m3gjni_object(env, jo));
+    m3g_object *o = m3gjni_object(env, jo);
+    if (o == NULL) {
+        return NULL;
+    }
+    jobject user = (jobject)m3g_object_get_user_object(o);
     return user == NULL ? NULL : (*env)->NewLocalRef(env, user);
 }
 
@@ -202,6 +226,10 @@ JNIEXPORT void JNICALL M3GJNI_FN(object3dSetUserObject)(JNIEnv *env, jclass cls,
     (void)cls;
     /* The core owns the global ref from here on and frees it through the
      * release hook (on replacement and on destruction). */
+    m3g_object *o = m3gjni_object(env, jo);
+    if (o == NULL) {
+        return;
+    }
     jobject ref = NULL;
     if (user != NULL) {
         ref = (*env)->NewGlobalRef(env, user);
@@ -210,5 +238,5 @@ JNIEXPORT void JNICALL M3GJNI_FN(object3dSetUserObject)(JNIEnv *env, jclass cls,
             return;
         }
     }
-    m3g_object_set_user_object(m3gjni_object(env, jo), (void *)ref);
+    m3g_object_set_user_object(o, (void *)ref);
 }

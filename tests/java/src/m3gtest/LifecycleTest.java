@@ -81,6 +81,26 @@ public class LifecycleTest {
     }
 
     @Test
+    public void aPeerWithoutANativeObjectIsRefusedNotACrash() throws Exception {
+        // Unsafe.allocateInstance skips every constructor, as a failed (and
+        // resurrected) construction would leave the peer.
+        java.lang.reflect.Field f = Class.forName("sun.misc.Unsafe").getDeclaredField("theUnsafe");
+        f.setAccessible(true);
+        Object unsafe = f.get(null);
+        final Group hollow = (Group) unsafe.getClass()
+            .getMethod("allocateInstance", Class.class).invoke(unsafe, Group.class);
+        Check.expect(IllegalStateException.class, () -> hollow.getUserID());
+        Check.expect(IllegalStateException.class, () -> hollow.animate(0));
+        Check.expect(IllegalStateException.class, () -> hollow.getChildCount());
+        Check.expect(IllegalStateException.class, () -> hollow.setTranslation(1, 2, 3));
+        Check.expect(IllegalStateException.class, () -> hollow.getReferences(null));
+        Check.expect(IllegalStateException.class, () -> hollow.duplicate());
+        Check.expect(IllegalStateException.class, () -> new Group().addChild(hollow));
+        Check.expect(IllegalStateException.class, () -> hollow.addChild(new Group()));
+        Check.expect(IllegalStateException.class, () -> hollow.setUserObject("x"));
+    }
+
+    @Test
     public void hugeAndOddArgumentsDoNotCrash() {
         KeyframeSequence ks = new KeyframeSequence(2, 3, KeyframeSequence.LINEAR);
         float[] big = new float[1 << 20];

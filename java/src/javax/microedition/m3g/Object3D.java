@@ -21,7 +21,6 @@ public abstract class Object3D {
      *                for the duration of the call)
      */
     Object3D(long handle, boolean created) {
-        this.handle = handle;
         try {
             long peerRef = Native.bindPeer(handle, this);
             boolean tracked = false;
@@ -38,6 +37,9 @@ public abstract class Object3D {
                 Native.unref(handle);
             }
         }
+        // Set only once bound: a peer whose construction failed has no handle,
+        // and the glue refuses (IllegalStateException) to use it.
+        this.handle = handle;
         if (created) {
             // Only on the application's own allocations: the JNI glue wraps
             // objects while it holds borrowed pointers, and must not have
