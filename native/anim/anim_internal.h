@@ -17,8 +17,9 @@ enum { KS_DIRTY = 0, KS_VALID = 1, KS_INVALID = 2 };
  * correctness (any value gives the right sample). */
 typedef struct m3g_ks_cursor {
     int key;             /* last segment hit */
-    int64_t loop_offset; /* LOOP: a multiple of the duration; time - offset is
+    int64_t loop_offset; /* LOOP: a multiple of loop_period; time - offset is
                           * the looped time while it stays in range */
+    int32_t loop_period; /* the duration loop_offset was computed for */
 } m3g_ks_cursor;
 
 /* How a segment's quaternions are interpolated (slerp has three regimes). */

@@ -176,13 +176,14 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
          * division while playback stays within one period. */
         int64_t d = ks->duration;
         t = (int64_t)time - cursor->loop_offset;
-        if (t < vt[0] || t >= vt[0] + d) {
+        if (t < vt[0] || t >= vt[0] + d || cursor->loop_period != ks->duration) {
             t = (int64_t)time % d;
             if (t < 0)
                 t += d;
             if (t < vt[0])
                 t += d;
             cursor->loop_offset = (int64_t)time - t;
+            cursor->loop_period = ks->duration;
         }
     } else {
         t = time;
