@@ -34,10 +34,12 @@ struct AllocStats {
     long total_allocs;
     long size_mismatches;
     long foreign_releases;
+    long fail_countdown; /* allocations left before one fails; -1: never */
+    long failed_allocs;
 };
 
 inline AllocStats &alloc_stats() {
-    static AllocStats s = {0, 0, 0, 0};
+    static AllocStats s = {0, 0, 0, 0, -1, 0};
     return s;
 }
 
@@ -51,6 +53,12 @@ static const uint32_t kBlockMagic = 0x4D334721u; /* "M3G!" */
 
 inline void *counting_alloc(void *ctx, size_t size) {
     (void)ctx;
+    if (alloc_stats().fail_countdown == 0) {
+        alloc_stats().fail_countdown = -1; /* one-shot */
+        alloc_stats().failed_allocs++;
+        return nullptr;
+    }
+    if (alloc_stats().fail_countdown > 0) alloc_stats().fail_countdown--;
     BlockHeader *h = static_cast<BlockHeader *>(std::malloc(sizeof(BlockHeader) + size));
     if (!h) return nullptr;
     h->size = size;
@@ -88,6 +96,12 @@ public:
     }
 };
 
+/* Lets the next n allocations succeed and fails the one after (once):
+ * n = 0 fails the very next allocation. */
+inline void fail_allocation_after(long n) { alloc_stats().fail_countdown = n; }
+inline void stop_failing_allocations() { alloc_stats().fail_countdown = -1; }
+inline long failed_allocations() { return alloc_stats().failed_allocs; }
+
 /* Registered once per test executable (the header is included by one .cpp
  * per executable). */
 static ::testing::Environment *const g_alloc_env =
@@ -96,11 +110,13 @@ static ::testing::Environment *const g_alloc_env =
 class M3GTest : public ::testing::Test {
 protected:
     void SetUp() override {
+        stop_failing_allocations();
         baseline_ = alloc_stats().live_blocks;
         mismatch_baseline_ = alloc_stats().size_mismatches;
         foreign_baseline_ = alloc_stats().foreign_releases;
     }
     void TearDown() override {
+        stop_failing_allocations();
         EXPECT_EQ(alloc_stats().live_blocks, baseline_)
             << "blocks allocated through the m3g allocator were not released (leaked reference?)";
         EXPECT_EQ(alloc_stats().size_mismatches, mismatch_baseline_)
@@ -254,9 +270,13 @@ const float kEps = 1e-4f;
     do {                                                                               \
         const std::vector<float> m3g_exp_ = {__VA_ARGS__};                             \
         const std::vector<float> m3g_act_ = (actual);                                  \
-        ASSERT_GE(m3g_act_.size(), m3g_exp_.size());                                   \
-        for (size_t m3g_i_ = 0; m3g_i_ < m3g_exp_.size(); ++m3g_i_)                    \
-            EXPECT_NEAR(m3g_act_[m3g_i_], m3g_exp_[m3g_i_], (tol)) << "component " << m3g_i_; \
+        if (m3g_act_.size() < m3g_exp_.size())                                         \
+            ADD_FAILURE() << "got " << m3g_act_.size() << " values, expected "          \
+                          << m3g_exp_.size();                                          \
+        else                                                                           \
+            for (size_t m3g_i_ = 0; m3g_i_ < m3g_exp_.size(); ++m3g_i_)                \
+                EXPECT_NEAR(m3g_act_[m3g_i_], m3g_exp_[m3g_i_], (tol))                 \
+                    << "component " << m3g_i_;                                         \
     } while (0)
 
 /* Row-major 4x4 comparison. */

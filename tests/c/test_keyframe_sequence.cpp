@@ -968,4 +968,124 @@ TEST_F(KeyframeSequenceTest, ExtremeSegmentLength) {
     EXPECT_VEC_NEAR(sample(ks, INT32_MIN), 1e-3f, 100); // -2^31 mod (2^31-1) = 2^31-2: s ~ 1
 }
 
+
+TEST_F(KeyframeSequenceTest, StepLoopLastKeyAtDuration) {
+    // keys 0@0 -> 1, 10@10 -> 2, D=10, LOOP: looped time is in [0,10), so key 1
+    // (at 10 == 0 of the next period) is never the start key: t'=0 -> key 0.
+    // Δ0 = 10: t=5 -> 1, validity 5; t=10 -> t'=0 -> 1, validity 10.
+    Ref<m3g_keyframe_sequence> ks = make_seq(2, 1, M3G_STEP);
+    key(ks, 0, 0, {1});
+    key(ks, 1, 10, {2});
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(ks, 10), M3G_OK);
+    ASSERT_EQ(m3g_keyframe_sequence_set_repeat_mode(ks, M3G_LOOP), M3G_OK);
+    int32_t v = 0;
+    EXPECT_VEC_NEAR(sample(ks, 5, &v), 0.0f, 1);
+    EXPECT_EQ(v, 5);
+    EXPECT_VEC_NEAR(sample(ks, 10, &v), 0.0f, 1);
+    EXPECT_EQ(v, 10);
+}
+
+TEST_F(KeyframeSequenceTest, SquadLoopTurnaround) {
+    // keys 0 deg @0 and 90 deg @20 about z, D=40, LOOP: half-angles 0, 45; both
+    // segments 20 long, so F = 1 everywhere.
+    // Key 0: L(q0,q1) = 45, L(q_pred=q1, q0) = -45, C0 = 0:
+    //   a0 = 0 + (0 - 45)/2 = -22.5, b0 = 0 + (-45 - 0)/2 = -22.5.
+    // Key 1: L(q1,q0) = -45, L(q0,q1) = 45, C1 = 0: a1 = 45 + (0+45)/2 = 67.5, b1 = 67.5.
+    //  5: seg 0->1, s=.25: P=11.25, Q=-22.5+.25*90=0, h=.375 -> .625*11.25 = 7.03125 -> 14.0625 deg
+    // 10: s=.5: P=22.5, Q=22.5 -> 45 deg
+    // 15: s=.75: P=33.75, Q=45, h=.375 -> 21.09375+16.875 = 37.96875 -> 75.9375 deg
+    // 25: seg 1->0, s=.25: P=33.75, Q=67.5-.25*90=45 -> 75.9375 deg (mirror image)
+    // 30: s=.5: P=22.5, Q=22.5 -> 45 deg;  35: s=.75 -> 14.0625 deg
+    Ref<m3g_keyframe_sequence> ks = make_seq(2, 4, M3G_SQUAD);
+    std::vector<float> q0 = qz(0), q1 = qz(90);
+    key(ks, 0, 0, {q0[0], q0[1], q0[2], q0[3]});
+    key(ks, 1, 20, {q1[0], q1[1], q1[2], q1[3]});
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(ks, 40), M3G_OK);
+    ASSERT_EQ(m3g_keyframe_sequence_set_repeat_mode(ks, M3G_LOOP), M3G_OK);
+    expect_quat(sample(ks, 5), qz(14.0625), 1e-4f, "t=5");
+    expect_quat(sample(ks, 10), qz(45), 1e-4f, "t=10");
+    expect_quat(sample(ks, 15), qz(75.9375), 1e-4f, "t=15");
+    expect_quat(sample(ks, 20), qz(90), 1e-4f, "t=20");
+    expect_quat(sample(ks, 25), qz(75.9375), 1e-4f, "t=25");
+    expect_quat(sample(ks, 30), qz(45), 1e-4f, "t=30");
+    expect_quat(sample(ks, 35), qz(14.0625), 1e-4f, "t=35");
+    expect_quat(sample(ks, 40), qz(0), 1e-4f, "t=40");
+}
+
+TEST_F(KeyframeSequenceTest, SlerpOppositeQuaternionsStayFiniteAndUnit) {
+    // (0,0,0,1) -> (0,0,0,-1): c = -1, sin θ = 0. The in-between plane is
+    // arbitrary (§1.5), but every sample must be a finite unit quaternion and
+    // the keys must be hit exactly.
+    Ref<m3g_keyframe_sequence> ks = make_seq(2, 4, M3G_SLERP);
+    key(ks, 0, 0, {0, 0, 0, 1});
+    key(ks, 1, 10, {0, 0, 0, -1});
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(ks, 10), M3G_OK);
+    for (int t = 0; t <= 10; ++t) {
+        SCOPED_TRACE(t);
+        std::vector<float> q = sample(ks, t);
+        float n2 = 0;
+        for (float x : q) {
+            EXPECT_TRUE(std::isfinite(x));
+            n2 += x * x;
+        }
+        EXPECT_NEAR(n2, 1.0f, 1e-3f);
+    }
+    EXPECT_VEC_NEAR(sample(ks, 0), 1e-5f, 0, 0, 0, 1);
+    EXPECT_VEC_NEAR(sample(ks, 10), 1e-5f, 0, 0, 0, -1);
+}
+
+TEST_F(KeyframeSequenceTest, DuplicateOfASampledSequenceOutlivesTheOriginal) {
+    // The wrapped-range LOOP sequence of §9, sampled (caches built), duplicated,
+    // the original released: the copy samples the same table (t=0 -> 2, 45 -> 1.5).
+    Ref<m3g_keyframe_sequence> ks = wrapped_range_seq(M3G_LOOP);
+    EXPECT_VEC_NEAR(sample(ks, 0), kEps, 2);
+    Ref<m3g_object> d;
+    ASSERT_EQ(m3g_object_duplicate(ks.obj(), d.out()), M3G_OK);
+    ks.reset();
+    m3g_keyframe_sequence *dk = m3g_as_keyframe_sequence(d.get());
+    ASSERT_NE(dk, nullptr);
+    EXPECT_VEC_NEAR(sample(dk, 0), kEps, 2);
+    EXPECT_VEC_NEAR(sample(dk, 45), kEps, 1.5f);
+    EXPECT_VEC_NEAR(sample(dk, 20), kEps, 1.5f);
+}
+
+/* ---- out of memory while building the caches --------------------------------- */
+
+TEST_F(KeyframeSequenceTest, OutOfMemoryWhileSamplingThenRecovers) {
+    // A wrapped valid range with SPLINE needs derived arrays. Whatever
+    // allocation fails during the first sample, the call reports M3G_OK or
+    // M3G_NO_MEMORY, and the next sample (memory available) gives the right
+    // value: the §9 wrapped-range LOOP table at t=45 is 1.5 for LINEAR; for
+    // the same keys with SPLINE we only require the key value at t=30 (0).
+    const long failed_before = failed_allocations();
+    for (long n = 0; n < 20; ++n) {
+        SCOPED_TRACE(n);
+        for (int interp : {M3G_LINEAR, M3G_SPLINE}) {
+            Ref<m3g_keyframe_sequence> ks = make_seq(4, 1, interp);
+            key(ks, 0, 30, {0});
+            key(ks, 1, 40, {1});
+            key(ks, 2, 45, {99});
+            key(ks, 3, 10, {3});
+            ASSERT_EQ(m3g_keyframe_sequence_set_duration(ks, 50), M3G_OK);
+            ASSERT_EQ(m3g_keyframe_sequence_set_valid_range(ks, 3, 1), M3G_OK);
+            ASSERT_EQ(m3g_keyframe_sequence_set_repeat_mode(ks, M3G_LOOP), M3G_OK);
+            float out[1];
+            fail_allocation_after(n);
+            m3g_status st = m3g_keyframe_sequence_sample(ks, 45, out, 1, nullptr);
+            stop_failing_allocations();
+            EXPECT_TRUE(st == M3G_OK || st == M3G_NO_MEMORY) << st;
+            if (interp == M3G_LINEAR) {
+                if (st == M3G_OK) {
+                    EXPECT_NEAR(out[0], 1.5f, kEps);
+                }
+                EXPECT_VEC_NEAR(sample(ks, 45), kEps, 1.5f);
+            }
+            EXPECT_VEC_NEAR(sample(ks, 30), kEps, 0);
+        }
+    }
+    // at least the first attempts really hit a failing allocation (caches are
+    // built on the first sample); if none did, this test exercised nothing
+    EXPECT_GT(failed_allocations(), failed_before);
+}
+
 } // namespace

@@ -754,4 +754,93 @@ TEST_F(Object3DTest, TrackKeepsSequenceAndControllerAlive) {
               1);
 }
 
+
+/* ---- out of memory ---------------------------------------------------------- */
+
+/* Builds g -> c with a track on c, duplicates g and animates the copy, with
+ * whatever allocation the test made fail. Every call must return M3G_OK or
+ * M3G_NO_MEMORY, a failed call must leave its objects as they were, and
+ * everything is released at the end. Returns true when no allocation failed. */
+bool build_scene_under_oom() {
+    const long failed_before = failed_allocations();
+    m3g_group *g = nullptr, *c = nullptr;
+    m3g_keyframe_sequence *ks = nullptr;
+    m3g_animation_controller *ac = nullptr;
+    m3g_animation_track *t = nullptr;
+    m3g_object *d = nullptr;
+    auto ok = [](m3g_status st) {
+        EXPECT_TRUE(st == M3G_OK || st == M3G_NO_MEMORY) << "status " << st;
+        return st == M3G_OK;
+    };
+    bool good = ok(m3g_group_create(&g));
+    if (good) good = ok(m3g_group_create(&c));
+    if (good) {
+        good = ok(m3g_group_add_child(g, nd(c)));
+        if (!good) {
+            EXPECT_EQ(m3g_group_get_child_count(g), 0);
+            EXPECT_EQ(m3g_node_get_parent(nd(c)), nullptr);
+            EXPECT_EQ(m3g_object_get_ref_count(M3G_OBJECT(c)), 1);
+        }
+    }
+    if (good) good = ok(m3g_keyframe_sequence_create(2, 3, M3G_LINEAR, &ks));
+    if (good) {
+        const float v0[3] = {0, 0, 0}, v1[3] = {10, 0, 0};
+        EXPECT_EQ(m3g_keyframe_sequence_set_keyframe(ks, 0, 0, v0, 3), M3G_OK);
+        EXPECT_EQ(m3g_keyframe_sequence_set_keyframe(ks, 1, 10, v1, 3), M3G_OK);
+        EXPECT_EQ(m3g_keyframe_sequence_set_duration(ks, 10), M3G_OK);
+        good = ok(m3g_animation_controller_create(&ac));
+    }
+    if (good) good = ok(m3g_animation_track_create(ks, M3G_TRANSLATION, &t));
+    if (good) {
+        m3g_animation_track_set_controller(t, ac);
+        good = ok(m3g_object_add_animation_track(M3G_OBJECT(c), t));
+        if (!good) {
+            EXPECT_EQ(m3g_object_get_animation_track_count(M3G_OBJECT(c)), 0);
+            EXPECT_EQ(m3g_object_get_ref_count(M3G_OBJECT(t)), 1);
+        }
+    }
+    if (good) {
+        good = ok(m3g_object_duplicate(M3G_OBJECT(g), &d));
+        if (!good) {
+            EXPECT_EQ(m3g_group_get_child_count(g), 1); // original intact
+        }
+    }
+    if (good) {
+        // the header lists no M3G_NO_MEMORY for animate(); lazily built caches
+        // may still need memory, so it is accepted here (see the report)
+        good = ok(m3g_object_animate(d, 5, nullptr));
+        if (good) {
+            m3g_node *dc = nullptr;
+            EXPECT_EQ(m3g_group_get_child(m3g_as_group(d), 0, &dc), M3G_OK);
+            if (dc) {
+                EXPECT_VEC_NEAR(translation(M3G_OBJECT(dc)), kEps, 5, 0, 0);
+            }
+        }
+    }
+    m3g_object_unref(d);
+    m3g_object_unref(M3G_OBJECT(t));
+    m3g_object_unref(M3G_OBJECT(ac));
+    m3g_object_unref(M3G_OBJECT(ks));
+    m3g_object_unref(M3G_OBJECT(c));
+    m3g_object_unref(M3G_OBJECT(g));
+    return failed_allocations() == failed_before;
+}
+
+TEST_F(Object3DTest, OutOfMemoryAtEveryAllocation) {
+    // Fail the 1st, 2nd, ... allocation in turn until the whole build runs
+    // through without hitting the failure. The fixture checks for leaks.
+    bool completed = false;
+    long n = 0;
+    for (; n < 500 && !completed; ++n) {
+        SCOPED_TRACE(::testing::Message() << "failing allocation #" << n);
+        fail_allocation_after(n);
+        completed = build_scene_under_oom();
+        stop_failing_allocations();
+        EXPECT_EQ(live_blocks(), 0);
+        if (::testing::Test::HasFatalFailure()) return;
+    }
+    EXPECT_TRUE(completed);
+    EXPECT_GT(n, 5); // the build needs several allocations
+}
+
 } // namespace
