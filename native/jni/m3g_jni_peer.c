@@ -119,7 +119,9 @@ JNIEXPORT void JNICALL JNI_OnUnload(JavaVM *vm, void *reserved)
 
 m3g_object *m3gjni_object(JNIEnv *env, jobject peer)
 {
-    if (peer == NULL) {
+    /* With an exception already pending (an earlier argument was refused)
+     * no further JNI call is allowed: give up quietly, the caller checks. */
+    if (peer == NULL || (*env)->ExceptionCheck(env)) {
         return NULL;
     }
     m3g_object *o = m3gjni_from_handle((*env)->GetLongField(env, peer, g_handle_field));
