@@ -26,8 +26,8 @@ foreach(src IN LISTS M3G_JAVA_TEST_SOURCES)
   get_filename_component(cls ${src} NAME_WE)
   if(cls MATCHES "Test$")
     add_test(NAME java_${cls}
-             COMMAND ${Java_JAVA_EXECUTABLE} -Xcheck:jni -cp ${_cp}
-                     org.junit.runner.JUnitCore m3gtest.${cls})
+             COMMAND ${CMAKE_COMMAND} -DJAVA=${Java_JAVA_EXECUTABLE} -DCLASSPATH=${_cp}
+                     -DCLASS=m3gtest.${cls} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_junit.cmake)
     set_tests_properties(java_${cls} PROPERTIES TIMEOUT 300 LABELS java)
   endif()
 endforeach()
