@@ -24,7 +24,12 @@ set_target_properties(m3gjni PROPERTIES
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
   # Export only the JNI entry points (JNIEXPORT); keep the core's symbols
   # private so the .so cannot clash with another libm3g in the process.
-  target_link_options(m3gjni PRIVATE "LINKER:--exclude-libs,ALL" "LINKER:--no-undefined")
+  target_link_options(m3gjni PRIVATE "LINKER:--exclude-libs,ALL")
+  # Catch a missing core symbol at link time, not at System.load (sanitizer
+  # runtimes may be left for the executable to provide, so not with them).
+  if(NOT M3G_SANITIZE)
+    target_link_options(m3gjni PRIVATE "LINKER:--no-undefined")
+  endif()
 endif()
 
 # <os>-<arch> folder name used inside the jar; must match
