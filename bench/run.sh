@@ -3,7 +3,7 @@
 # every benchmark: bench_animate, bench_sequence and, when the jar is built,
 # the Java AnimateBench. Arguments go to every benchmark (e.g. --quick,
 # --cell-ms=100, --runs=7). Prints figures only; never fails on speed.
-# About 1.5-2 minutes on a 2-core machine (build included).
+# About 1 minute on a 2-core machine (build included; 3 x ~16 s of figures).
 set -eu
 
 root=$(cd "$(dirname "$0")/.." && pwd)
