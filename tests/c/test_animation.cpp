@@ -519,6 +519,36 @@ TEST_F(AnimationTest, Section9StartEqualsEndIsAlwaysActive) {
     EXPECT_VEC_NEAR(translation(g.obj()), 0.0f, 1, 2, 3);
 }
 
+TEST_F(AnimationTest, InactiveBeforeStartReportedEvenWithWeightZero) {
+    // §3 lists "inactive -> time until start" before "weight <= 0 -> INF":
+    // interval [100,200), weight 0, at 40 -> 60.
+    Ref<m3g_group> g = make_group();
+    Ref<m3g_keyframe_sequence> s = constant_seq({1, 2, 3});
+    Ref<m3g_animation_controller> c = controller_with_weight(0.0f);
+    ASSERT_EQ(m3g_animation_controller_set_active_interval(c, 100, 200), M3G_OK);
+    Ref<m3g_animation_track> t = attach(g.obj(), s, M3G_TRANSLATION, c);
+    EXPECT_EQ(animate_ok(g.obj(), 40), 60);
+    EXPECT_EQ(animate_ok(g.obj(), 150), INF); // active, weight 0
+    EXPECT_VEC_NEAR(translation(g.obj()), 0.0f, 0, 0, 0);
+}
+
+TEST_F(AnimationTest, ExtremeIntervals) {
+    // start - w and end - w beyond 32 bits: validities stay positive.
+    Ref<m3g_group> g = make_group();
+    Ref<m3g_keyframe_sequence> s = constant_seq({1, 2, 3});
+    Ref<m3g_animation_controller> c = make_controller();
+    ASSERT_EQ(m3g_animation_controller_set_active_interval(c, INT32_MAX - 1, INT32_MAX), M3G_OK);
+    Ref<m3g_animation_track> t = attach(g.obj(), s, M3G_TRANSLATION, c);
+    EXPECT_GT(animate_ok(g.obj(), INT32_MIN), 0); // inactive: INT32_MAX - 1 - INT32_MIN to go
+    EXPECT_VEC_NEAR(translation(g.obj()), 0.0f, 0, 0, 0);
+    EXPECT_EQ(animate_ok(g.obj(), INT32_MAX - 1), 1); // active for 1 more
+    EXPECT_VEC_NEAR(translation(g.obj()), 0.0f, 1, 2, 3);
+    ASSERT_EQ(m3g_animation_controller_set_active_interval(c, INT32_MIN, INT32_MAX), M3G_OK);
+    m3g_transformable_set_translation(tf(g), 0, 0, 0);
+    EXPECT_GT(animate_ok(g.obj(), INT32_MIN), 0); // active: end - w = 2^32 - 1
+    EXPECT_VEC_NEAR(translation(g.obj()), 0.0f, 1, 2, 3);
+}
+
 /* ---- controller time mapping in animate ------------------------------------ */
 
 TEST_F(AnimationTest, ControllerMapsWorldToSequenceTime) {

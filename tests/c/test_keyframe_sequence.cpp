@@ -620,6 +620,84 @@ TEST_F(KeyframeSequenceTest, SplineCoincidentKeysStayFinite) {
     EXPECT_VEC_NEAR(sample(ks, 15), kEps, 37.5f);
 }
 
+TEST_F(KeyframeSequenceTest, SplineTwoKeysLoop) {
+    // 0@0 -> 0, 10@10 -> 10, D=20, LOOP: pred(0) = succ(0) = 1 and vice versa, so
+    // T0 = (v1 - v1)/2 = 0 and T1 = (v0 - v0)/2 = 0: plain Hermite with zero tangents.
+    // 2: s=.2, h01 = -2(.008) + 3(.04) = .104 -> 1.04;  5: 5;  15: seg 1 -> 0, s=.5 -> 5;
+    // 12: s=.2, h00 = 1 - .104 = .896 -> 8.96.
+    Ref<m3g_keyframe_sequence> ks = make_seq(2, 1, M3G_SPLINE);
+    key(ks, 0, 0, {0});
+    key(ks, 1, 10, {10});
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(ks, 20), M3G_OK);
+    ASSERT_EQ(m3g_keyframe_sequence_set_repeat_mode(ks, M3G_LOOP), M3G_OK);
+    EXPECT_VEC_NEAR(sample(ks, 2), kEps, 1.04f);
+    EXPECT_VEC_NEAR(sample(ks, 5), kEps, 5);
+    EXPECT_VEC_NEAR(sample(ks, 12), kEps, 8.96f);
+    EXPECT_VEC_NEAR(sample(ks, 15), kEps, 5);
+}
+
+/* SPLINE over the wrapped valid range 3..1 (keys 3: 10->3, 0: 30->0, 1: 40->1;
+ * key 2 at 45 -> 99 is outside). Tangents follow the range order. */
+Ref<m3g_keyframe_sequence> wrapped_range_spline(int mode) {
+    Ref<m3g_keyframe_sequence> ks = make_seq(4, 1, M3G_SPLINE);
+    key(ks, 0, 30, {0});
+    key(ks, 1, 40, {1});
+    key(ks, 2, 45, {99});
+    key(ks, 3, 10, {3});
+    EXPECT_EQ(m3g_keyframe_sequence_set_duration(ks, 50), M3G_OK);
+    EXPECT_EQ(m3g_keyframe_sequence_set_valid_range(ks, 3, 1), M3G_OK);
+    EXPECT_EQ(m3g_keyframe_sequence_set_repeat_mode(ks, mode), M3G_OK);
+    return ks;
+}
+
+TEST_F(KeyframeSequenceTest, SplineWrappedRangeConstant) {
+    // Ends (keys 3 and 1) have zero tangents. Key 0: T0 = (v1 - v3)/2 = (1 - 3)/2 = -1,
+    // Δprev = 30 - 10 = 20, Δ0 = 40 - 30 = 10: F- = 40/30, F+ = 20/30 -> T0- = -4/3, T0+ = -2/3.
+    // 20: seg 3->0, s=.5: h00*3 + h11*T0- = 1.5 + (-.125)(-4/3) = 1.666667
+    // 35: seg 0->1, s=.5: h01*1 + h10*T0+ = .5 + .125(-2/3) = .416667
+    Ref<m3g_keyframe_sequence> ks = wrapped_range_spline(M3G_CONSTANT);
+    EXPECT_VEC_NEAR(sample(ks, 5), kEps, 3);
+    EXPECT_VEC_NEAR(sample(ks, 20), kEps, 1.666667f);
+    EXPECT_VEC_NEAR(sample(ks, 30), kEps, 0);
+    EXPECT_VEC_NEAR(sample(ks, 35), kEps, 0.416667f);
+    EXPECT_VEC_NEAR(sample(ks, 45), kEps, 1);
+}
+
+TEST_F(KeyframeSequenceTest, SplineWrappedRangeLoop) {
+    // Wrap segment 1 -> 3 runs 40 -> 60 (Δ = (50-40)+10 = 20).
+    // Key 3: pred 1, succ 0: T3 = (0 - 1)/2 = -.5; Δprev = 20, Δ3 = 20 -> F = 1.
+    // Key 0: as in CONSTANT: T0- = -4/3, T0+ = -2/3.
+    // Key 1: pred 0, succ 3: T1 = (3 - 0)/2 = 1.5; Δprev = 10, Δ1 = 20: F- = 2/3, F+ = 4/3
+    //   -> T1- = 1, T1+ = 2.
+    // 20: seg 3->0, s=.5: 1.5 + .125(-.5) - .125(-4/3) = 1.604167
+    // 35: seg 0->1, s=.5: .5 + .125(-2/3) - .125(1) = .291667
+    // 50: seg 1->3, s=.5: .5*1 + .5*3 + .125*2 - .125(-.5) = 2.3125; 0 -> t'=50 likewise
+    Ref<m3g_keyframe_sequence> ks = wrapped_range_spline(M3G_LOOP);
+    EXPECT_VEC_NEAR(sample(ks, 20), kEps, 1.604167f);
+    EXPECT_VEC_NEAR(sample(ks, 35), kEps, 0.291667f);
+    EXPECT_VEC_NEAR(sample(ks, 50), kEps, 2.3125f);
+    EXPECT_VEC_NEAR(sample(ks, 0), kEps, 2.3125f);
+    EXPECT_VEC_NEAR(sample(ks, 10), kEps, 3);
+}
+
+TEST_F(KeyframeSequenceTest, SingleKeyValidRange) {
+    // keys 0@0 -> 1, 1@5 -> 2, 2@9 -> 3; range 1..1: only key 1 (5 -> 2) counts.
+    Ref<m3g_keyframe_sequence> ks = make_seq(3, 1, M3G_LINEAR);
+    key(ks, 0, 0, {1});
+    key(ks, 1, 5, {2});
+    key(ks, 2, 9, {3});
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(ks, 10), M3G_OK);
+    ASSERT_EQ(m3g_keyframe_sequence_set_valid_range(ks, 1, 1), M3G_OK);
+    int32_t v = 0;
+    EXPECT_VEC_NEAR(sample(ks, 0, &v), 0.0f, 2);
+    EXPECT_EQ(v, 5);
+    EXPECT_VEC_NEAR(sample(ks, 7, &v), 0.0f, 2);
+    EXPECT_EQ(v, INF);
+    ASSERT_EQ(m3g_keyframe_sequence_set_repeat_mode(ks, M3G_LOOP), M3G_OK);
+    EXPECT_VEC_NEAR(sample(ks, 0), 0.0f, 2);
+    EXPECT_VEC_NEAR(sample(ks, 9), 0.0f, 2);
+}
+
 /* ---- SLERP ------------------------------------------------------------------ */
 
 TEST_F(KeyframeSequenceTest, SlerpQuarterTurn) {

@@ -596,6 +596,30 @@ TEST_F(Object3DTest, DuplicateAnimationTrackSharesSequenceAndController) {
     EXPECT_EQ(m3g_object_get_ref_count(c.obj()), 3);
 }
 
+TEST_F(Object3DTest, DuplicateAnimatesIndependently) {
+    // g -> c, c has a TRANSLATION track (0@0 -> 0, 10@10 -> (10,0,0)).
+    // Animating the copy at 5 moves the copied child to (5,0,0) and leaves the
+    // original child alone (the shared track only says what to animate).
+    Ref<m3g_group> g = make_group();
+    Ref<m3g_group> c = make_group();
+    ASSERT_EQ(m3g_group_add_child(g, nd(c)), M3G_OK);
+    Ref<m3g_keyframe_sequence> ks = make_seq(2, 3, M3G_LINEAR);
+    key(ks, 0, 0, {0, 0, 0});
+    key(ks, 1, 10, {10, 0, 0});
+    ASSERT_EQ(m3g_keyframe_sequence_set_duration(ks, 10), M3G_OK);
+    Ref<m3g_animation_controller> ac = make_controller();
+    Ref<m3g_animation_track> t = make_track(ks, M3G_TRANSLATION, ac);
+    ASSERT_EQ(m3g_object_add_animation_track(c.obj(), t), M3G_OK);
+    Ref<m3g_object> d;
+    ASSERT_EQ(m3g_object_duplicate(g.obj(), d.out()), M3G_OK);
+    ASSERT_EQ(m3g_object_animate(d.get(), 5, nullptr), M3G_OK);
+    m3g_node *dc = nullptr;
+    ASSERT_EQ(m3g_group_get_child(m3g_as_group(d.get()), 0, &dc), M3G_OK);
+    EXPECT_VEC_NEAR(translation(M3G_OBJECT(dc)), kEps, 5, 0, 0);
+    EXPECT_VEC_NEAR(translation(c.obj()), 0.0f, 0, 0, 0);
+    EXPECT_EQ(m3g_object_get_animation_track_count(M3G_OBJECT(dc)), 1);
+}
+
 /* ---- animation tracks ------------------------------------------------------ */
 
 TEST_F(Object3DTest, AddTrackNull) {
