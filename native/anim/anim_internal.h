@@ -88,8 +88,8 @@ extern const m3g_class m3g_class_keyframe_sequence;
 extern const m3g_class m3g_class_animation_controller;
 extern const m3g_class m3g_class_animation_track;
 
-/* Applies obj's own tracks, then animates what it references (section 4).
- * *validity is lowered, never raised. */
+/* Applies obj's own tracks, then animates its animated references (section
+ * 4). *validity is lowered, never raised. */
 m3g_status m3g_animate_object(m3g_object *obj, int32_t world_time, int32_t *validity);
 
 #endif

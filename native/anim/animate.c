@@ -46,6 +46,7 @@ m3g_status m3g_object_add_animation_track(m3g_object *obj, m3g_animation_track *
         obj->tracks[pos] = obj->tracks[pos - 1];
     obj->tracks[pos] = (m3g_animation_track *)m3g_object_ref(&track->base);
     obj->track_count++;
+    m3g_object_touch(obj);
     return M3G_OK;
 }
 
@@ -59,6 +60,7 @@ void m3g_object_remove_animation_track(m3g_object *obj, m3g_animation_track *tra
             memmove(obj->tracks + i, obj->tracks + i + 1,
                     (size_t)(obj->track_count - i - 1) * sizeof *obj->tracks);
             obj->track_count--;
+            m3g_object_touch(obj);
             m3g_object_unref(&track->base);
             return;
         }
@@ -172,13 +174,23 @@ static m3g_status apply_tracks(m3g_object *obj, int32_t t, int32_t *validity)
 
 m3g_status m3g_animate_object(m3g_object *obj, int32_t world_time, int32_t *validity)
 {
+    const m3g_class *cls = obj->cls;
+    int i, n;
     if (obj->track_count) {
         m3g_status st = apply_tracks(obj, world_time, validity);
         if (st != M3G_OK)
             return st;
     }
-    return obj->cls->animate_references ? obj->cls->animate_references(obj, world_time, validity)
-                                        : M3G_OK;
+    n = cls->animated_reference_count ? cls->animated_reference_count(obj) : 0;
+    for (i = 0; i < n; i++) {
+        m3g_object *ref = cls->animated_reference(obj, i);
+        if (ref) {
+            m3g_status st = m3g_animate_object(ref, world_time, validity);
+            if (st != M3G_OK)
+                return st;
+        }
+    }
+    return M3G_OK;
 }
 
 m3g_status m3g_object_animate(m3g_object *obj, int32_t world_time, int32_t *validity)

@@ -2,8 +2,10 @@
 #include "anim_internal.h"
 
 const m3g_class m3g_class_animation_controller = {
-    M3G_CLASS_ANIMATION_CONTROLLER, "AnimationController", &m3g_class_object3d,
-    sizeof(m3g_animation_controller), NULL, NULL, NULL, NULL, NULL, NULL,
+    .id = M3G_CLASS_ANIMATION_CONTROLLER,
+    .name = "AnimationController",
+    .base = &m3g_class_object3d,
+    .size = sizeof(m3g_animation_controller),
 };
 
 m3g_animation_controller *m3g_as_animation_controller(m3g_object *obj)

@@ -34,9 +34,13 @@ static m3g_status track_duplicate(m3g_object *src, m3g_object *dst)
 }
 
 const m3g_class m3g_class_animation_track = {
-    M3G_CLASS_ANIMATION_TRACK, "AnimationTrack", &m3g_class_object3d,
-    sizeof(m3g_animation_track), track_destroy, track_references, track_duplicate, NULL, NULL,
-    NULL,
+    .id = M3G_CLASS_ANIMATION_TRACK,
+    .name = "AnimationTrack",
+    .base = &m3g_class_object3d,
+    .size = sizeof(m3g_animation_track),
+    .destroy = track_destroy,
+    .get_references = track_references,
+    .duplicate = track_duplicate,
 };
 
 m3g_animation_track *m3g_as_animation_track(m3g_object *obj)

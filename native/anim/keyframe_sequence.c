@@ -54,8 +54,12 @@ static m3g_status ks_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
 }
 
 const m3g_class m3g_class_keyframe_sequence = {
-    M3G_CLASS_KEYFRAME_SEQUENCE, "KeyframeSequence", &m3g_class_object3d,
-    sizeof(m3g_keyframe_sequence), ks_destroy, NULL, ks_duplicate, NULL, NULL, NULL,
+    .id = M3G_CLASS_KEYFRAME_SEQUENCE,
+    .name = "KeyframeSequence",
+    .base = &m3g_class_object3d,
+    .size = sizeof(m3g_keyframe_sequence),
+    .destroy = ks_destroy,
+    .duplicate = ks_duplicate,
 };
 
 m3g_keyframe_sequence *m3g_as_keyframe_sequence(m3g_object *obj)

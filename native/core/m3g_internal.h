@@ -42,9 +42,11 @@ struct m3g_class {
     /* Writes a blended animation value (`count` components, count valid for
      * the property) with the class's clamping rules. */
     void (*apply_animation)(m3g_object *obj, int property, const float *value, int count);
-    /* Animates the objects this one references (spec section 4), lowering
-     * *validity. NULL: none. */
-    m3g_status (*animate_references)(m3g_object *obj, int32_t world_time, int32_t *validity);
+    /* The objects animate() follows from this one (spec section 4), in
+     * order: count, then each by index (NULL entries are skipped). Whoever
+     * changes what these return calls m3g_object_touch. NULL: none. */
+    int (*animated_reference_count)(m3g_object *obj);
+    m3g_object *(*animated_reference)(m3g_object *obj, int index);
 };
 
 /* --- object header -------------------------------------------------------- */
@@ -60,6 +62,7 @@ struct m3g_object {
     int anim_scratch_size;
     void *user_object;
     void *peer;
+    uint32_t generation; /* bumped by m3g_object_touch */
 };
 
 /* Allocates a zeroed object of cls->size with one reference. NULL on failure. */
@@ -68,6 +71,13 @@ m3g_object *m3g_object_new(const m3g_class *cls);
 int m3g_class_is(const m3g_class *cls, m3g_class_id id);
 
 extern const m3g_class m3g_class_object3d;
+
+/* Records that obj's animation structure changed: its tracks, or the objects
+ * its animated_reference entry returns. Cheap; call it on every such change. */
+static inline void m3g_object_touch(m3g_object *obj)
+{
+    obj->generation++;
+}
 
 /* Small helpers */
 static inline float m3g_clampf(float x, float lo, float hi)

@@ -6,7 +6,8 @@
 #include "m3g_internal.h"
 
 const m3g_class m3g_class_object3d = {
-    M3G_CLASS_OBJECT3D, "Object3D", NULL, 0, NULL, NULL, NULL, NULL, NULL, NULL,
+    .id = M3G_CLASS_OBJECT3D,
+    .name = "Object3D",
 };
 
 static m3g_user_object_hooks g_user_hooks;

@@ -2,9 +2,17 @@
 #include "scene_internal.h"
 
 const m3g_class m3g_class_group = {
-    M3G_CLASS_GROUP, "Group", &m3g_class_node, sizeof(m3g_group),
-    m3g_group_destroy, m3g_group_references, m3g_group_duplicate,
-    m3g_node_is_compatible, m3g_node_apply_animation, m3g_group_animate_references,
+    .id = M3G_CLASS_GROUP,
+    .name = "Group",
+    .base = &m3g_class_node,
+    .size = sizeof(m3g_group),
+    .destroy = m3g_group_destroy,
+    .get_references = m3g_group_references,
+    .duplicate = m3g_group_duplicate,
+    .is_compatible = m3g_node_is_compatible,
+    .apply_animation = m3g_node_apply_animation,
+    .animated_reference_count = m3g_group_animated_reference_count,
+    .animated_reference = m3g_group_animated_reference,
 };
 
 m3g_group *m3g_as_group(m3g_object *obj)
@@ -61,6 +69,7 @@ static m3g_status append_child(m3g_group *g, m3g_node *child)
     }
     g->children[g->child_count++] = (m3g_node *)m3g_object_ref((m3g_object *)child);
     child->parent = &g->node;
+    m3g_object_touch(&g->node.transformable.base);
     return M3G_OK;
 }
 
@@ -86,16 +95,14 @@ m3g_status m3g_group_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
     return M3G_OK;
 }
 
-m3g_status m3g_group_animate_references(m3g_object *obj, int32_t t, int32_t *validity)
+int m3g_group_animated_reference_count(m3g_object *obj)
 {
-    m3g_group *g = (m3g_group *)obj;
-    int i;
-    for (i = 0; i < g->child_count; i++) {
-        m3g_status st = m3g_animate_object((m3g_object *)g->children[i], t, validity);
-        if (st != M3G_OK)
-            return st;
-    }
-    return M3G_OK;
+    return ((m3g_group *)obj)->child_count;
+}
+
+m3g_object *m3g_group_animated_reference(m3g_object *obj, int index)
+{
+    return (m3g_object *)((m3g_group *)obj)->children[index];
 }
 
 m3g_status m3g_group_add_child(m3g_group *g, m3g_node *child)
@@ -125,6 +132,7 @@ m3g_status m3g_group_remove_child(m3g_group *g, m3g_node *child)
                     (size_t)(g->child_count - i - 1) * sizeof *g->children);
             g->child_count--;
             child->parent = NULL;
+            m3g_object_touch(&g->node.transformable.base);
             m3g_object_unref((m3g_object *)child);
             break;
         }

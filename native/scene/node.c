@@ -2,9 +2,14 @@
 #include "scene_internal.h"
 #include <math.h>
 
+/* Abstract: concrete nodes chain to these entries. */
 const m3g_class m3g_class_node = {
-    M3G_CLASS_NODE, "Node", &m3g_class_transformable, 0,
-    NULL, NULL, m3g_node_duplicate, m3g_node_is_compatible, m3g_node_apply_animation, NULL,
+    .id = M3G_CLASS_NODE,
+    .name = "Node",
+    .base = &m3g_class_transformable,
+    .duplicate = m3g_node_duplicate,
+    .is_compatible = m3g_node_is_compatible,
+    .apply_animation = m3g_node_apply_animation,
 };
 
 m3g_node *m3g_as_node(m3g_object *obj)

@@ -63,6 +63,7 @@ m3g_status m3g_node_duplicate(m3g_object *src, m3g_object *dst);
 void m3g_group_destroy(m3g_object *obj);
 int m3g_group_references(m3g_object *obj, m3g_object **refs);
 m3g_status m3g_group_duplicate(m3g_object *src, m3g_object *dst);
-m3g_status m3g_group_animate_references(m3g_object *obj, int32_t t, int32_t *validity);
+int m3g_group_animated_reference_count(m3g_object *obj);
+m3g_object *m3g_group_animated_reference(m3g_object *obj, int index);
 
 #endif

@@ -2,9 +2,13 @@
 #include "scene_internal.h"
 #include <math.h>
 
+/* Abstract: Node and Texture2D chain to these entries. */
 const m3g_class m3g_class_transformable = {
-    M3G_CLASS_TRANSFORMABLE, "Transformable", &m3g_class_object3d, 0,
-    NULL, NULL, NULL, m3g_transformable_is_compatible, m3g_transformable_apply_animation, NULL,
+    .id = M3G_CLASS_TRANSFORMABLE,
+    .name = "Transformable",
+    .base = &m3g_class_object3d,
+    .is_compatible = m3g_transformable_is_compatible,
+    .apply_animation = m3g_transformable_apply_animation,
 };
 
 m3g_transformable *m3g_as_transformable(m3g_object *obj)

@@ -37,20 +37,37 @@ static m3g_status world_duplicate(m3g_object *src, m3g_object *dst)
     return m3g_group_duplicate(src, dst);
 }
 
-static m3g_status world_animate_references(m3g_object *obj, int32_t t, int32_t *validity)
+/* Children, then the background. */
+static int world_animated_reference_count(m3g_object *obj)
+{
+    return m3g_group_animated_reference_count(obj) + 1;
+}
+
+static m3g_object *world_animated_reference(m3g_object *obj, int index)
 {
     m3g_world *w = (m3g_world *)obj;
-    m3g_status st = m3g_group_animate_references(obj, t, validity);
-    if (st == M3G_OK && w->background)
-        st = m3g_animate_object(w->background, t, validity);
-    return st;
+    return index < w->group.child_count ? m3g_group_animated_reference(obj, index)
+                                        : w->background;
 }
 
 const m3g_class m3g_class_world = {
-    M3G_CLASS_WORLD, "World", &m3g_class_group, sizeof(m3g_world),
-    world_destroy, world_references, world_duplicate,
-    m3g_node_is_compatible, m3g_node_apply_animation, world_animate_references,
+    .id = M3G_CLASS_WORLD,
+    .name = "World",
+    .base = &m3g_class_group,
+    .size = sizeof(m3g_world),
+    .destroy = world_destroy,
+    .get_references = world_references,
+    .duplicate = world_duplicate,
+    .is_compatible = m3g_node_is_compatible,
+    .apply_animation = m3g_node_apply_animation,
+    .animated_reference_count = world_animated_reference_count,
+    .animated_reference = world_animated_reference,
 };
+
+static m3g_object *obj_of_world(m3g_world *w)
+{
+    return &w->group.node.transformable.base;
+}
 
 m3g_world *m3g_as_world(m3g_object *obj)
 {
@@ -96,6 +113,7 @@ m3g_status m3g_world_set_background(m3g_world *w, m3g_background *background)
     m3g_object_ref(b);
     m3g_object_unref(w->background);
     w->background = b;
+    m3g_object_touch(obj_of_world(w));
     return M3G_OK;
 }
 
