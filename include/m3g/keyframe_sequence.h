@@ -65,7 +65,8 @@ M3G_API int m3g_keyframe_sequence_get_repeat_mode(const m3g_keyframe_sequence *k
  * sequence units during which the value stays the same (1 while
  * interpolating, M3G_VALIDITY_INFINITE when constant from here on).
  * Errors: M3G_NULL_POINTER (out NULL); M3G_INVALID_VALUE (out_count <
- * component_count); M3G_INVALID_OPERATION (invalid sequence).
+ * component_count); M3G_INVALID_OPERATION (invalid sequence); M3G_NO_MEMORY
+ * (the first sample after a change could not build the caches).
  */
 M3G_API m3g_status m3g_keyframe_sequence_sample(m3g_keyframe_sequence *ks, int32_t time,
                                                 float *out, int out_count, int32_t *validity);

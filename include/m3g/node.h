@@ -28,8 +28,10 @@ M3G_API int32_t m3g_node_get_scope(const m3g_node *n);
 /* Borrowed parent, or NULL. */
 M3G_API m3g_node *m3g_node_get_parent(const m3g_node *n);
 /*
- * *out <- the transform from n's coordinates to target's; *found is 0 (and
- * out unchanged) when the two have no common ancestor.
+ * *out <- the transform from n's coordinates to target's; *found (may be
+ * NULL) is 1 on success, 0 (out unchanged) when the two have no common
+ * ancestor or on error. Transforms above the common ancestor, such as a
+ * World's own, are not involved.
  * Errors: M3G_NULL_POINTER (target or out NULL), M3G_ARITHMETIC (a transform
  * on the path from target up to the common ancestor is singular).
  */

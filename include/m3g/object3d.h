@@ -22,13 +22,14 @@ M3G_API m3g_class_id m3g_object_get_class(const m3g_object *obj);
 /* True (1) when obj is an instance of `cls` or of a class derived from it. */
 M3G_API int m3g_object_is_instance(const m3g_object *obj, m3g_class_id cls);
 
+/* The user ID is 0 on creation. */
 M3G_API int32_t m3g_object_get_user_id(const m3g_object *obj);
 M3G_API void m3g_object_set_user_id(m3g_object *obj, int32_t user_id);
 
 /*
  * User object: an opaque pointer the library keeps but never looks into.
  * `release(user, ctx)` (may be NULL) is called when the user object is
- * replaced and when obj is destroyed. A duplicate stores
+ * replaced by a different one and when obj is destroyed, never with NULL. A duplicate stores
  * `retain(user, ctx)` (the same pointer when retain is NULL), so a binding
  * can hand each holder its own handle.
  */
@@ -69,8 +70,10 @@ M3G_API m3g_status m3g_object_get_animation_track(const m3g_object *obj, int ind
  * section 4) at `world_time`. *validity (may be NULL) receives the time in
  * world units during which the animated values stay valid
  * (M3G_VALIDITY_INFINITE: never change).
- * Errors: M3G_INVALID_OPERATION (an invalid KeyframeSequence was reached;
- * values already written stay written).
+ * Errors: M3G_NULL_POINTER (obj NULL); M3G_INVALID_OPERATION (an invalid
+ * KeyframeSequence was reached; values already written stay written);
+ * M3G_NO_MEMORY (the first sample of a sequence after a change could not
+ * build its caches). No other call allocates here.
  */
 M3G_API m3g_status m3g_object_animate(m3g_object *obj, int32_t world_time, int32_t *validity);
 
