@@ -89,16 +89,35 @@ typedef struct m3g_node m3g_node;
 typedef struct m3g_group m3g_group;
 typedef struct m3g_world m3g_world;
 typedef struct m3g_camera m3g_camera;
+typedef struct m3g_light m3g_light;
 typedef struct m3g_background m3g_background;
+typedef struct m3g_fog m3g_fog;
 typedef struct m3g_keyframe_sequence m3g_keyframe_sequence;
 typedef struct m3g_animation_controller m3g_animation_controller;
 typedef struct m3g_animation_track m3g_animation_track;
+typedef struct m3g_appearance m3g_appearance;
+typedef struct m3g_compositing_mode m3g_compositing_mode;
+typedef struct m3g_polygon_mode m3g_polygon_mode;
+typedef struct m3g_material m3g_material;
+typedef struct m3g_image2d m3g_image2d;
+typedef struct m3g_texture2d m3g_texture2d;
+typedef struct m3g_vertex_array m3g_vertex_array;
+typedef struct m3g_vertex_buffer m3g_vertex_buffer;
+typedef struct m3g_index_buffer m3g_index_buffer;
+typedef struct m3g_triangle_strip_array m3g_triangle_strip_array;
+typedef struct m3g_mesh m3g_mesh;
+typedef struct m3g_skinned_mesh m3g_skinned_mesh;
+typedef struct m3g_morphing_mesh m3g_morphing_mesh;
+typedef struct m3g_sprite3d m3g_sprite3d;
+typedef struct m3g_ray_intersection m3g_ray_intersection;
 
 /* Unchecked upcasts (a derived handle is always a valid base handle). */
 #define M3G_OBJECT(p) ((m3g_object *)(p))
 #define M3G_TRANSFORMABLE(p) ((m3g_transformable *)(p))
 #define M3G_NODE(p) ((m3g_node *)(p))
 #define M3G_GROUP(p) ((m3g_group *)(p))
+#define M3G_MESH(p) ((m3g_mesh *)(p))
+#define M3G_INDEX_BUFFER(p) ((m3g_index_buffer *)(p))
 
 /* KeyframeSequence */
 #define M3G_LINEAR 176

@@ -2,18 +2,9 @@
 # the top build folder (next to m3g.jar, where the jar looks first).
 find_package(JNI REQUIRED)
 
-add_library(m3gjni SHARED
-  m3g_jni_errors.c
-  m3g_jni_peer.c
-  object3d_jni.c
-  transform_jni.c
-  transformable_jni.c
-  node_jni.c
-  group_jni.c
-  world_jni.c
-  keyframe_sequence_jni.c
-  animation_controller_jni.c
-  animation_track_jni.c)
+# One *_jni.c per Java class plus the shared glue.
+file(GLOB M3G_JNI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
+add_library(m3gjni SHARED ${M3G_JNI_SOURCES})
 
 target_include_directories(m3gjni PRIVATE ${JNI_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(m3gjni PRIVATE m3g_static)

@@ -20,11 +20,29 @@ typedef struct peer_class {
     jmethodID ctor; /* (JZ)V: wrap an existing object, created = false */
 } peer_class;
 
+/* Every concrete class, in class-id order. */
 static peer_class g_classes[] = {
     {M3G_CLASS_ANIMATION_CONTROLLER, "javax/microedition/m3g/AnimationController", NULL, NULL},
     {M3G_CLASS_ANIMATION_TRACK, "javax/microedition/m3g/AnimationTrack", NULL, NULL},
+    {M3G_CLASS_APPEARANCE, "javax/microedition/m3g/Appearance", NULL, NULL},
+    {M3G_CLASS_BACKGROUND, "javax/microedition/m3g/Background", NULL, NULL},
+    {M3G_CLASS_CAMERA, "javax/microedition/m3g/Camera", NULL, NULL},
+    {M3G_CLASS_COMPOSITING_MODE, "javax/microedition/m3g/CompositingMode", NULL, NULL},
+    {M3G_CLASS_FOG, "javax/microedition/m3g/Fog", NULL, NULL},
+    {M3G_CLASS_POLYGON_MODE, "javax/microedition/m3g/PolygonMode", NULL, NULL},
     {M3G_CLASS_GROUP, "javax/microedition/m3g/Group", NULL, NULL},
+    {M3G_CLASS_IMAGE2D, "javax/microedition/m3g/Image2D", NULL, NULL},
+    {M3G_CLASS_TRIANGLE_STRIP_ARRAY, "javax/microedition/m3g/TriangleStripArray", NULL, NULL},
+    {M3G_CLASS_LIGHT, "javax/microedition/m3g/Light", NULL, NULL},
+    {M3G_CLASS_MATERIAL, "javax/microedition/m3g/Material", NULL, NULL},
+    {M3G_CLASS_MESH, "javax/microedition/m3g/Mesh", NULL, NULL},
+    {M3G_CLASS_MORPHING_MESH, "javax/microedition/m3g/MorphingMesh", NULL, NULL},
+    {M3G_CLASS_SKINNED_MESH, "javax/microedition/m3g/SkinnedMesh", NULL, NULL},
+    {M3G_CLASS_TEXTURE2D, "javax/microedition/m3g/Texture2D", NULL, NULL},
+    {M3G_CLASS_SPRITE3D, "javax/microedition/m3g/Sprite3D", NULL, NULL},
     {M3G_CLASS_KEYFRAME_SEQUENCE, "javax/microedition/m3g/KeyframeSequence", NULL, NULL},
+    {M3G_CLASS_VERTEX_ARRAY, "javax/microedition/m3g/VertexArray", NULL, NULL},
+    {M3G_CLASS_VERTEX_BUFFER, "javax/microedition/m3g/VertexBuffer", NULL, NULL},
     {M3G_CLASS_WORLD, "javax/microedition/m3g/World", NULL, NULL},
 };
 #define N_CLASSES (sizeof g_classes / sizeof g_classes[0])
@@ -91,8 +109,10 @@ JNIEXPORT jint JNICALL JNI_OnLoad(JavaVM *vm, void *reserved)
     for (size_t i = 0; i < N_CLASSES; i++) {
         jclass c = (*env)->FindClass(env, g_classes[i].name);
         if (c == NULL) {
-            drop_classes(env);
-            return JNI_ERR;
+            /* A class the jar does not carry yet: objects of it get no
+             * peer (m3gjni_peer throws), the rest of the library works. */
+            (*env)->ExceptionClear(env);
+            continue;
         }
         g_classes[i].ctor = (*env)->GetMethodID(env, c, "<init>", "(JZ)V");
         g_classes[i].cls = (jclass)(*env)->NewGlobalRef(env, c);
@@ -155,7 +175,7 @@ jobject m3gjni_peer(JNIEnv *env, m3g_object *obj)
             break;
         }
     }
-    if (pc == NULL) {
+    if (pc == NULL || pc->cls == NULL) {
         m3gjni_throw_internal(env, "Object3D", "no Java peer class for this native class");
         return NULL;
     }

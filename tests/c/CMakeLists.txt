@@ -1,13 +1,12 @@
 # C-level tests of the core (one GoogleTest executable per spec class).
 # find_package(GTest) and include(GoogleTest) are done by tests/CMakeLists.txt.
 
-set(M3G_C_TESTS
-  test_object3d
-  test_transform
-  test_transformable
-  test_node_group
-  test_keyframe_sequence
-  test_animation)
+file(GLOB M3G_C_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+set(M3G_C_TESTS)
+foreach(src ${M3G_C_TEST_SOURCES})
+  get_filename_component(t ${src} NAME_WE)
+  list(APPEND M3G_C_TESTS ${t})
+endforeach()
 
 foreach(t ${M3G_C_TESTS})
   add_executable(${t} ${t}.cpp)

@@ -1,0 +1,15 @@
+/* fog.h - Fog. (Declarations come with the scene-graph issue.) */
+#ifndef M3G_FOG_H
+#define M3G_FOG_H
+
+#include "m3g_types.h"
+#include "transform.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifdef __cplusplus
+}
+#endif
+#endif

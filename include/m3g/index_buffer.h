@@ -1,0 +1,15 @@
+/* index_buffer.h - IndexBuffer. (Declarations come with the scene-graph issue.) */
+#ifndef M3G_INDEX_BUFFER_H
+#define M3G_INDEX_BUFFER_H
+
+#include "m3g_types.h"
+#include "transform.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifdef __cplusplus
+}
+#endif
+#endif

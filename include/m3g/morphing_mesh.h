@@ -1,0 +1,15 @@
+/* morphing_mesh.h - MorphingMesh. (Declarations come with the scene-graph issue.) */
+#ifndef M3G_MORPHING_MESH_H
+#define M3G_MORPHING_MESH_H
+
+#include "m3g_types.h"
+#include "transform.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifdef __cplusplus
+}
+#endif
+#endif

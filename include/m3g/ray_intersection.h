@@ -1,0 +1,15 @@
+/* ray_intersection.h - RayIntersection. (Declarations come with the scene-graph issue.) */
+#ifndef M3G_RAY_INTERSECTION_H
+#define M3G_RAY_INTERSECTION_H
+
+#include "m3g_types.h"
+#include "transform.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifdef __cplusplus
+}
+#endif
+#endif

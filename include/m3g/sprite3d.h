@@ -1,0 +1,15 @@
+/* sprite3d.h - Sprite3D. (Declarations come with the scene-graph issue.) */
+#ifndef M3G_SPRITE3D_H
+#define M3G_SPRITE3D_H
+
+#include "m3g_types.h"
+#include "transform.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifdef __cplusplus
+}
+#endif
+#endif

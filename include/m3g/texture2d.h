@@ -1,0 +1,15 @@
+/* texture2d.h - Texture2D. (Declarations come with the scene-graph issue.) */
+#ifndef M3G_TEXTURE2D_H
+#define M3G_TEXTURE2D_H
+
+#include "m3g_types.h"
+#include "transform.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifdef __cplusplus
+}
+#endif
+#endif

@@ -1,0 +1,15 @@
+/* triangle_strip_array.h - TriangleStripArray. (Declarations come with the scene-graph issue.) */
+#ifndef M3G_TRIANGLE_STRIP_ARRAY_H
+#define M3G_TRIANGLE_STRIP_ARRAY_H
+
+#include "m3g_types.h"
+#include "transform.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#ifdef __cplusplus
+}
+#endif
+#endif
