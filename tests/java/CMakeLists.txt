@@ -27,7 +27,8 @@ foreach(src IN LISTS M3G_JAVA_TEST_SOURCES)
   if(cls MATCHES "Test$")
     add_test(NAME java_${cls}
              COMMAND ${CMAKE_COMMAND} -DJAVA=${Java_JAVA_EXECUTABLE} -DCLASSPATH=${_cp}
-                     -DCLASS=m3gtest.${cls} -P ${CMAKE_CURRENT_SOURCE_DIR}/run_junit.cmake)
+                     -DCLASS=m3gtest.${cls}
+                     -DM3G_API=${CMAKE_CURRENT_SOURCE_DIR}/resources/api.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/run_junit.cmake)
     set_tests_properties(java_${cls} PROPERTIES TIMEOUT 300 LABELS java)
   endif()
 endforeach()

@@ -1,7 +1,12 @@
 package m3gtest;
 
 import static org.junit.Assert.assertEquals;
+import static org.junit.Assert.assertNotNull;
 
+import java.io.BufferedReader;
+import java.io.FileInputStream;
+import java.io.IOException;
+import java.io.InputStreamReader;
 import java.lang.reflect.Constructor;
 import java.lang.reflect.Field;
 import java.lang.reflect.Member;
@@ -14,152 +19,41 @@ import java.util.TreeSet;
 import org.junit.Test;
 
 /**
- * The public and protected surface of the nine classes is exactly that of
- * /shared/spec/api.txt (copied below), less the members that need classes or
- * C calls that do not exist yet (NOT_YET).
+ * The public and protected surface of every class of the spec that the jar
+ * carries is exactly that of api.txt (a copy of /shared/spec/api.txt in
+ * tests/java/resources, passed as -Dm3g.api), less the members that wait for
+ * classes of later issues (NOT_YET). Classes not carried yet must be listed in
+ * NOT_YET_CLASSES, so a class can only appear complete.
  */
 public class ApiSurfaceTest {
 
-    /** The nine classes' entries of api.txt, verbatim. */
-    private static final String[] API = {
-        "public class AnimationController extends Object3D",
-        "  public AnimationController()",
-        "  public int getActiveIntervalEnd()",
-        "  public int getActiveIntervalStart()",
-        "  public float getPosition(int)",
-        "  public int getRefWorldTime()",
-        "  public float getSpeed()",
-        "  public float getWeight()",
-        "  public void setActiveInterval(int, int)",
-        "  public void setPosition(float, int)",
-        "  public void setSpeed(float, int)",
-        "  public void setWeight(float)",
-        "public class AnimationTrack extends Object3D",
-        "  public static final int ALPHA = 256",
-        "  public static final int AMBIENT_COLOR = 257",
-        "  public AnimationTrack(KeyframeSequence, int)",
-        "  public static final int COLOR = 258",
-        "  public static final int CROP = 259",
-        "  public static final int DENSITY = 260",
-        "  public static final int DIFFUSE_COLOR = 261",
-        "  public static final int EMISSIVE_COLOR = 262",
-        "  public static final int FAR_DISTANCE = 263",
-        "  public static final int FIELD_OF_VIEW = 264",
-        "  public static final int INTENSITY = 265",
-        "  public static final int MORPH_WEIGHTS = 266",
-        "  public static final int NEAR_DISTANCE = 267",
-        "  public static final int ORIENTATION = 268",
-        "  public static final int PICKABILITY = 269",
-        "  public static final int SCALE = 270",
-        "  public static final int SHININESS = 271",
-        "  public static final int SPECULAR_COLOR = 272",
-        "  public static final int SPOT_ANGLE = 273",
-        "  public static final int SPOT_EXPONENT = 274",
-        "  public static final int TRANSLATION = 275",
-        "  public static final int VISIBILITY = 276",
-        "  public AnimationController getController()",
-        "  public KeyframeSequence getKeyframeSequence()",
-        "  public int getTargetProperty()",
-        "  public void setController(AnimationController)",
-        "public class Group extends Node",
-        "  public Group()",
-        "  public void addChild(Node)",
-        "  public Node getChild(int)",
-        "  public int getChildCount()",
-        "  public boolean pick(int, float, float, Camera, RayIntersection)",
-        "  public boolean pick(int, float, float, float, float, float, float, RayIntersection)",
-        "  public void removeChild(Node)",
-        "public class KeyframeSequence extends Object3D",
-        "  public static final int CONSTANT = 192",
-        "  public KeyframeSequence(int, int, int)",
-        "  public static final int LINEAR = 176",
-        "  public static final int LOOP = 193",
-        "  public static final int SLERP = 177",
-        "  public static final int SPLINE = 178",
-        "  public static final int SQUAD = 179",
-        "  public static final int STEP = 180",
-        "  public int getComponentCount()",
-        "  public int getDuration()",
-        "  public int getInterpolationType()",
-        "  public int getKeyframe(int, float[])",
-        "  public int getKeyframeCount()",
-        "  public int getRepeatMode()",
-        "  public int getValidRangeFirst()",
-        "  public int getValidRangeLast()",
-        "  public void setDuration(int)",
-        "  public void setKeyframe(int, int, float[])",
-        "  public void setRepeatMode(int)",
-        "  public void setValidRange(int, int)",
-        "public abstract class Node extends Transformable",
-        "  public static final int NONE = 144",
-        "  public static final int ORIGIN = 145",
-        "  public static final int X_AXIS = 146",
-        "  public static final int Y_AXIS = 147",
-        "  public static final int Z_AXIS = 148",
-        "  public final void align(Node)",
-        "  public Node getAlignmentReference(int)",
-        "  public int getAlignmentTarget(int)",
-        "  public float getAlphaFactor()",
-        "  public Node getParent()",
-        "  public int getScope()",
-        "  public boolean getTransformTo(Node, Transform)",
-        "  public boolean isPickingEnabled()",
-        "  public boolean isRenderingEnabled()",
-        "  public void setAlignment(Node, int, Node, int)",
-        "  public void setAlphaFactor(float)",
-        "  public void setPickingEnable(boolean)",
-        "  public void setRenderingEnable(boolean)",
-        "  public void setScope(int)",
-        "public abstract class Object3D",
-        "  public void addAnimationTrack(AnimationTrack)",
-        "  public final int animate(int)",
-        "  public final Object3D duplicate()",
-        "  public Object3D find(int)",
-        "  public AnimationTrack getAnimationTrack(int)",
-        "  public int getAnimationTrackCount()",
-        "  public int getReferences(Object3D[])",
-        "  public int getUserID()",
-        "  public Object getUserObject()",
-        "  public void removeAnimationTrack(AnimationTrack)",
-        "  public void setUserID(int)",
-        "  public void setUserObject(Object)",
-        "public class Transform",
-        "  public Transform()",
-        "  public Transform(Transform)",
-        "  public void get(float[])",
-        "  public void invert()",
-        "  public void postMultiply(Transform)",
-        "  public void postRotate(float, float, float, float)",
-        "  public void postRotateQuat(float, float, float, float)",
-        "  public void postScale(float, float, float)",
-        "  public void postTranslate(float, float, float)",
-        "  public void set(Transform)",
-        "  public void set(float[])",
-        "  public void setIdentity()",
-        "  public void transform(VertexArray, float[], boolean)",
-        "  public void transform(float[])",
-        "  public void transpose()",
-        "public abstract class Transformable extends Object3D",
-        "  public void getCompositeTransform(Transform)",
-        "  public void getOrientation(float[])",
-        "  public void getScale(float[])",
-        "  public void getTransform(Transform)",
-        "  public void getTranslation(float[])",
-        "  public void postRotate(float, float, float, float)",
-        "  public void preRotate(float, float, float, float)",
-        "  public void scale(float, float, float)",
-        "  public void setOrientation(float, float, float, float)",
-        "  public void setScale(float, float, float)",
-        "  public void setTransform(Transform)",
-        "  public void setTranslation(float, float, float)",
-        "  public void translate(float, float, float)",
-        "public class World extends Group",
-        "  public World()",
-        "  public Camera getActiveCamera()",
-        "  public Background getBackground()",
-        "  public void setActiveCamera(Camera)",
-        "  public void setBackground(Background)"
-    };
+    /** Classes of later issues. */
+    private static final List<String> NOT_YET_CLASSES = Arrays.asList(
+        "Appearance", "Background", "Camera", "CompositingMode", "Fog", "Graphics3D", "Image2D",
+        "IndexBuffer", "Light", "Loader", "Material", "Mesh", "MorphingMesh", "PolygonMode",
+        "RayIntersection", "SkinnedMesh", "Sprite3D", "Texture2D", "TriangleStripArray",
+        "VertexArray", "VertexBuffer");
+
+    /** api.txt's declarations, up to its "# disputed" part. */
+    private static List<String> apiLines() throws IOException {
+        String path = System.getProperty("m3g.api");
+        assertNotNull("-Dm3g.api=<path of api.txt> is set", path);
+        List<String> out = new ArrayList<String>();
+        BufferedReader r = new BufferedReader(new InputStreamReader(new FileInputStream(path), "UTF-8"));
+        try {
+            for (String line; (line = r.readLine()) != null;) {
+                if (line.startsWith("# disputed")) {
+                    break;
+                }
+                if (!line.trim().isEmpty() && !line.startsWith("#")) {
+                    out.add(line);
+                }
+            }
+        } finally {
+            r.close();
+        }
+        return out;
+    }
 
     /** Members that wait for other classes (Camera, Background, RayIntersection,
      * VertexArray) or for a C alignment API. */
@@ -246,17 +140,34 @@ public class ApiSurfaceTest {
     public void surfaceMatchesTheSpec() throws Exception {
         TreeSet<String> expected = new TreeSet<String>();
         TreeSet<String> actual = new TreeSet<String>();
+        TreeSet<String> absent = new TreeSet<String>();
         String owner = null;
-        for (String line : API) {
+        boolean carried = false;
+        int classes = 0;
+        for (String line : apiLines()) {
             if (!line.startsWith(" ")) {
                 owner = line.replaceAll(".*class (\\w+).*", "$1");
-                actual.addAll(prefix(owner, describe(
-                    Class.forName("javax.microedition.m3g." + owner))));
+                classes++;
+                Class<?> c;
+                try {
+                    c = Class.forName("javax.microedition.m3g." + owner);
+                } catch (ClassNotFoundException e) {
+                    c = null;
+                }
+                carried = c != null;
+                if (!carried && !NOT_YET_CLASSES.contains(owner)) {
+                    absent.add(owner);
+                }
+                if (carried) {
+                    actual.addAll(prefix(owner, describe(c)));
+                }
             }
-            if (!NOT_YET.contains(line)) {
+            if (carried && !NOT_YET.contains(line)) {
                 expected.add(owner + ":" + line);
             }
         }
+        assertEquals("classes in api.txt", 30, classes);
+        assertEquals("classes of the spec missing from the jar", new TreeSet<String>(), absent);
         TreeSet<String> missing = new TreeSet<String>(expected);
         missing.removeAll(actual);
         TreeSet<String> extra = new TreeSet<String>(actual);
