@@ -150,4 +150,14 @@ final class Native {
     static synchronized native KeyframeSequence animationTrackGetKeyframeSequence(
         AnimationTrack t);
     static synchronized native int animationTrackGetTargetProperty(AnimationTrack t);
+    // Appearance, CompositingMode, PolygonMode, Material, Fog, Image2D, Texture2D,
+    // Background --------------------------------------------------------------
+    // (end of appearance section)
+
+    // VertexArray, VertexBuffer, IndexBuffer, TriangleStripArray, Mesh,
+    // SkinnedMesh, MorphingMesh -------------------------------------------------
+    // (end of geometry section)
+
+    // Camera, Light, Sprite3D, Node alignment, picking, RayIntersection ----------
+    // (end of nodes section)
 }
