@@ -3,7 +3,9 @@
 find_package(Java 1.8 REQUIRED COMPONENTS Development)
 include(UseJava)
 
-set(CMAKE_JAVA_COMPILE_FLAGS --release 8 -Xlint:all -encoding UTF-8)
+# -rawtypes: the public package keeps to the CLDC 1.1 library and Java 1.3
+# source idioms (no generics), for VM vendors who compile it with old tools.
+set(CMAKE_JAVA_COMPILE_FLAGS --release 8 -Xlint:all -Xlint:-rawtypes -Xlint:-unchecked -encoding UTF-8)
 
 file(GLOB_RECURSE M3G_JAVA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.java)
 

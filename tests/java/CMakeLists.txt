@@ -43,3 +43,10 @@ add_test(NAME java_jar_standalone
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/standalone
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/standalone_jar.cmake)
 set_tests_properties(java_jar_standalone PROPERTIES TIMEOUT 120 LABELS java)
+
+# The public package uses only the CLDC 1.1 class library.
+get_filename_component(_jdk_bin ${Java_JAVAC_EXECUTABLE} DIRECTORY)
+add_test(NAME java_cldc_classes
+         COMMAND ${CMAKE_COMMAND} -DJAVAP=${_jdk_bin}/javap -DJAR=${_m3g_jar}
+                 -DJAR_TOOL=${Java_JAR_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/cldc_check.cmake)
+set_tests_properties(java_cldc_classes PROPERTIES LABELS java)

@@ -9,7 +9,6 @@ import javax.microedition.m3g.AnimationTrack;
 import javax.microedition.m3g.Group;
 import javax.microedition.m3g.KeyframeSequence;
 import org.junit.Test;
-import org.openm3g.desktop.PeerReclaimer;
 
 /** Collected peers release their native objects (no leak), and bad input never crashes. */
 public class LifecycleTest {
@@ -29,18 +28,36 @@ public class LifecycleTest {
         return -1;
     }
 
-    private static void settle() throws InterruptedException {
+    /** The package-private javax.microedition.m3g.Reclaimer, through reflection. */
+    private static final class Reclaimer {
+        static Object call(String name) throws Exception {
+            java.lang.reflect.Method m =
+                Class.forName("javax.microedition.m3g.Reclaimer").getDeclaredMethod(name);
+            m.setAccessible(true);
+            return m.invoke(null);
+        }
+
+        static void scan() throws Exception {
+            call("scan");
+        }
+
+        static int liveCount() throws Exception {
+            return ((Integer) call("liveCount")).intValue();
+        }
+    }
+
+    private static void settle() throws Exception {
         for (int i = 0; i < 5; i++) {
             System.gc();
             Thread.sleep(100);
         }
-        PeerReclaimer.drain();
+        Reclaimer.scan();
     }
 
     @Test
     public void collectedPeersFreeTheirNativeObjects() throws Exception {
         settle();
-        int liveBefore = PeerReclaimer.liveCount();
+        int liveBefore = Reclaimer.liveCount();
         long rssBefore = rssKiB();
         // 20000 sequences of 1000 keys x 4 floats (~20 KB each): ~400 MB if leaked.
         for (int i = 0; i < 20000; i++) {
@@ -51,7 +68,7 @@ public class LifecycleTest {
             }
         }
         settle();
-        int liveAfter = PeerReclaimer.liveCount();
+        int liveAfter = Reclaimer.liveCount();
         assertTrue("peers released: " + liveBefore + " before, " + liveAfter + " after",
                    liveAfter - liveBefore < 1000);
         long rssAfter = rssKiB();
@@ -64,7 +81,7 @@ public class LifecycleTest {
     @Test
     public void aTreeHeldOnlyByNativeReferencesIsFreedWithItsRoot() throws Exception {
         settle();
-        int liveBefore = PeerReclaimer.liveCount();
+        int liveBefore = Reclaimer.liveCount();
         for (int i = 0; i < 200; i++) {
             Group root = new Group();
             for (int j = 0; j < 10; j++) {
@@ -77,7 +94,7 @@ public class LifecycleTest {
             root.getChild(3).getParent(); // re-create some peers from native
         }
         settle();
-        assertTrue("released", PeerReclaimer.liveCount() - liveBefore < 100);
+        assertTrue("released", Reclaimer.liveCount() - liveBefore < 100);
     }
 
     @Test

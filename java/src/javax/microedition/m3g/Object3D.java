@@ -25,7 +25,7 @@ public abstract class Object3D {
             long peerRef = Native.bindPeer(handle, this);
             boolean tracked = false;
             try {
-                Platform.track(this, handle, peerRef);
+                Reclaimer.track(this, handle, peerRef);
                 tracked = true;
             } finally {
                 if (!tracked) {
@@ -44,7 +44,7 @@ public abstract class Object3D {
             // Only on the application's own allocations: the JNI glue wraps
             // objects while it holds borrowed pointers, and must not have
             // other objects freed underneath it.
-            Platform.reclaim();
+            Reclaimer.reclaim();
         }
     }
 

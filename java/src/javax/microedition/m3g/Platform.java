@@ -1,33 +1,22 @@
 package javax.microedition.m3g;
 
 /**
- * The one hook between the public package and its host platform: native
- * library loading and reclamation of collected peers. On a desktop JVM both
- * come from org.openm3g.desktop; a CLDC port replaces only this file.
+ * The hook between the public package and its host, written against CLDC 1.1
+ * only. On a desktop JVM the optional package org.openm3g.desktop, found by
+ * name, loads the JNI library (its NativeLoader does so when initialised). An
+ * embedded VM that links the native core into itself has no such package,
+ * and nothing is loaded.
  */
 final class Platform {
 
     private Platform() {
     }
 
-    private static final org.openm3g.desktop.HandleReleaser RELEASER =
-        new org.openm3g.desktop.HandleReleaser() {
-            public void release(long handle, long peerRef) {
-                Native.releasePeer(handle, peerRef);
-            }
-        };
-
     static void loadLibrary() {
-        org.openm3g.desktop.NativeLoader.load();
-    }
-
-    /** Arranges for the peer's native reference to be released once it is collected. */
-    static void track(Object3D peer, long handle, long peerRef) {
-        org.openm3g.desktop.PeerReclaimer.track(peer, handle, peerRef, RELEASER);
-    }
-
-    /** Releases the peers already collected (called when the application creates one). */
-    static void reclaim() {
-        org.openm3g.desktop.PeerReclaimer.drain();
+        try {
+            Class.forName("org.openm3g.desktop.NativeLoader");
+        } catch (ClassNotFoundException e) {
+            // natives are built into the VM
+        }
     }
 }

@@ -26,6 +26,12 @@ public final class NativeLoader {
     public static final String LIBRARY = "m3gjni";
     private static boolean loaded;
 
+    /* javax.microedition.m3g finds this class by name (Class.forName, which
+     * initialises it), so loading happens here. */
+    static {
+        load();
+    }
+
     private NativeLoader() {
     }
 
