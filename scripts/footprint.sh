@@ -14,9 +14,9 @@ targets=("$@")
 for target in "${targets[@]}"; do
   case "$target" in
     native)  tc="";                                   triple="";                    jni=ON ;;
-    armv5te) tc="arm-linux-gnueabi-xscale.cmake";     triple="arm-linux-gnueabi";   jni=OFF ;;
-    armhf)   tc="arm-linux-gnueabihf.cmake";          triple="arm-linux-gnueabihf"; jni=OFF ;;
-    aarch64) tc="aarch64-linux-gnu.cmake";            triple="aarch64-linux-gnu";   jni=OFF ;;
+    armv5te) tc="arm-linux-gnueabi-xscale.cmake";     triple="arm-linux-gnueabi";   jni=ON ;;
+    armhf)   tc="arm-linux-gnueabihf.cmake";          triple="arm-linux-gnueabihf"; jni=ON ;;
+    aarch64) tc="aarch64-linux-gnu.cmake";            triple="aarch64-linux-gnu";   jni=ON ;;
     *) echo "unknown target $target" >&2; exit 2 ;;
   esac
   build="$root/build-footprint-$target"

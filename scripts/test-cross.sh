@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Cross-builds the core and the C test suite for an ARM target and runs the
+# Cross-builds the core, the JNI library and the C test suite for an ARM
+# target and runs the
 # suite under qemu-user (CMAKE_CROSSCOMPILING_EMULATOR), with the same
 # expected values as on the host.
 # Usage: scripts/test-cross.sh armv5te|armhf|aarch64
@@ -16,6 +17,6 @@ esac
 "$root/scripts/bootstrap-cross.sh"
 build="${M3G_BUILD_DIR:-$root/build-$target}"
 cmake -S "$root" -B "$build" -G Ninja -DCMAKE_TOOLCHAIN_FILE="$root/cmake/toolchains/$tc" \
-  -DM3G_BUILD_JNI=OFF -DM3G_BUILD_BENCH=ON >/dev/null
+  -DM3G_BUILD_JNI=ON -DM3G_BUILD_BENCH=ON >/dev/null
 cmake --build "$build"
 ctest --test-dir "$build" --output-on-failure -j2

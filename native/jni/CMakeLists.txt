@@ -1,6 +1,16 @@
 # JNI glue: libm3gjni, one shared library carrying the static core, placed in
 # the top build folder (next to m3g.jar, where the jar looks first).
-find_package(JNI REQUIRED)
+# Only jni.h/jni_md.h are needed (the library is loaded by a JVM, never linked
+# against one). They are architecture-independent on Linux, so a cross build
+# takes the host JDK's.
+if(CMAKE_CROSSCOMPILING)
+  find_path(JAVA_INCLUDE_PATH jni.h PATHS "$ENV{JAVA_HOME}/include" NO_CMAKE_FIND_ROOT_PATH REQUIRED)
+  find_path(JAVA_INCLUDE_PATH2 jni_md.h PATHS "${JAVA_INCLUDE_PATH}/linux" NO_CMAKE_FIND_ROOT_PATH
+            REQUIRED)
+  set(JNI_INCLUDE_DIRS ${JAVA_INCLUDE_PATH} ${JAVA_INCLUDE_PATH2})
+else()
+  find_package(JNI REQUIRED)
+endif()
 
 # One *_jni.c per Java class plus the shared glue.
 file(GLOB M3G_JNI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.c)
