@@ -1,8 +1,7 @@
 #!/usr/bin/env bash
 # Cross-builds the core, the JNI library and the C test suite for an ARM
-# target and runs the
-# suite under qemu-user (CMAKE_CROSSCOMPILING_EMULATOR), with the same
-# expected values as on the host.
+# target and runs the suite under qemu-user (CMAKE_CROSSCOMPILING_EMULATOR),
+# with the same expected values as on the host.
 # Usage: scripts/test-cross.sh armv5te|armhf|aarch64
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
