@@ -25,13 +25,19 @@ typedef struct m3g_ks_cursor {
 /* How a segment's quaternions are interpolated (slerp has three regimes). */
 enum { SLERP_LERP = 0, SLERP_ARC = 1, SLERP_OPPOSITE = 2 };
 
-/* Derived slerp set-up per segment (SLERP and SQUAD only), so that a sample
- * does no acos. */
-typedef struct m3g_ks_slerp {
-    float theta[2];    /* angle: [0] keys k -> k+1, [1] SQUAD a_k -> b_k+1 */
-    float inv_sin[2];  /* 1 / sin(theta) */
-    uint8_t mode[2];   /* SLERP_* */
-} m3g_ks_slerp;
+/*
+ * Derived cache: one record of floats per valid key, in range order, so that a
+ * sample reads two adjacent records (and the times) and nothing else:
+ *   [KR_INV_SPAN]            1 / length of the segment starting at the key (0 if empty)
+ *   [KR_VALUE .. +C)         the key's value
+ *   SPLINE: [+C .. +2C)      outgoing tangent, [+2C .. +3C) incoming tangent
+ *   SLERP:  [+C .. +3)       slerp set-up key -> next key (theta, 1/sin theta, mode)
+ *   SQUAD:  [+4 .. +8)       inner quaternion a, [+8 .. +12) inner quaternion b,
+ *           [+12 .. +15)     set-up key -> next key, [+15 .. +18) set-up a -> next b
+ */
+#define KR_INV_SPAN 0
+#define KR_VALUE 1
+#define KR_SLERP_SIZE 3
 
 struct m3g_keyframe_sequence {
     m3g_object base;
@@ -44,20 +50,15 @@ struct m3g_keyframe_sequence {
     int32_t *times;  /* keyframe_count */
     float *values;   /* keyframe_count * component_count */
 
-    /* Derived cache, rebuilt on the first sample after any change: the valid
-     * keyframes in range order, contiguous, and their tangents or SQUAD inner
-     * quaternions. vtimes/vvalues alias times/values when the range is the
+    /* Derived cache, rebuilt on the first sample after any change (see the
+     * record layout above). vtimes aliases times when the valid range is the
      * whole sequence in order. */
     int state;
     int valid_count;
     const int32_t *vtimes;
-    const float *vvalues;
-    int32_t *range_times;  /* keyframe_count, allocated when needed */
-    float *range_values;   /* keyframe_count * component_count, when needed */
-    float *tangents;       /* 2 * keyframe_count * component_count: out, in per key */
-    float *inv_spans;      /* keyframe_count: 1 / length of the segment from each
-                            * valid key (0 if empty); all but STEP */
-    m3g_ks_slerp *slerps;  /* keyframe_count: SLERP and SQUAD */
+    int32_t *range_times; /* keyframe_count, allocated when needed */
+    float *records;       /* keyframe_count * record_stride */
+    int record_stride;
     m3g_ks_cursor cursor;  /* for m3g_keyframe_sequence_sample */
 };
 

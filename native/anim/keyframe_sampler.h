@@ -17,32 +17,31 @@ m3g_status m3g_keyframe_sequence_prepare(m3g_keyframe_sequence *ks);
 /* Slerp set-up for a -> b without a shortest-arc flip (the spec lead's
  * behaviour): nearly equal keys are lerped, nearly opposite ones turn
  * through a perpendicular quaternion. */
-static inline void slerp_setup(const float a[4], const float b[4], float *theta, float *inv_sin,
-                        uint8_t *mode)
+static inline void slerp_setup(const float a[4], const float b[4], float setup[KR_SLERP_SIZE])
 {
     float c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-    *theta = 0.0f;
-    *inv_sin = 0.0f;
+    setup[0] = 0.0f; /* theta */
+    setup[1] = 0.0f; /* 1 / sin theta */
     if (c > 1.0f - 1e-5f) {
-        *mode = SLERP_LERP;
+        setup[2] = SLERP_LERP;
     } else if (c < -1.0f + 1e-5f) {
-        *mode = SLERP_OPPOSITE;
+        setup[2] = SLERP_OPPOSITE;
     } else {
-        *mode = SLERP_ARC;
-        *theta = acosf(c);
-        *inv_sin = 1.0f / sinf(*theta);
+        setup[2] = SLERP_ARC;
+        setup[0] = acosf(c);
+        setup[1] = 1.0f / sinf(setup[0]);
     }
 }
 
-static inline void slerp_apply(const float a[4], const float b[4], float s, float theta, float inv_sin,
-                        int mode, float out[4])
+static inline void slerp_apply(const float a[4], const float b[4], float s,
+                               const float setup[KR_SLERP_SIZE], float out[4])
 {
     float ka, kb;
     int i;
-    if (mode == SLERP_ARC) {
-        ka = sinf((1.0f - s) * theta) * inv_sin;
-        kb = sinf(s * theta) * inv_sin;
-    } else if (mode == SLERP_LERP) {
+    if (setup[2] == SLERP_ARC) {
+        ka = sinf((1.0f - s) * setup[0]) * setup[1];
+        kb = sinf(s * setup[0]) * setup[1];
+    } else if (setup[2] == SLERP_LERP) {
         ka = 1.0f - s;
         kb = s;
     } else {
@@ -60,10 +59,9 @@ static inline void slerp_apply(const float a[4], const float b[4], float s, floa
 
 static inline void quat_slerp(const float a[4], const float b[4], float s, float out[4])
 {
-    float theta, inv_sin;
-    uint8_t mode;
-    slerp_setup(a, b, &theta, &inv_sin, &mode);
-    slerp_apply(a, b, s, theta, inv_sin, mode, out);
+    float setup[KR_SLERP_SIZE];
+    slerp_setup(a, b, setup);
+    slerp_apply(a, b, s, setup, out);
 }
 
 /* Length of the segment starting at valid key k (wrapping in LOOP mode). */
@@ -156,8 +154,8 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
                                                           int32_t *validity)
 {
     const int32_t *vt;
-    const float *vv;
-    int n, c, i, j;
+    const float *ri, *rj;
+    int n, c, i, stride;
     int64_t t, t_i;
     float s;
 
@@ -167,9 +165,9 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
             return st;
     }
     vt = ks->vtimes;
-    vv = ks->vvalues;
     n = ks->valid_count;
     c = ks->component_count;
+    stride = ks->record_stride;
 
     if (ks->repeat_mode == M3G_LOOP) {
         /* Looped time in [t_0, t_0 + D); the cursor's offset spares the
@@ -188,12 +186,12 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
     } else {
         t = time;
         if (t < vt[0]) {
-            add_scaled(acc, vv, weight, c);
+            add_scaled(acc, ks->records + KR_VALUE, weight, c);
             *validity = clamp_validity((int64_t)vt[0] - t);
             return M3G_OK;
         }
         if (t >= vt[n - 1]) {
-            add_scaled(acc, vv + (size_t)(n - 1) * c, weight, c);
+            add_scaled(acc, ks->records + (size_t)(n - 1) * stride + KR_VALUE, weight, c);
             *validity = M3G_VALIDITY_INFINITE;
             return M3G_OK;
         }
@@ -202,24 +200,26 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
     i = find_segment(vt, n, t, cursor->key);
     cursor->key = i;
     t_i = vt[i];
+    ri = ks->records + (size_t)i * stride;
     if (t == t_i || ks->interpolation == M3G_STEP) {
-        add_scaled(acc, vv + (size_t)i * c, weight, c);
+        add_scaled(acc, ri + KR_VALUE, weight, c);
         *validity = ks->interpolation == M3G_STEP ? clamp_validity(segment_length(ks, i) - (t - t_i))
                                                   : 1;
         return M3G_OK;
     }
     *validity = 1;
-    j = i + 1 < n ? i + 1 : 0;
-    s = (float)(t - t_i) * ks->inv_spans[i];
+    /* The next record, or the first one for the wrap segment of a loop. */
+    rj = i + 1 < n ? ri + stride : ks->records;
+    s = (float)(t - t_i) * ri[KR_INV_SPAN];
 
     switch (ks->interpolation) {
     case M3G_LINEAR:
-        add_lerp(acc, vv + (size_t)i * c, vv + (size_t)j * c, s, weight, c);
+        add_lerp(acc, ri + KR_VALUE, rj + KR_VALUE, s, weight, c);
         break;
     case M3G_SPLINE: {
-        const float *a = vv + (size_t)i * c, *b = vv + (size_t)j * c;
-        const float *t_out = ks->tangents + (size_t)i * 2 * c;
-        const float *t_in = ks->tangents + (size_t)j * 2 * c + c;
+        const float *a = ri + KR_VALUE, *b = rj + KR_VALUE;
+        const float *t_out = a + c;     /* outgoing tangent of key i */
+        const float *t_in = b + 2 * c;  /* incoming tangent of key j */
         float s2 = s * s, s3 = s2 * s;
         float h00 = 2 * s3 - 3 * s2 + 1, h01 = -2 * s3 + 3 * s2;
         float h10 = s3 - 2 * s2 + s, h11 = s3 - s2;
@@ -230,19 +230,15 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
     }
     case M3G_SLERP: {
         float q[4];
-        const m3g_ks_slerp *sl = &ks->slerps[i];
-        slerp_apply(vv + (size_t)i * 4, vv + (size_t)j * 4, s, sl->theta[0], sl->inv_sin[0],
-                    sl->mode[0], q);
+        slerp_apply(ri + KR_VALUE, rj + KR_VALUE, s, ri + KR_VALUE + 4, q);
         add_scaled(acc, q, weight, 4);
         break;
     }
     case M3G_SQUAD: {
-        const m3g_ks_slerp *sl = &ks->slerps[i];
+        const float *setup = ri + KR_VALUE + 12;
         float q1[4], q2[4], q[4];
-        slerp_apply(vv + (size_t)i * 4, vv + (size_t)j * 4, s, sl->theta[0], sl->inv_sin[0],
-                    sl->mode[0], q1);
-        slerp_apply(ks->tangents + (size_t)i * 8, ks->tangents + (size_t)j * 8 + 4, s,
-                    sl->theta[1], sl->inv_sin[1], sl->mode[1], q2);
+        slerp_apply(ri + KR_VALUE, rj + KR_VALUE, s, setup, q1);
+        slerp_apply(ri + KR_VALUE + 4, rj + KR_VALUE + 8, s, setup + KR_SLERP_SIZE, q2);
         quat_slerp(q1, q2, 2.0f * s * (1.0f - s), q);
         add_scaled(acc, q, weight, 4);
         break;

@@ -12,6 +12,22 @@ static size_t value_floats(const m3g_keyframe_sequence *ks)
     return (size_t)ks->keyframe_count * (size_t)ks->component_count;
 }
 
+/* Floats per cache record (layout in anim_internal.h). */
+static int record_stride(int interpolation, int c)
+{
+    switch (interpolation) {
+    case M3G_SPLINE: return KR_VALUE + 3 * c;
+    case M3G_SLERP: return KR_VALUE + 4 + KR_SLERP_SIZE;
+    case M3G_SQUAD: return KR_VALUE + 4 + 8 + 2 * KR_SLERP_SIZE;
+    default: return KR_VALUE + c;
+    }
+}
+
+static size_t record_floats(const m3g_keyframe_sequence *ks)
+{
+    return (size_t)ks->keyframe_count * (size_t)ks->record_stride;
+}
+
 static void ks_destroy(m3g_object *obj)
 {
     m3g_keyframe_sequence *ks = (m3g_keyframe_sequence *)obj;
@@ -19,10 +35,7 @@ static void ks_destroy(m3g_object *obj)
     m3g_free_array(ks->times, n, sizeof(int32_t));
     m3g_free_array(ks->values, value_floats(ks), sizeof(float));
     m3g_free_array(ks->range_times, n, sizeof(int32_t));
-    m3g_free_array(ks->range_values, value_floats(ks), sizeof(float));
-    m3g_free_array(ks->tangents, 2 * value_floats(ks), sizeof(float));
-    m3g_free_array(ks->inv_spans, n, sizeof(float));
-    m3g_free_array(ks->slerps, n, sizeof(m3g_ks_slerp));
+    m3g_free_array(ks->records, record_floats(ks), sizeof(float));
 }
 
 static m3g_status ks_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
@@ -32,10 +45,7 @@ static m3g_status ks_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
     size_t n = (size_t)src->keyframe_count;
     /* Caches are rebuilt on first use; only the keyframes are copied. */
     dst->range_times = NULL;
-    dst->range_values = NULL;
-    dst->tangents = NULL;
-    dst->inv_spans = NULL;
-    dst->slerps = NULL;
+    dst->records = NULL;
     dst->state = KS_DIRTY;
     memset(&dst->cursor, 0, sizeof dst->cursor);
     dst->times = (int32_t *)m3g_alloc_array(n, sizeof(int32_t));
@@ -81,7 +91,9 @@ m3g_status m3g_keyframe_sequence_create(int keyframe_count, int component_count,
         return M3G_INVALID_VALUE;
     if ((interpolation == M3G_SLERP || interpolation == M3G_SQUAD) && component_count != 4)
         return M3G_INVALID_VALUE;
-    if ((size_t)keyframe_count > ((size_t)-1) / 2 / sizeof(float) / (size_t)component_count)
+    /* Values and cache records must be addressable. */
+    if ((size_t)keyframe_count >
+        ((size_t)-1) / sizeof(float) / (size_t)record_stride(interpolation, component_count))
         return M3G_NO_MEMORY;
 
     ks = (m3g_keyframe_sequence *)m3g_object_new(&m3g_class_keyframe_sequence);
@@ -91,6 +103,7 @@ m3g_status m3g_keyframe_sequence_create(int keyframe_count, int component_count,
     ks->component_count = component_count;
     ks->interpolation = interpolation;
     ks->repeat_mode = M3G_CONSTANT;
+    ks->record_stride = record_stride(interpolation, component_count);
     ks->first = 0;
     ks->last = keyframe_count - 1;
     ks->times = (int32_t *)m3g_alloc_array((size_t)keyframe_count, sizeof(int32_t));
@@ -266,13 +279,18 @@ static void tangent_factors(const m3g_keyframe_sequence *ks, int k, float *f_in,
     *f_out = (float)(2.0 * (double)d_next / (double)(d_prev + d_next));
 }
 
+static float *record(m3g_keyframe_sequence *ks, int k)
+{
+    return ks->records + (size_t)k * (size_t)ks->record_stride;
+}
+
 static void build_spline_tangents(m3g_keyframe_sequence *ks)
 {
     int n = ks->valid_count, c = ks->component_count, k, i;
     for (k = 0; k < n; k++) {
-        const float *prev = ks->vvalues + (size_t)(k == 0 ? n - 1 : k - 1) * c;
-        const float *next = ks->vvalues + (size_t)(k == n - 1 ? 0 : k + 1) * c;
-        float *t_out = ks->tangents + (size_t)k * 2 * c;
+        const float *prev = record(ks, k == 0 ? n - 1 : k - 1) + KR_VALUE;
+        const float *next = record(ks, k == n - 1 ? 0 : k + 1) + KR_VALUE;
+        float *t_out = record(ks, k) + KR_VALUE + c;
         float *t_in = t_out + c;
         float f_in, f_out;
         tangent_factors(ks, k, &f_in, &f_out);
@@ -290,10 +308,11 @@ static void build_squad_quats(m3g_keyframe_sequence *ks)
     int n = ks->valid_count, k, i;
     int loop = ks->repeat_mode == M3G_LOOP;
     for (k = 0; k < n; k++) {
-        const float *q = ks->vvalues + (size_t)k * 4;
-        const float *prev = ks->vvalues + (size_t)(k == 0 ? n - 1 : k - 1) * 4;
-        const float *next = ks->vvalues + (size_t)(k == n - 1 ? 0 : k + 1) * 4;
-        float *a = ks->tangents + (size_t)k * 8;
+        float *rec = record(ks, k);
+        const float *q = rec + KR_VALUE;
+        const float *prev = record(ks, k == 0 ? n - 1 : k - 1) + KR_VALUE;
+        const float *next = record(ks, k == n - 1 ? 0 : k + 1) + KR_VALUE;
+        float *a = rec + KR_VALUE + 4;
         float *b = a + 4;
         float l_next[3] = {0, 0, 0}, l_prev[3] = {0, 0, 0}, centre[3], u[3], e[4];
         float f_in, f_out;
@@ -317,22 +336,21 @@ static void build_squad_quats(m3g_keyframe_sequence *ks)
     }
 }
 
+/* 1/span of every segment and the slerp set-ups (SLERP, SQUAD). */
 static void build_segments(m3g_keyframe_sequence *ks)
 {
     int n = ks->valid_count, k;
     for (k = 0; k < n; k++) {
+        float *rec = record(ks, k);
+        float *next = record(ks, k + 1 < n ? k + 1 : 0);
         int64_t span = segment_length(ks, k);
-        int next = k + 1 < n ? k + 1 : 0;
-        if (ks->inv_spans)
-            ks->inv_spans[k] = span > 0 ? (float)(1.0 / (double)span) : 0.0f;
-        if (ks->slerps) {
-            m3g_ks_slerp *q = &ks->slerps[k];
-            memset(q, 0, sizeof *q);
-            slerp_setup(ks->vvalues + (size_t)k * 4, ks->vvalues + (size_t)next * 4,
-                        &q->theta[0], &q->inv_sin[0], &q->mode[0]);
-            if (ks->interpolation == M3G_SQUAD)
-                slerp_setup(ks->tangents + (size_t)k * 8, ks->tangents + (size_t)next * 8 + 4,
-                            &q->theta[1], &q->inv_sin[1], &q->mode[1]);
+        rec[KR_INV_SPAN] = span > 0 ? (float)(1.0 / (double)span) : 0.0f;
+        if (ks->interpolation == M3G_SLERP) {
+            slerp_setup(rec + KR_VALUE, next + KR_VALUE, rec + KR_VALUE + 4);
+        } else if (ks->interpolation == M3G_SQUAD) {
+            float *setup = rec + KR_VALUE + 12;
+            slerp_setup(rec + KR_VALUE, next + KR_VALUE, setup);
+            slerp_setup(rec + KR_VALUE + 4, next + KR_VALUE + 8, setup + KR_SLERP_SIZE);
         }
     }
 }
@@ -342,7 +360,7 @@ static void build_segments(m3g_keyframe_sequence *ks)
 m3g_status m3g_keyframe_sequence_prepare(m3g_keyframe_sequence *ks)
 {
     int n = ks->keyframe_count, c = ks->component_count;
-    int i, count;
+    int i, k, count;
     int32_t prev;
 
     if (ks->state == KS_INVALID)
@@ -366,53 +384,31 @@ m3g_status m3g_keyframe_sequence_prepare(m3g_keyframe_sequence *ks)
         return M3G_INVALID_OPERATION;
     }
 
-    ks->valid_count = count;
+    if (!ks->records) {
+        ks->records = (float *)m3g_alloc_array(record_floats(ks), sizeof(float));
+        if (!ks->records)
+            return M3G_NO_MEMORY;
+    }
     if (ks->first == 0 && ks->last == n - 1) {
         ks->vtimes = ks->times;
-        ks->vvalues = ks->values;
     } else {
-        int k;
         if (!ks->range_times) {
             ks->range_times = (int32_t *)m3g_alloc_array((size_t)n, sizeof(int32_t));
-            ks->range_values = (float *)m3g_alloc_array(value_floats(ks), sizeof(float));
-            if (!ks->range_times || !ks->range_values) {
-                m3g_free_array(ks->range_times, (size_t)n, sizeof(int32_t));
-                m3g_free_array(ks->range_values, value_floats(ks), sizeof(float));
-                ks->range_times = NULL;
-                ks->range_values = NULL;
+            if (!ks->range_times)
                 return M3G_NO_MEMORY;
-            }
         }
-        for (k = 0, i = ks->first; k < count; k++, i = next_index(ks, i)) {
+        for (k = 0, i = ks->first; k < count; k++, i = next_index(ks, i))
             ks->range_times[k] = ks->times[i];
-            memcpy(ks->range_values + (size_t)k * c, ks->values + (size_t)i * c,
-                   (size_t)c * sizeof(float));
-        }
         ks->vtimes = ks->range_times;
-        ks->vvalues = ks->range_values;
     }
+    ks->valid_count = count;
+    for (k = 0, i = ks->first; k < count; k++, i = next_index(ks, i))
+        memcpy(record(ks, k) + KR_VALUE, ks->values + (size_t)i * c, (size_t)c * sizeof(float));
 
-    if (ks->interpolation != M3G_STEP && !ks->inv_spans) {
-        ks->inv_spans = (float *)m3g_alloc_array((size_t)n, sizeof(float));
-        if (!ks->inv_spans)
-            return M3G_NO_MEMORY;
-    }
-    if ((ks->interpolation == M3G_SLERP || ks->interpolation == M3G_SQUAD) && !ks->slerps) {
-        ks->slerps = (m3g_ks_slerp *)m3g_alloc_array((size_t)n, sizeof(m3g_ks_slerp));
-        if (!ks->slerps)
-            return M3G_NO_MEMORY;
-    }
-    if (ks->interpolation == M3G_SPLINE || ks->interpolation == M3G_SQUAD) {
-        if (!ks->tangents) {
-            ks->tangents = (float *)m3g_alloc_array(2 * value_floats(ks), sizeof(float));
-            if (!ks->tangents)
-                return M3G_NO_MEMORY;
-        }
-        if (ks->interpolation == M3G_SPLINE)
-            build_spline_tangents(ks);
-        else
-            build_squad_quats(ks);
-    }
+    if (ks->interpolation == M3G_SPLINE)
+        build_spline_tangents(ks);
+    else if (ks->interpolation == M3G_SQUAD)
+        build_squad_quats(ks);
     build_segments(ks);
     ks->state = KS_VALID;
     return M3G_OK;
