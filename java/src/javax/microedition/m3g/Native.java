@@ -152,6 +152,127 @@ final class Native {
     static synchronized native int animationTrackGetTargetProperty(AnimationTrack t);
     // Appearance, CompositingMode, PolygonMode, Material, Fog, Image2D, Texture2D,
     // Background --------------------------------------------------------------
+    // Appearance
+    static synchronized native long appearanceCreate();
+    static synchronized native void appearanceSetLayer(Appearance o, int layer);
+    static synchronized native int appearanceGetLayer(Appearance o);
+    static synchronized native void appearanceSetCompositingMode(Appearance a, CompositingMode c);
+    static synchronized native CompositingMode appearanceGetCompositingMode(Appearance a);
+    static synchronized native void appearanceSetFog(Appearance a, Fog c);
+    static synchronized native Fog appearanceGetFog(Appearance a);
+    static synchronized native void appearanceSetPolygonMode(Appearance a, PolygonMode c);
+    static synchronized native PolygonMode appearanceGetPolygonMode(Appearance a);
+    static synchronized native void appearanceSetMaterial(Appearance a, Material c);
+    static synchronized native Material appearanceGetMaterial(Appearance a);
+    static synchronized native void appearanceSetTexture(Appearance a, int unit, Texture2D t);
+    static synchronized native Texture2D appearanceGetTexture(Appearance a, int unit);
+    // CompositingMode
+    static synchronized native long compositingModeCreate();
+    static synchronized native void compositingModeSetBlending(CompositingMode o, int mode);
+    static synchronized native int compositingModeGetBlending(CompositingMode o);
+    static synchronized native void compositingModeSetAlphaThreshold(CompositingMode o,
+                                                                     float threshold);
+    static synchronized native float compositingModeGetAlphaThreshold(CompositingMode o);
+    static synchronized native void compositingModeSetDepthOffset(CompositingMode o, float factor,
+                                                                  float units);
+    static synchronized native float compositingModeGetDepthOffsetFactor(CompositingMode o);
+    static synchronized native float compositingModeGetDepthOffsetUnits(CompositingMode o);
+    static synchronized native void compositingModeSetDepthTestEnable(CompositingMode o,
+                                                                      boolean enable);
+    static synchronized native boolean compositingModeIsDepthTestEnabled(CompositingMode o);
+    static synchronized native void compositingModeSetDepthWriteEnable(CompositingMode o,
+                                                                       boolean enable);
+    static synchronized native boolean compositingModeIsDepthWriteEnabled(CompositingMode o);
+    static synchronized native void compositingModeSetColorWriteEnable(CompositingMode o,
+                                                                       boolean enable);
+    static synchronized native boolean compositingModeIsColorWriteEnabled(CompositingMode o);
+    static synchronized native void compositingModeSetAlphaWriteEnable(CompositingMode o,
+                                                                       boolean enable);
+    static synchronized native boolean compositingModeIsAlphaWriteEnabled(CompositingMode o);
+    // PolygonMode
+    static synchronized native long polygonModeCreate();
+    static synchronized native void polygonModeSetCulling(PolygonMode o, int mode);
+    static synchronized native int polygonModeGetCulling(PolygonMode o);
+    static synchronized native void polygonModeSetShading(PolygonMode o, int mode);
+    static synchronized native int polygonModeGetShading(PolygonMode o);
+    static synchronized native void polygonModeSetWinding(PolygonMode o, int mode);
+    static synchronized native int polygonModeGetWinding(PolygonMode o);
+    static synchronized native void polygonModeSetTwoSidedLightingEnable(PolygonMode o,
+                                                                         boolean enable);
+    static synchronized native boolean polygonModeIsTwoSidedLightingEnabled(PolygonMode o);
+    static synchronized native void polygonModeSetLocalCameraLightingEnable(PolygonMode o,
+                                                                            boolean enable);
+    static synchronized native boolean polygonModeIsLocalCameraLightingEnabled(PolygonMode o);
+    static synchronized native void polygonModeSetPerspectiveCorrectionEnable(PolygonMode o,
+                                                                              boolean enable);
+    static synchronized native boolean polygonModeIsPerspectiveCorrectionEnabled(
+        PolygonMode o);
+    // Material
+    static synchronized native long materialCreate();
+    static synchronized native void materialSetColor(Material o, int target, int argb);
+    static synchronized native int materialGetColor(Material o, int target);
+    static synchronized native void materialSetShininess(Material o, float shininess);
+    static synchronized native float materialGetShininess(Material o);
+    static synchronized native void materialSetVertexColorTrackingEnable(Material o,
+                                                                         boolean enable);
+    static synchronized native boolean materialIsVertexColorTrackingEnabled(Material o);
+    // Fog
+    static synchronized native long fogCreate();
+    static synchronized native void fogSetMode(Fog o, int mode);
+    static synchronized native int fogGetMode(Fog o);
+    static synchronized native void fogSetDensity(Fog o, float density);
+    static synchronized native float fogGetDensity(Fog o);
+    static synchronized native void fogSetLinear(Fog o, float nearDistance, float farDistance);
+    static synchronized native float fogGetNearDistance(Fog o);
+    static synchronized native float fogGetFarDistance(Fog o);
+    static synchronized native void fogSetColor(Fog o, int rgb);
+    static synchronized native int fogGetColor(Fog o);
+    // Image2D
+    static synchronized native long image2dCreate(int format, int width, int height);
+    static synchronized native long image2dCreateFromPixels(int format, int width, int height,
+                                                            byte[] pixels);
+    static synchronized native long image2dCreateFromPalette(int format, int width, int height,
+                                                             byte[] palette, byte[] indices);
+    static synchronized native void image2dSet(Image2D i, int x, int y, int width, int height,
+                                               byte[] pixels);
+    static synchronized native int image2dGetFormat(Image2D o);
+    static synchronized native int image2dGetWidth(Image2D o);
+    static synchronized native int image2dGetHeight(Image2D o);
+    static synchronized native boolean image2dIsMutable(Image2D o);
+    // Texture2D
+    static synchronized native long texture2dCreate(Image2D image);
+    static synchronized native void texture2dSetImage(Texture2D t, Image2D image);
+    static synchronized native Image2D texture2dGetImage(Texture2D t);
+    static synchronized native void texture2dSetBlending(Texture2D o, int func);
+    static synchronized native int texture2dGetBlending(Texture2D o);
+    static synchronized native void texture2dSetWrapping(Texture2D o, int wrapS, int wrapT);
+    static synchronized native int texture2dGetWrappingS(Texture2D o);
+    static synchronized native int texture2dGetWrappingT(Texture2D o);
+    static synchronized native void texture2dSetFiltering(Texture2D o, int levelFilter,
+                                                          int imageFilter);
+    static synchronized native int texture2dGetLevelFilter(Texture2D o);
+    static synchronized native int texture2dGetImageFilter(Texture2D o);
+    static synchronized native void texture2dSetBlendColor(Texture2D o, int rgb);
+    static synchronized native int texture2dGetBlendColor(Texture2D o);
+    // Background
+    static synchronized native long backgroundCreate();
+    static synchronized native void backgroundSetColor(Background o, int argb);
+    static synchronized native int backgroundGetColor(Background o);
+    static synchronized native void backgroundSetImage(Background b, Image2D image);
+    static synchronized native Image2D backgroundGetImage(Background b);
+    static synchronized native void backgroundSetImageMode(Background o, int modeX, int modeY);
+    static synchronized native int backgroundGetImageModeX(Background o);
+    static synchronized native int backgroundGetImageModeY(Background o);
+    static synchronized native void backgroundSetCrop(Background o, int x, int y, int width,
+                                                      int height);
+    static synchronized native int backgroundGetCropX(Background o);
+    static synchronized native int backgroundGetCropY(Background o);
+    static synchronized native int backgroundGetCropWidth(Background o);
+    static synchronized native int backgroundGetCropHeight(Background o);
+    static synchronized native void backgroundSetColorClearEnable(Background o, boolean enable);
+    static synchronized native boolean backgroundIsColorClearEnabled(Background o);
+    static synchronized native void backgroundSetDepthClearEnable(Background o, boolean enable);
+    static synchronized native boolean backgroundIsDepthClearEnabled(Background o);
     // (end of appearance section)
 
     // VertexArray, VertexBuffer, IndexBuffer, TriangleStripArray, Mesh,

@@ -1,0 +1,197 @@
+/* image2d_jni.c - natives of Image2D. */
+#include "m3g_jni_errors.h"
+#include "m3g_jni_peer.h"
+#include "m3g_jni_util.h"
+
+/* The Image2D of a peer (see m3gjni_group for the contract). */
+static m3g_image2d *image2d_of(JNIEnv *env, jobject peer, const char *where)
+{
+    m3g_object *o = m3gjni_object(env, peer);
+    if (o == NULL) {
+        return NULL;
+    }
+    m3g_image2d *r = m3g_as_image2d(o);
+    if (r == NULL) {
+        m3gjni_throw_internal(env, where, "peer of an unexpected class");
+    }
+    return r;
+}
+
+/* Why the core refused a format/size (only called after it did). */
+static const char *size_reason(jint format, jint width, jint height)
+{
+    if (m3g_image2d_format_bytes_per_pixel(format) == 0) {
+        return "format is not one of ALPHA (96) .. RGBA (100)";
+    }
+    if (width < 1 || height < 1) {
+        return "width and height must be positive";
+    }
+    return "width * height * bytes per pixel exceeds 2^31 - 1";
+}
+
+/* Bytes needed for w * h pixels of format (0 for a bad format or size). */
+static jlong needed_bytes(jint format, jint w, jint h)
+{
+    int bpp = m3g_image2d_format_bytes_per_pixel(format);
+    return (w < 1 || h < 1) ? 0 : (jlong)w * h * bpp;
+}
+
+/* A Java byte[] pinned or copied for reading: NULL array -> NULL, length 0. */
+typedef struct bytes_in {
+    jbyteArray array;
+    jbyte *p;
+    jsize length;
+} bytes_in;
+
+/* 0 with an exception pending when the elements could not be had. */
+static int bytes_get(JNIEnv *env, jbyteArray a, bytes_in *b)
+{
+    b->array = a;
+    b->p = NULL;
+    b->length = 0;
+    if (a == NULL) {
+        return 1;
+    }
+    b->length = (*env)->GetArrayLength(env, a);
+    b->p = (*env)->GetByteArrayElements(env, a, NULL);
+    return b->p != NULL; /* NULL: OutOfMemoryError pending */
+}
+
+static void bytes_release(JNIEnv *env, bytes_in *b)
+{
+    if (b->p != NULL) {
+        (*env)->ReleaseByteArrayElements(env, b->array, b->p, JNI_ABORT);
+    }
+}
+
+JNIEXPORT jlong JNICALL M3GJNI_FN(image2dCreate)(JNIEnv *env, jclass cls, jint format, jint width,
+                                                 jint height)
+{
+    (void)cls;
+    m3g_image2d *img = NULL;
+    m3g_status s = m3g_image2d_create(format, width, height, &img);
+    if (!m3gjni_check(env, s, "Image2D.<init>", "format %d, %dx%d: %s", (int)format, (int)width,
+                      (int)height, size_reason(format, width, height))) {
+        return 0;
+    }
+    return m3gjni_to_handle(img);
+}
+
+JNIEXPORT jlong JNICALL M3GJNI_FN(image2dCreateFromPixels)(JNIEnv *env, jclass cls, jint format,
+                                                           jint width, jint height,
+                                                           jbyteArray pixels)
+{
+    (void)cls;
+    const char *where = "Image2D.<init>";
+    bytes_in px;
+    if (!bytes_get(env, pixels, &px)) {
+        return 0;
+    }
+    m3g_image2d *img = NULL;
+    m3g_status s = m3g_image2d_create_from_pixels(format, width, height, (const uint8_t *)px.p,
+                                                  (int)px.length, &img);
+    bytes_release(env, &px);
+    if (s == M3G_NULL_POINTER) {
+        m3gjni_check(env, s, where, "image is null");
+    } else if (s == M3G_INVALID_VALUE && m3g_image2d_format_bytes_per_pixel(format) != 0 &&
+               needed_bytes(format, width, height) > 0 &&
+               needed_bytes(format, width, height) <= INT32_MAX) {
+        m3gjni_check(env, s, where, "image length %d < %lld bytes", (int)px.length,
+                     (long long)needed_bytes(format, width, height));
+    } else {
+        m3gjni_check(env, s, where, "format %d, %dx%d: %s", (int)format, (int)width, (int)height,
+                     size_reason(format, width, height));
+    }
+    return s == M3G_OK ? m3gjni_to_handle(img) : 0;
+}
+
+JNIEXPORT jlong JNICALL M3GJNI_FN(image2dCreateFromPalette)(JNIEnv *env, jclass cls, jint format,
+                                                            jint width, jint height,
+                                                            jbyteArray palette, jbyteArray indices)
+{
+    (void)cls;
+    const char *where = "Image2D.<init>";
+    bytes_in pal, idx;
+    if (!bytes_get(env, palette, &pal)) {
+        return 0;
+    }
+    if (!bytes_get(env, indices, &idx)) {
+        bytes_release(env, &pal);
+        return 0;
+    }
+    m3g_image2d *img = NULL;
+    m3g_status s = m3g_image2d_create_from_palette(
+        format, width, height, (const uint8_t *)pal.p, (int)pal.length, (const uint8_t *)idx.p,
+        (int)idx.length, &img);
+    bytes_release(env, &idx);
+    bytes_release(env, &pal);
+    if (s == M3G_NULL_POINTER) {
+        m3gjni_check(env, s, where, palette == NULL ? "palette is null" : "image is null");
+    } else if (s == M3G_INVALID_VALUE && needed_bytes(format, width, height) > 0 &&
+               needed_bytes(format, width, height) <= INT32_MAX) {
+        m3gjni_check(env, s, where,
+                     "palette length %d (a whole number of entries unless >= 256 entries), "
+                     "%d indices for %dx%d pixels, every index below the entry count",
+                     (int)pal.length, (int)idx.length, (int)width, (int)height);
+    } else {
+        m3gjni_check(env, s, where, "format %d, %dx%d: %s", (int)format, (int)width, (int)height,
+                     size_reason(format, width, height));
+    }
+    return s == M3G_OK ? m3gjni_to_handle(img) : 0;
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(image2dSet)(JNIEnv *env, jclass cls, jobject ji, jint x, jint y,
+                                             jint width, jint height, jbyteArray pixels)
+{
+    (void)cls;
+    const char *where = "Image2D.set";
+    m3g_image2d *img = image2d_of(env, ji, where);
+    bytes_in px;
+    if (img == NULL || !bytes_get(env, pixels, &px)) {
+        return;
+    }
+    m3g_status s = m3g_image2d_set(img, x, y, width, height, (const uint8_t *)px.p,
+                                   (int)px.length);
+    bytes_release(env, &px);
+    if (s == M3G_NULL_POINTER) {
+        m3gjni_check(env, s, where, "image is null");
+    } else if (s == M3G_INVALID_OPERATION) {
+        m3gjni_check(env, s, where, "the image is immutable");
+    } else {
+        m3gjni_check(env, s, where,
+                     "region (%d, %d, %d, %d) in a %dx%d image, %d bytes given", (int)x, (int)y,
+                     (int)width, (int)height, m3g_image2d_get_width(img),
+                     m3g_image2d_get_height(img), (int)px.length);
+    }
+}
+
+JNIEXPORT jint JNICALL M3GJNI_FN(image2dGetFormat)(JNIEnv *env, jclass cls, jobject jo)
+{
+    (void)cls;
+    m3g_image2d *o = image2d_of(env, jo, "Image2D.getFormat");
+    return o == NULL ? 0 : m3g_image2d_get_format(o);
+}
+
+JNIEXPORT jint JNICALL M3GJNI_FN(image2dGetWidth)(JNIEnv *env, jclass cls, jobject jo)
+{
+    (void)cls;
+    m3g_image2d *o = image2d_of(env, jo, "Image2D.getWidth");
+    return o == NULL ? 0 : m3g_image2d_get_width(o);
+}
+
+JNIEXPORT jint JNICALL M3GJNI_FN(image2dGetHeight)(JNIEnv *env, jclass cls, jobject jo)
+{
+    (void)cls;
+    m3g_image2d *o = image2d_of(env, jo, "Image2D.getHeight");
+    return o == NULL ? 0 : m3g_image2d_get_height(o);
+}
+
+JNIEXPORT jboolean JNICALL M3GJNI_FN(image2dIsMutable)(JNIEnv *env, jclass cls, jobject jo)
+{
+    (void)cls;
+    m3g_image2d *o = image2d_of(env, jo, "Image2D.isMutable");
+    if (o == NULL) {
+        return JNI_FALSE;
+    }
+    return m3g_image2d_is_mutable(o) ? JNI_TRUE : JNI_FALSE;
+}
