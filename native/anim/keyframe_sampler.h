@@ -74,24 +74,40 @@ static inline int64_t segment_length(const m3g_keyframe_sequence *ks, int k)
 }
 
 /* Last valid key k with vt[k] <= t (t >= vt[0] is guaranteed), starting from
- * the cursor: the same or the next segment in the common case. */
+ * the cursor: the same or the next segment in the common case, then a
+ * galloping search forward (playback that skips keys), else a binary search. */
 static inline int find_segment(const int32_t *vt, int n, int64_t t, int cursor)
 {
     int lo, hi;
     if (cursor < 0 || cursor >= n)
         cursor = 0;
     if (vt[cursor] <= t) {
+        int step = 1;
         if (cursor + 1 >= n || t < vt[cursor + 1])
             return cursor;
         cursor++;
         if (cursor + 1 >= n || t < vt[cursor + 1])
             return cursor;
+        /* vt[cursor + 1] <= t: gallop until a key past t (or the end). */
         lo = cursor + 1;
-        hi = n - 1;
+        for (;;) {
+            if (step >= n - lo) { /* no int overflow, even near INT_MAX keys */
+                hi = n - 1;
+                break;
+            }
+            hi = lo + step;
+            if (vt[hi] > t) {
+                hi--;
+                break;
+            }
+            lo = hi;
+            step *= 2;
+        }
     } else {
         lo = 0;
         hi = cursor - 1;
     }
+    /* Invariant: vt[lo] <= t, and the answer is in [lo, hi]. */
     while (lo < hi) {
         int mid = lo + (hi - lo + 1) / 2;
         if (vt[mid] <= t)

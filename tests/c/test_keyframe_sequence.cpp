@@ -1167,3 +1167,68 @@ TEST_F(KeyframeSequenceTest, OutOfMemoryWhileSamplingThenRecovers) {
 }
 
 } // namespace
+
+/* ---- segment search over many keys -------------------------------------------- */
+
+namespace {
+
+/* LINEAR keys k = 0..999 at t = 10k with value k, so value(t) = t / 10 for
+ * t in [0, 9990] and 999 after: the sampler's search (cursor, gallop forward,
+ * binary search back) must land in the right segment wherever it comes from. */
+class ManyKeysTest : public KeyframeSequenceTest {
+protected:
+    void SetUp() override {
+        KeyframeSequenceTest::SetUp();
+        ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_create(1000, 1, M3G_LINEAR, ks_.out()));
+        for (int k = 0; k < 1000; ++k) {
+            float v = (float)k;
+            ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_set_keyframe(ks_, k, 10 * k, &v, 1));
+        }
+        ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_set_duration(ks_, 10000));
+    }
+    void TearDown() override {
+        ks_.reset();
+        KeyframeSequenceTest::TearDown();
+    }
+    void expect_at(int32_t t) {
+        float v = -1.0f;
+        int32_t validity = 0;
+        ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_sample(ks_, t, &v, 1, &validity)) << "t=" << t;
+        float want = t >= 9990 ? 999.0f : (float)t / 10.0f;
+        EXPECT_NEAR(v, want, 1e-3f) << "t=" << t;
+    }
+    Ref<m3g_keyframe_sequence> ks_;
+};
+
+}  // namespace
+
+TEST_F(ManyKeysTest, ForwardStridesOfEveryLength) {
+    /* strides inside a segment, to the next one, two ahead (23, 27), and
+     * skipping about 3, 37 and 370 keys */
+    const int32_t strides[] = {3, 10, 17, 23, 27, 37, 370, 3701};
+    for (int32_t stride : strides) {
+        for (int32_t t = 0; t < 10000; t += stride) expect_at(t);
+        expect_at(9989);
+        expect_at(9990);
+    }
+}
+
+TEST_F(ManyKeysTest, BackwardAndScatteredJumps) {
+    const int32_t times[] = {9985, 5, 5005, 4995, 9999, 0, 10, 9, 7777, 1234, 1233, 8888, 20};
+    for (int32_t t : times) expect_at(t);
+    for (int32_t t = 9990; t >= 0; t -= 333) expect_at(t);
+}
+
+TEST_F(ManyKeysTest, LoopWrapsIntoTheLastSegment) {
+    /* LOOP: the wrap segment runs from key 999 (t 9990, value 999) to key 0
+     * (t 10000 = 0 + D, value 0): at 9995 the value is 999 * (1 - 5/10). */
+    ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_set_repeat_mode(ks_, M3G_LOOP));
+    float v = -1.0f;
+    int32_t validity;
+    ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_sample(ks_, 9995, &v, 1, &validity));
+    EXPECT_NEAR(v, 499.5f, 1e-3f);
+    ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_sample(ks_, 25, &v, 1, &validity));
+    EXPECT_NEAR(v, 2.5f, 1e-3f);
+    ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_sample(ks_, 10000 + 5005, &v, 1, &validity));
+    EXPECT_NEAR(v, 500.5f, 1e-3f);
+}
