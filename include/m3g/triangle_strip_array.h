@@ -1,13 +1,46 @@
-/* triangle_strip_array.h - TriangleStripArray. (Declarations come with the scene-graph issue.) */
+/*
+ * triangle_strip_array.h - TriangleStripArray: an IndexBuffer of triangle
+ * strips, either implicit (consecutive indices from a first index) or with
+ * explicit indices. Immutable after creation. Use the m3g_index_buffer_*
+ * calls (index_buffer.h, through M3G_INDEX_BUFFER()) for its indices.
+ * duplicate copies the strips.
+ */
 #ifndef M3G_TRIANGLE_STRIP_ARRAY_H
 #define M3G_TRIANGLE_STRIP_ARRAY_H
 
 #include "m3g_types.h"
-#include "transform.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
+
+/*
+ * TriangleStripArray(int firstIndex, int[] stripLengths): strip_count strips
+ * with strip_lengths[i] indices each; the strips use the indices
+ * first_index, first_index + 1, ... in order.
+ * Errors (in this order): M3G_NULL_POINTER (strip_lengths or out NULL);
+ * M3G_INVALID_VALUE (strip_count < 1, a length < 3, first_index < 0, or
+ * first_index + the sum of the lengths > 65536); M3G_NO_MEMORY.
+ */
+M3G_API m3g_status m3g_triangle_strip_array_create_implicit(int first_index,
+                                                            const int32_t *strip_lengths,
+                                                            int strip_count,
+                                                            m3g_triangle_strip_array **out);
+/*
+ * TriangleStripArray(int[] indices, int[] stripLengths): the strips take
+ * their indices from indices[0 .. sum of the lengths - 1] in order; extra
+ * indices are ignored.
+ * Errors (in this order): M3G_NULL_POINTER (indices, strip_lengths or out
+ * NULL); M3G_INVALID_VALUE (strip_count < 1, a length < 3, index_count <
+ * the sum of the lengths, or an index used outside 0..65535); M3G_NO_MEMORY.
+ */
+M3G_API m3g_status m3g_triangle_strip_array_create_explicit(const int32_t *indices,
+                                                            int index_count,
+                                                            const int32_t *strip_lengths,
+                                                            int strip_count,
+                                                            m3g_triangle_strip_array **out);
+/* NULL when obj is not a TriangleStripArray. */
+M3G_API m3g_triangle_strip_array *m3g_as_triangle_strip_array(m3g_object *obj);
 
 #ifdef __cplusplus
 }

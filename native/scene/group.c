@@ -1,5 +1,6 @@
 /* group.c - Group: children with the parenting rules of spec section 5.4. */
 #include "scene_internal.h"
+#include "geometry_internal.h" /* m3g_skinned_mesh_guards_node */
 
 const m3g_class m3g_class_group = {
     .id = M3G_CLASS_GROUP,
@@ -126,6 +127,8 @@ m3g_status m3g_group_remove_child(m3g_group *g, m3g_node *child)
     int i;
     if (!child || child->parent != &g->node)
         return M3G_OK;
+    if (m3g_skinned_mesh_guards_node(child))
+        return M3G_INVALID_VALUE; /* a SkinnedMesh bone is, or is below, child */
     for (i = 0; i < g->child_count; i++) {
         if (g->children[i] == child) {
             memmove(g->children + i, g->children + i + 1,

@@ -1,0 +1,519 @@
+/* skinned_mesh.c - SkinnedMesh: a Mesh with a skeleton Group child, bones
+ * with at-rest transforms, per-vertex influences (spec 6.2). The skinning
+ * arithmetic is deform.c's. */
+#include "geometry_internal.h"
+
+#define SLOTS M3G_MAX_TRANSFORMS_PER_VERTEX
+
+static m3g_object *obj_of(m3g_skinned_mesh *sm)
+{
+    return &sm->mesh.node.transformable.base;
+}
+
+static m3g_node *skeleton_node(const m3g_skinned_mesh *sm)
+{
+    return &sm->skeleton->node;
+}
+
+static void free_vertex_data(m3g_skinned_mesh *sm)
+{
+    size_t cap = (size_t)sm->weighted_capacity;
+    m3g_free_array(sm->influence_bone, cap * SLOTS, sizeof *sm->influence_bone);
+    m3g_free_array(sm->influence_weight, cap * SLOTS, sizeof *sm->influence_weight);
+    m3g_free_array(sm->influence_norm, cap * SLOTS, sizeof *sm->influence_norm);
+    m3g_free_array(sm->influence_count, cap, sizeof *sm->influence_count);
+    sm->influence_bone = NULL;
+    sm->influence_weight = NULL;
+    sm->influence_norm = NULL;
+    sm->influence_count = NULL;
+    sm->weighted_capacity = sm->weighted_count = 0;
+}
+
+static void skinned_mesh_destroy(m3g_object *obj)
+{
+    m3g_skinned_mesh *sm = (m3g_skinned_mesh *)obj;
+    if (sm->skeleton) {
+        skeleton_node(sm)->parent = NULL;
+        m3g_object_unref((m3g_object *)sm->skeleton);
+    }
+    m3g_free_array(sm->bones, (size_t)sm->bone_capacity, sizeof *sm->bones);
+    m3g_free_array(sm->bone_matrices, (size_t)sm->bone_matrices_cap, sizeof(float));
+    free_vertex_data(sm);
+    m3g_mesh_destroy(obj);
+}
+
+static int skinned_mesh_references(m3g_object *obj, m3g_object **refs)
+{
+    m3g_skinned_mesh *sm = (m3g_skinned_mesh *)obj;
+    int n = m3g_mesh_references(obj, refs);
+    if (sm->skeleton) {
+        if (refs)
+            refs[n] = (m3g_object *)sm->skeleton;
+        n++;
+    }
+    return n;
+}
+
+/* Allocates the per-vertex arrays for `cap` vertices, keeping the first
+ * sm->weighted_count vertices' data. Nothing changes on failure. */
+static m3g_status grow_vertex_data(m3g_skinned_mesh *sm, int cap)
+{
+    size_t n = (size_t)cap, keep = (size_t)sm->weighted_count;
+    uint16_t *bones = (uint16_t *)m3g_alloc_array(n * SLOTS, sizeof *bones);
+    uint32_t *weights = (uint32_t *)m3g_alloc_array(n * SLOTS, sizeof *weights);
+    float *norm = (float *)m3g_alloc_array(n * SLOTS, sizeof *norm);
+    uint8_t *counts = (uint8_t *)m3g_alloc_array(n, sizeof *counts);
+    if (!bones || !weights || !norm || !counts) {
+        m3g_free_array(bones, n * SLOTS, sizeof *bones);
+        m3g_free_array(weights, n * SLOTS, sizeof *weights);
+        m3g_free_array(norm, n * SLOTS, sizeof *norm);
+        m3g_free_array(counts, n, sizeof *counts);
+        return M3G_NO_MEMORY;
+    }
+    if (keep) {
+        memcpy(bones, sm->influence_bone, keep * SLOTS * sizeof *bones);
+        memcpy(weights, sm->influence_weight, keep * SLOTS * sizeof *weights);
+        memcpy(norm, sm->influence_norm, keep * SLOTS * sizeof *norm);
+        memcpy(counts, sm->influence_count, keep * sizeof *counts);
+    }
+    {
+        int count = sm->weighted_count;
+        free_vertex_data(sm);
+        sm->weighted_count = count;
+    }
+    sm->influence_bone = bones;
+    sm->influence_weight = weights;
+    sm->influence_norm = norm;
+    sm->influence_count = counts;
+    sm->weighted_capacity = cap;
+    return M3G_OK;
+}
+
+/* `node` in copy_root's tree at the place `node` has in root's tree (node is
+ * root or below it; the trees have the same shape: one is a duplicate of the
+ * other). NULL if the shapes differ. */
+static m3g_node *corresponding_node(const m3g_node *root, m3g_node *copy_root,
+                                    const m3g_node *node)
+{
+    m3g_node *c = copy_root;
+    int depth = 0, d;
+    const m3g_node *x;
+    for (x = node; x && x != root; x = x->parent)
+        depth++;
+    for (d = depth - 1; d >= 0 && c; d--) {
+        /* The ancestor of node at depth (depth - d) below root, and its parent. */
+        const m3g_node *a = node;
+        const m3g_node *p;
+        int k;
+        for (k = 0; k < d; k++)
+            a = a->parent;
+        p = a->parent;
+        if (m3g_object_is_instance((const m3g_object *)p, M3G_CLASS_SKINNED_MESH)) {
+            /* a is the skeleton of a nested SkinnedMesh. */
+            m3g_skinned_mesh *csm = m3g_as_skinned_mesh((m3g_object *)c);
+            c = csm ? skeleton_node(csm) : NULL;
+        } else {
+            const m3g_group *pg = (const m3g_group *)p;
+            m3g_group *cg = m3g_as_group((m3g_object *)c);
+            int i;
+            for (i = 0; i < pg->child_count && pg->children[i] != a; i++)
+                ;
+            c = cg && i < cg->child_count ? cg->children[i] : NULL;
+        }
+    }
+    return c;
+}
+
+static m3g_status skinned_mesh_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
+{
+    const m3g_skinned_mesh *src = (const m3g_skinned_mesh *)src_obj;
+    m3g_skinned_mesh *dst = (m3g_skinned_mesh *)dst_obj;
+    m3g_object *copy;
+    m3g_status st;
+    int i;
+
+    /* Destroyable first: nothing of the source's is owned yet. */
+    dst->skeleton = NULL;
+    dst->bones = NULL;
+    dst->bone_count = dst->bone_capacity = 0;
+    dst->influence_bone = NULL;
+    dst->influence_weight = NULL;
+    dst->influence_norm = NULL;
+    dst->influence_count = NULL;
+    dst->weighted_count = dst->weighted_capacity = 0;
+    dst->bone_matrices = NULL;
+    dst->bone_matrices_cap = 0;
+    dst->weights_dirty = 1;
+    st = m3g_mesh_duplicate(src_obj, dst_obj);
+    if (st != M3G_OK)
+        return st;
+
+    /* A copy gets its own skeleton (a node has one parent). */
+    st = m3g_object_duplicate((m3g_object *)src->skeleton, &copy);
+    if (st != M3G_OK)
+        return st;
+    dst->skeleton = (m3g_group *)copy;
+    skeleton_node(dst)->parent = &dst->mesh.node;
+
+    if (src->bone_count) {
+        dst->bones = (m3g_bone *)m3g_alloc_array((size_t)src->bone_count, sizeof *dst->bones);
+        if (!dst->bones)
+            return M3G_NO_MEMORY;
+        dst->bone_capacity = src->bone_count;
+        for (i = 0; i < src->bone_count; i++) {
+            dst->bones[i].at_rest = src->bones[i].at_rest;
+            dst->bones[i].node =
+                corresponding_node(skeleton_node(src), skeleton_node(dst), src->bones[i].node);
+            if (!dst->bones[i].node)
+                return M3G_NO_MEMORY; /* unreachable: a duplicate has the same shape */
+        }
+        dst->bone_count = src->bone_count;
+    }
+    if (src->weighted_count) {
+        size_t n = (size_t)src->weighted_count;
+        st = grow_vertex_data(dst, src->weighted_count);
+        if (st != M3G_OK)
+            return st;
+        memcpy(dst->influence_bone, src->influence_bone, n * SLOTS * sizeof *dst->influence_bone);
+        memcpy(dst->influence_weight, src->influence_weight,
+               n * SLOTS * sizeof *dst->influence_weight);
+        dst->weighted_count = src->weighted_count;
+    }
+    return M3G_OK;
+}
+
+/* As Mesh, then the skeleton. */
+static int skinned_mesh_animated_reference_count(m3g_object *obj)
+{
+    return m3g_mesh_animated_reference_count(obj) + 1;
+}
+
+static m3g_object *skinned_mesh_animated_reference(m3g_object *obj, int index)
+{
+    m3g_skinned_mesh *sm = (m3g_skinned_mesh *)obj;
+    return index < m3g_mesh_animated_reference_count(obj)
+               ? m3g_mesh_animated_reference(obj, index)
+               : (m3g_object *)sm->skeleton;
+}
+
+const m3g_class m3g_class_skinned_mesh = {
+    .id = M3G_CLASS_SKINNED_MESH,
+    .name = "SkinnedMesh",
+    .base = &m3g_class_mesh,
+    .size = sizeof(m3g_skinned_mesh),
+    .destroy = skinned_mesh_destroy,
+    .get_references = skinned_mesh_references,
+    .duplicate = skinned_mesh_duplicate,
+    .is_compatible = m3g_node_is_compatible,
+    .apply_animation = m3g_node_apply_animation,
+    .animated_reference_count = skinned_mesh_animated_reference_count,
+    .animated_reference = skinned_mesh_animated_reference,
+};
+
+m3g_skinned_mesh *m3g_as_skinned_mesh(m3g_object *obj)
+{
+    return m3g_object_is_instance(obj, M3G_CLASS_SKINNED_MESH) ? (m3g_skinned_mesh *)obj : NULL;
+}
+
+m3g_status m3g_skinned_mesh_create(m3g_vertex_buffer *vb, m3g_index_buffer *const *submeshes,
+                                   int submesh_count, m3g_appearance *const *appearances,
+                                   int appearance_count, m3g_group *skeleton,
+                                   m3g_skinned_mesh **out)
+{
+    m3g_skinned_mesh *sm;
+    m3g_object *sk = (m3g_object *)skeleton;
+    m3g_status st;
+    if (!out)
+        return M3G_NULL_POINTER;
+    *out = NULL;
+    if (!skeleton)
+        return M3G_NULL_POINTER;
+    sm = (m3g_skinned_mesh *)m3g_object_new(&m3g_class_skinned_mesh);
+    if (!sm)
+        return M3G_NO_MEMORY;
+    sm->weights_dirty = 1;
+    st = m3g_mesh_init(&sm->mesh, vb, submeshes, submesh_count, appearances, appearance_count);
+    if (st == M3G_OK &&
+        (!m3g_object_is_instance(sk, M3G_CLASS_GROUP) ||
+         m3g_object_is_instance(sk, M3G_CLASS_WORLD) || skeleton->node.parent))
+        st = M3G_INVALID_VALUE;
+    if (st != M3G_OK) {
+        m3g_object_unref(obj_of(sm));
+        return st;
+    }
+    sm->skeleton = (m3g_group *)m3g_object_ref(sk);
+    skeleton->node.parent = &sm->mesh.node;
+    *out = sm;
+    return M3G_OK;
+}
+
+m3g_group *m3g_skinned_mesh_get_skeleton(const m3g_skinned_mesh *sm)
+{
+    return sm->skeleton;
+}
+
+/* 1 when n is the skeleton or below it. */
+static int in_skeleton(const m3g_skinned_mesh *sm, const m3g_node *n)
+{
+    const m3g_node *sk = &sm->skeleton->node;
+    for (; n; n = n->parent)
+        if (n == sk)
+            return 1;
+    return 0;
+}
+
+static int find_bone(const m3g_skinned_mesh *sm, const m3g_node *n)
+{
+    int i;
+    for (i = 0; i < sm->bone_count; i++)
+        if (sm->bones[i].node == n)
+            return i;
+    return -1;
+}
+
+/* One more influence of bone `bi` with weight `w` on vertex v. */
+static void add_influence(m3g_skinned_mesh *sm, int v, int bi, uint32_t w)
+{
+    uint16_t *b = sm->influence_bone + (size_t)v * SLOTS;
+    uint32_t *wt = sm->influence_weight + (size_t)v * SLOTS;
+    int j, jmin = 0;
+    for (j = 0; j < SLOTS && wt[j] > 0; j++) {
+        if (b[j] == bi) {
+            wt[j] = wt[j] > UINT32_MAX - w ? UINT32_MAX : wt[j] + w;
+            return;
+        }
+    }
+    if (j < SLOTS) { /* the first free slot: the used ones stay first */
+        b[j] = (uint16_t)bi;
+        wt[j] = w;
+        return;
+    }
+    for (j = 1; j < SLOTS; j++)
+        if (wt[j] < wt[jmin])
+            jmin = j;
+    if (wt[jmin] < w) {
+        b[jmin] = (uint16_t)bi;
+        wt[jmin] = w;
+    }
+}
+
+m3g_status m3g_skinned_mesh_add_transform(m3g_skinned_mesh *sm, m3g_node *bone, int weight,
+                                          int first_vertex, int vertex_count)
+{
+    m3g_node *self = &sm->mesh.node;
+    int bi, v, last;
+    m3g_status st;
+
+    if (!bone)
+        return M3G_NULL_POINTER;
+    if (!in_skeleton(sm, bone) || weight <= 0 || vertex_count <= 0)
+        return M3G_INVALID_VALUE;
+    if (first_vertex < 0 || (int64_t)first_vertex + vertex_count > M3G_MAX_VERTEX_COUNT)
+        return M3G_INVALID_INDEX;
+    last = first_vertex + vertex_count;
+
+    /* Everything that can fail first, so that a failure changes nothing. */
+    bi = find_bone(sm, bone);
+    if (bi < 0) {
+        m3g_transform at_rest;
+        int found = 0;
+        if (sm->bone_count >= 65535)
+            return M3G_NO_MEMORY;
+        st = m3g_node_get_transform_to(self, bone, &at_rest, &found);
+        if (st != M3G_OK)
+            return st;
+        if (sm->bone_count == sm->bone_capacity) {
+            int cap = sm->bone_capacity ? 2 * sm->bone_capacity : 4;
+            m3g_bone *a = (m3g_bone *)m3g_alloc_array((size_t)cap, sizeof *a);
+            if (!a)
+                return M3G_NO_MEMORY;
+            if (sm->bone_count)
+                memcpy(a, sm->bones, (size_t)sm->bone_count * sizeof *a);
+            m3g_free_array(sm->bones, (size_t)sm->bone_capacity, sizeof *a);
+            sm->bones = a;
+            sm->bone_capacity = cap;
+        }
+        if (last > sm->weighted_capacity) {
+            st = grow_vertex_data(sm, last);
+            if (st != M3G_OK)
+                return st;
+        }
+        bi = sm->bone_count++;
+        sm->bones[bi].node = bone;
+        sm->bones[bi].at_rest = at_rest;
+    } else if (last > sm->weighted_capacity) {
+        st = grow_vertex_data(sm, last);
+        if (st != M3G_OK)
+            return st;
+    }
+    if (last > sm->weighted_count)
+        sm->weighted_count = last;
+    for (v = first_vertex; v < last; v++)
+        add_influence(sm, v, bi, (uint32_t)weight);
+    sm->weights_dirty = 1;
+    return M3G_OK;
+}
+
+m3g_status m3g_skinned_mesh_get_bone_transform(const m3g_skinned_mesh *sm, m3g_node *bone,
+                                               m3g_transform *out)
+{
+    int bi;
+    if (!bone || !out)
+        return M3G_NULL_POINTER;
+    if (!in_skeleton(sm, bone))
+        return M3G_INVALID_VALUE;
+    bi = find_bone(sm, bone);
+    if (bi >= 0)
+        *out = sm->bones[bi].at_rest;
+    return M3G_OK;
+}
+
+m3g_status m3g_skinned_mesh_get_bone_vertices(const m3g_skinned_mesh *sm, m3g_node *bone,
+                                              int32_t *indices, int index_capacity,
+                                              float *weights, int weight_capacity, int *count)
+{
+    int bi, v, j, n = 0;
+    if (!bone || !count)
+        return M3G_NULL_POINTER;
+    if (!in_skeleton(sm, bone))
+        return M3G_INVALID_VALUE;
+    bi = find_bone(sm, bone);
+    if (bi >= 0)
+        for (v = 0; v < sm->weighted_count; v++)
+            for (j = 0; j < SLOTS && sm->influence_weight[(size_t)v * SLOTS + j] > 0; j++)
+                if (sm->influence_bone[(size_t)v * SLOTS + j] == bi)
+                    n++;
+    *count = n;
+    if (!indices || !weights || n == 0)
+        return M3G_OK;
+    if (index_capacity < n || weight_capacity < n)
+        return M3G_INVALID_VALUE;
+    n = 0;
+    for (v = 0; v < sm->weighted_count; v++) {
+        const uint32_t *wt = sm->influence_weight + (size_t)v * SLOTS;
+        const uint16_t *b = sm->influence_bone + (size_t)v * SLOTS;
+        double sum = 0.0;
+        int hit = -1;
+        for (j = 0; j < SLOTS && wt[j] > 0; j++) {
+            sum += wt[j];
+            if (b[j] == bi)
+                hit = j;
+        }
+        if (hit >= 0) {
+            indices[n] = v;
+            weights[n] = (float)(wt[hit] / sum);
+            n++;
+        }
+    }
+    return M3G_OK;
+}
+
+/* --- Group.removeChild guard ---------------------------------------------------- */
+
+int m3g_skinned_mesh_guards_node(const m3g_node *n)
+{
+    const m3g_node *a;
+    for (a = n->parent; a; a = a->parent) {
+        const m3g_skinned_mesh *sm;
+        int i;
+        if (!m3g_object_is_instance((const m3g_object *)a, M3G_CLASS_SKINNED_MESH))
+            continue;
+        sm = (const m3g_skinned_mesh *)a;
+        for (i = 0; i < sm->bone_count; i++) {
+            const m3g_node *x;
+            for (x = sm->bones[i].node; x && x != a; x = x->parent)
+                if (x == n)
+                    return 1;
+        }
+    }
+    return 0;
+}
+
+/* --- skinning ----------------------------------------------------------------- */
+
+static void normalize_weights(m3g_skinned_mesh *sm)
+{
+    int v, j;
+    for (v = 0; v < sm->weighted_count; v++) {
+        const uint32_t *wt = sm->influence_weight + (size_t)v * SLOTS;
+        float *nw = sm->influence_norm + (size_t)v * SLOTS;
+        double sum = 0.0;
+        int k = 0;
+        for (j = 0; j < SLOTS && wt[j] > 0; j++, k++)
+            sum += wt[j];
+        for (j = 0; j < SLOTS; j++)
+            nw[j] = j < k ? (float)(wt[j] / sum) : 0.0f; /* k == 0: no influence */
+        sm->influence_count[v] = (uint8_t)k;
+    }
+    sm->weights_dirty = 0;
+}
+
+m3g_status m3g_skinned_mesh_skin(m3g_skinned_mesh *sm, int positions, int normals,
+                                 float **out_positions, float **out_normals)
+{
+    m3g_mesh *m = &sm->mesh;
+    const m3g_vertex_buffer *vb = m->vertex_buffer;
+    const m3g_vertex_array *pa = positions ? vb->positions : NULL;
+    const m3g_vertex_array *na = normals ? vb->normals : NULL;
+    static const float zero_bias[3] = {0.0f, 0.0f, 0.0f};
+    const float *bias = pa ? vb->position_bias : zero_bias;
+    float scale = pa ? vb->position_scale : 1.0f;
+    m3g_skin_job job;
+    m3g_status st;
+    int i, n = vb->vertex_count;
+
+    *out_positions = NULL;
+    *out_normals = NULL;
+    if (!pa && !na)
+        return M3G_OK;
+    if (sm->weighted_count > n)
+        return M3G_INVALID_OPERATION;
+    if (pa) {
+        st = m3g_vertex_cache_reserve(&m->cache.positions, &m->cache.positions_cap, 3 * n);
+        if (st != M3G_OK)
+            return st;
+    }
+    if (na) {
+        st = m3g_vertex_cache_reserve(&m->cache.normals, &m->cache.normals_cap, 3 * n);
+        if (st != M3G_OK)
+            return st;
+    }
+    st = m3g_vertex_cache_reserve(&sm->bone_matrices, &sm->bone_matrices_cap,
+                                  21 * sm->bone_count);
+    if (st != M3G_OK)
+        return st;
+    if (sm->weights_dirty)
+        normalize_weights(sm);
+
+    /* Per bone: M (bone -> mesh, now) times B (mesh -> bone, at rest). */
+    for (i = 0; i < sm->bone_count; i++) {
+        m3g_transform mb;
+        int found = 0;
+        st = m3g_node_get_transform_to(sm->bones[i].node, &m->node, &mb, &found);
+        if (st != M3G_OK)
+            return st;
+        if (!found)
+            m3g_transform_set_identity(&mb); /* unreachable: bones stay below the mesh */
+        m3g_transform_post_multiply(&mb, &sm->bones[i].at_rest);
+        m3g_deform_bone_matrices(mb.m, scale, bias, sm->bone_matrices + 21 * (size_t)i);
+    }
+
+    job.vertex_count = n;
+    job.raw_positions = pa ? pa->data : NULL;
+    job.position_size = pa ? pa->component_size : 1;
+    job.scale = scale;
+    job.bias = bias;
+    job.raw_normals = na ? na->data : NULL;
+    job.normal_size = na ? na->component_size : 1;
+    job.counts = sm->influence_count;
+    job.bones = sm->influence_bone;
+    job.weights = sm->influence_norm;
+    job.weighted_count = sm->weighted_count;
+    job.matrices = sm->bone_matrices;
+    job.out_positions = pa ? m->cache.positions : NULL;
+    job.out_normals = na ? m->cache.normals : NULL;
+    m3g_deform_skin(&job);
+    *out_positions = job.out_positions;
+    *out_normals = job.out_normals;
+    return M3G_OK;
+}
