@@ -1172,16 +1172,18 @@ TEST_F(KeyframeSequenceTest, OutOfMemoryWhileSamplingThenRecovers) {
 
 namespace {
 
-/* LINEAR keys k = 0..999 at t = 10k with value k, so value(t) = t / 10 for
- * t in [0, 9990] and 999 after: the sampler's search (cursor, gallop forward,
- * binary search back) must land in the right segment wherever it comes from. */
+/* LINEAR keys k = 0..999 at t = 10k with value k^2 (exact in float), so for
+ * t in [0, 9990), with k = floor(t / 10), value(t) = k^2 + (t - 10k)/10 (2k+1),
+ * and 999^2 after. A wrong segment extrapolates a different chord, so the
+ * sampler's search (cursor, gallop forward, binary search back) must land in
+ * the right segment wherever it comes from. */
 class ManyKeysTest : public KeyframeSequenceTest {
 protected:
     void SetUp() override {
         KeyframeSequenceTest::SetUp();
         ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_create(1000, 1, M3G_LINEAR, ks_.out()));
         for (int k = 0; k < 1000; ++k) {
-            float v = (float)k;
+            float v = (float)(k * k);
             ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_set_keyframe(ks_, k, 10 * k, &v, 1));
         }
         ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_set_duration(ks_, 10000));
@@ -1194,8 +1196,12 @@ protected:
         float v = -1.0f;
         int32_t validity = 0;
         ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_sample(ks_, t, &v, 1, &validity)) << "t=" << t;
-        float want = t >= 9990 ? 999.0f : (float)t / 10.0f;
-        EXPECT_NEAR(v, want, 1e-3f) << "t=" << t;
+        double want = 999.0 * 999.0;
+        if (t < 9990) {
+            int k = t / 10;
+            want = (double)k * k + (t - 10.0 * k) / 10.0 * (2.0 * k + 1.0);
+        }
+        EXPECT_NEAR(v, want, 1e-6 * want + 1e-3) << "t=" << t;
     }
     Ref<m3g_keyframe_sequence> ks_;
 };
@@ -1220,15 +1226,17 @@ TEST_F(ManyKeysTest, BackwardAndScatteredJumps) {
 }
 
 TEST_F(ManyKeysTest, LoopWrapsIntoTheLastSegment) {
-    /* LOOP: the wrap segment runs from key 999 (t 9990, value 999) to key 0
-     * (t 10000 = 0 + D, value 0): at 9995 the value is 999 * (1 - 5/10). */
+    /* LOOP: the wrap segment runs from key 999 (t 9990, value 999^2 = 998001)
+     * to key 0 (t 10000 = 0 + D, value 0): at 9995, 998001 * (1 - 5/10). */
     ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_set_repeat_mode(ks_, M3G_LOOP));
     float v = -1.0f;
     int32_t validity;
     ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_sample(ks_, 9995, &v, 1, &validity));
-    EXPECT_NEAR(v, 499.5f, 1e-3f);
+    EXPECT_NEAR(v, 499000.5f, 0.1f);
+    /* 25: k = 2, 4 + 0.5 * 5 */
     ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_sample(ks_, 25, &v, 1, &validity));
-    EXPECT_NEAR(v, 2.5f, 1e-3f);
+    EXPECT_NEAR(v, 6.5f, 1e-3f);
+    /* 15005 loops to 5005: k = 500, 250000 + 0.5 * 1001 */
     ASSERT_EQ(M3G_OK, m3g_keyframe_sequence_sample(ks_, 10000 + 5005, &v, 1, &validity));
-    EXPECT_NEAR(v, 500.5f, 1e-3f);
+    EXPECT_NEAR(v, 250500.5f, 0.1f);
 }
