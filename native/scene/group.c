@@ -1,5 +1,5 @@
 /* group.c - Group: children with the parenting rules of spec section 5.4. */
-#include "scene_internal.h"
+#include "nodes_internal.h"
 #include "geometry_internal.h" /* m3g_skinned_mesh_guards_node */
 
 const m3g_class m3g_class_group = {
@@ -38,6 +38,7 @@ void m3g_group_destroy(m3g_object *obj)
 {
     m3g_group *g = (m3g_group *)obj;
     int i;
+    m3g_node_destroy(obj);
     for (i = 0; i < g->child_count; i++) {
         g->children[i]->parent = NULL;
         m3g_object_unref((m3g_object *)g->children[i]);
@@ -93,6 +94,7 @@ m3g_status m3g_group_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
         if (st != M3G_OK)
             return st;
     }
+    m3g_node_duplicate_alignment(src_obj, dst_obj);
     return M3G_OK;
 }
 

@@ -1,5 +1,6 @@
-/* node.c - Node: alpha factor, enable flags, scope, parent, getTransformTo. */
-#include "scene_internal.h"
+/* node.c - Node: alpha factor, enable flags, scope, parent, getTransformTo,
+ * alignment. */
+#include "nodes_internal.h"
 #include <math.h>
 
 /* Abstract: concrete nodes chain to these entries. */
@@ -24,6 +25,8 @@ void m3g_node_init(m3g_node *n)
     n->rendering_enabled = 1;
     n->picking_enabled = 1;
     n->scope = -1;
+    n->align[0].target = M3G_NONE;
+    n->align[1].target = M3G_NONE;
 }
 
 int m3g_node_is_compatible(int property)
@@ -51,11 +54,193 @@ void m3g_node_apply_animation(m3g_object *obj, int property, const float *v, int
     }
 }
 
+/* ---- alignment bookkeeping -------------------------------------------- */
+
+/* Links slot (whose ref is set) into its reference's referrer list. */
+static void link_slot(m3g_align_slot *slot)
+{
+    slot->next = slot->ref->align_referrers;
+    slot->ref->align_referrers = slot;
+}
+
+/* Removes slot from its reference's referrer list (slot->ref stays). */
+static void unlink_slot(m3g_align_slot *slot)
+{
+    m3g_align_slot **p = &slot->ref->align_referrers;
+    for (; *p; p = &(*p)->next) {
+        if (*p == slot) {
+            *p = slot->next;
+            break;
+        }
+    }
+    slot->next = NULL;
+}
+
+static void set_slot(m3g_align_slot *slot, m3g_node *ref, int target)
+{
+    if (slot->ref)
+        unlink_slot(slot);
+    slot->ref = ref;
+    slot->target = target;
+    if (ref)
+        link_slot(slot);
+}
+
+void m3g_node_destroy(m3g_object *obj)
+{
+    m3g_node *n = (m3g_node *)obj;
+    m3g_align_slot *s, *next;
+    int i;
+    for (i = 0; i < 2; i++)
+        set_slot(&n->align[i], NULL, n->align[i].target);
+    /* Whoever aligned to n loses that axis. */
+    for (s = n->align_referrers; s; s = next) {
+        next = s->next;
+        s->ref = NULL;
+        s->next = NULL;
+        s->target = M3G_NONE;
+    }
+    n->align_referrers = NULL;
+}
+
 m3g_status m3g_node_duplicate(m3g_object *src, m3g_object *dst)
 {
+    m3g_node *d = (m3g_node *)dst;
+    int i;
     (void)src;
-    ((m3g_node *)dst)->parent = NULL;
+    d->parent = NULL;
+    /* The byte copy shares src's list links: the copy has no referrers yet,
+     * and its own slots join their references' lists. */
+    d->align_referrers = NULL;
+    for (i = 0; i < 2; i++) {
+        d->align[i].next = NULL;
+        if (d->align[i].ref)
+            link_slot(&d->align[i]);
+    }
     return M3G_OK;
+}
+
+/* 1 when a is n or one of its ancestors. */
+static int is_ancestor_or_self(const m3g_node *a, const m3g_node *n);
+
+/* The nodes directly below n, in a fixed order: a Group's children; a
+ * SkinnedMesh's skeleton (the Nodes among its references whose parent is n).
+ * Writes up to `cap` of them to out (when non-NULL) and returns their number,
+ * or -1 when the references could not be gathered (no memory). */
+static int children_of(const m3g_node *n, m3g_node **out, int cap)
+{
+    m3g_object *obj = (m3g_object *)&n->transformable.base;
+    const m3g_group *g = m3g_as_group(obj);
+    m3g_object *small[16];
+    m3g_object **refs = small;
+    int i, count = 0, found = 0;
+
+    if (g) {
+        for (i = 0; out && i < g->child_count && i < cap; i++)
+            out[i] = g->children[i];
+        return g->child_count;
+    }
+    if (!m3g_object_is_instance(obj, M3G_CLASS_SKINNED_MESH))
+        return 0;
+    m3g_object_get_references(obj, NULL, 0, &count);
+    if (count > (int)(sizeof small / sizeof small[0])) {
+        refs = (m3g_object **)m3g_alloc_array((size_t)count, sizeof *refs);
+        if (!refs)
+            return -1;
+    }
+    m3g_object_get_references(obj, refs, count, &count);
+    for (i = 0; i < count; i++) {
+        m3g_node *c = m3g_as_node(refs[i]);
+        if (c && c->parent == n) {
+            if (out && found < cap)
+                out[found] = c;
+            found++;
+        }
+    }
+    if (refs != small)
+        m3g_free_array(refs, (size_t)count, sizeof *refs);
+    return found;
+}
+
+/* The index-th node below n, or NULL. */
+static m3g_node *child_at(const m3g_node *n, int index)
+{
+    const m3g_group *g = m3g_as_group((m3g_object *)&n->transformable.base);
+    m3g_node *few[4];
+    if (g)
+        return index < g->child_count ? g->children[index] : NULL;
+    /* Other nodes have at most a skeleton below them. */
+    if (index >= (int)(sizeof few / sizeof few[0]) || children_of(n, few, 4) <= index)
+        return NULL;
+    return few[index];
+}
+
+/* The position of child below its parent, or -1. */
+static int index_in_parent(const m3g_node *child)
+{
+    const m3g_node *p = child->parent;
+    const m3g_group *g = m3g_as_group((m3g_object *)&p->transformable.base);
+    m3g_node *few[4];
+    int i, n;
+    if (g) {
+        for (i = 0; i < g->child_count; i++)
+            if (g->children[i] == child)
+                return i;
+        return -1;
+    }
+    n = children_of(p, few, 4);
+    for (i = 0; i < n && i < 4; i++)
+        if (few[i] == child)
+            return i;
+    return -1;
+}
+
+/* The node of the dst subtree at the place `node` (src_root or below it) has
+ * in the src subtree, or NULL if the shapes differ. */
+static m3g_node *counterpart(const m3g_node *src_root, m3g_node *dst_root, const m3g_node *node)
+{
+    int path[64];
+    int depth = 0, i;
+    const m3g_node *p;
+    m3g_node *d = dst_root;
+
+    for (p = node; p != src_root; p = p->parent) {
+        int k = index_in_parent(p);
+        if (k < 0 || depth == (int)(sizeof path / sizeof path[0]))
+            return NULL;
+        path[depth++] = k;
+    }
+    for (i = depth - 1; i >= 0 && d; i--)
+        d = child_at(d, path[i]);
+    return d;
+}
+
+/* Walks the src and dst subtrees in step (the same shape: dst was made by
+ * duplicating src) and points each copy's references into the src subtree
+ * at their copies. */
+static void remap_pair(const m3g_node *src_root, m3g_node *dst_root, const m3g_node *s,
+                       m3g_node *d)
+{
+    int i, n;
+    for (i = 0; i < 2; i++) {
+        m3g_node *r = s->align[i].ref;
+        if (r && is_ancestor_or_self(src_root, r)) {
+            m3g_node *copy = counterpart(src_root, dst_root, r);
+            if (copy && copy != d)
+                set_slot(&d->align[i], copy, d->align[i].target);
+        }
+    }
+    n = children_of(s, NULL, 0);
+    for (i = 0; i < n; i++) {
+        m3g_node *sc = child_at(s, i), *dc = child_at(d, i);
+        if (sc && dc)
+            remap_pair(src_root, dst_root, sc, dc);
+    }
+}
+
+void m3g_node_duplicate_alignment(m3g_object *src, m3g_object *dst)
+{
+    remap_pair((const m3g_node *)src, (m3g_node *)dst, (const m3g_node *)src, (m3g_node *)dst);
 }
 
 m3g_status m3g_node_set_alpha_factor(m3g_node *n, float alpha)
@@ -146,4 +331,214 @@ m3g_status m3g_node_get_transform_to(m3g_node *n, m3g_node *target, m3g_transfor
     if (found)
         *found = 1;
     return M3G_OK;
+}
+
+/* ---- alignment ------------------------------------------------------------ */
+
+static int valid_target(int target)
+{
+    return target >= M3G_NONE && target <= M3G_Z_AXIS;
+}
+
+m3g_status m3g_node_set_alignment(m3g_node *n, m3g_node *z_ref, int z_target, m3g_node *y_ref,
+                                  int y_target)
+{
+    if (!valid_target(z_target) || !valid_target(y_target))
+        return M3G_INVALID_VALUE;
+    if (z_ref == n || y_ref == n)
+        return M3G_INVALID_VALUE;
+    if (z_ref == y_ref && z_target == y_target && z_target != M3G_NONE)
+        return M3G_INVALID_VALUE;
+    set_slot(&n->align[0], z_target != M3G_NONE ? z_ref : NULL, z_target);
+    set_slot(&n->align[1], y_target != M3G_NONE ? y_ref : NULL, y_target);
+    return M3G_OK;
+}
+
+/* 0 for M3G_Z_AXIS, 1 for M3G_Y_AXIS, -1 for anything else. */
+static int axis_slot(int axis)
+{
+    return axis == M3G_Z_AXIS ? 0 : axis == M3G_Y_AXIS ? 1 : -1;
+}
+
+m3g_status m3g_node_get_alignment_reference(const m3g_node *n, int axis, m3g_node **ref)
+{
+    int i = axis_slot(axis);
+    if (!ref)
+        return M3G_NULL_POINTER;
+    if (i < 0)
+        return M3G_INVALID_VALUE;
+    *ref = n->align[i].ref;
+    return M3G_OK;
+}
+
+m3g_status m3g_node_get_alignment_target(const m3g_node *n, int axis, int *target)
+{
+    int i = axis_slot(axis);
+    if (!target)
+        return M3G_NULL_POINTER;
+    if (i < 0)
+        return M3G_INVALID_VALUE;
+    *target = n->align[i].target;
+    return M3G_OK;
+}
+
+static const m3g_node *root_of(const m3g_node *n)
+{
+    while (n->parent)
+        n = n->parent;
+    return n;
+}
+
+/* *out <- the transform from r's coordinates to those n's own transform maps
+ * into (n's parent's, or for a root n the space above it). */
+static m3g_status transform_to_parent_space(m3g_node *n, m3g_node *r, m3g_transform *out)
+{
+    int found = 0;
+    m3g_status st;
+    if (n->parent) {
+        st = m3g_node_get_transform_to(r, n->parent, out, &found);
+    } else {
+        m3g_transform c, to_n;
+        st = m3g_node_get_transform_to(r, n, &to_n, &found);
+        if (st == M3G_OK && found) {
+            m3g_transformable_composite(&n->transformable, &c);
+            glm_mat4_mul(M3G_MAT4(&c), M3G_MAT4(&to_n), M3G_MAT4(out));
+        }
+    }
+    if (st == M3G_OK && !found)
+        st = M3G_INVALID_OPERATION; /* checked before: cannot happen */
+    return st;
+}
+
+/* The unit direction of `target` of r as seen from n: in n's parent space
+ * relative to n's translation, then (with `local`) rotated into n's own
+ * orientation. *ok is 0 when it has (nearly) no length. */
+static m3g_status target_direction(m3g_node *n, m3g_node *r, int target, int local, vec3 dir,
+                                   int *ok)
+{
+    m3g_transform t;
+    vec4 v = {0.0f, 0.0f, 0.0f, 0.0f}, out;
+    m3g_status st = transform_to_parent_space(n, r, &t);
+    float len;
+    *ok = 0;
+    if (st != M3G_OK)
+        return st;
+    switch (target) {
+    case M3G_ORIGIN:
+        v[3] = 1.0f;
+        break;
+    case M3G_X_AXIS:
+        v[0] = 1.0f;
+        break;
+    case M3G_Y_AXIS:
+        v[1] = 1.0f;
+        break;
+    default:
+        v[2] = 1.0f;
+        break;
+    }
+    glm_mat4_mulv(M3G_MAT4(&t), v, out);
+    if (target == M3G_ORIGIN) {
+        const float *tr = n->transformable.translation;
+        out[0] -= tr[0];
+        out[1] -= tr[1];
+        out[2] -= tr[2];
+    }
+    dir[0] = out[0];
+    dir[1] = out[1];
+    dir[2] = out[2];
+    if (local) {
+        /* into the node's rotated frame: conj(q) * dir */
+        versor inv;
+        vec3 r3;
+        glm_quat_conjugate(n->transformable.orientation, inv);
+        glm_quat_rotatev(inv, dir, r3);
+        glm_vec3_copy(r3, dir);
+    }
+    len = glm_vec3_norm(dir);
+    if (!(len > 1e-6f) || !isfinite(len))
+        return M3G_OK;
+    glm_vec3_scale(dir, 1.0f / len, dir);
+    *ok = 1;
+    return M3G_OK;
+}
+
+/* The shortest rotation taking unit vector a to unit vector b. */
+static void rotation_between(vec3 a, vec3 b, versor q)
+{
+    glm_quat_from_vecs(a, b, q);
+    m3g_quat_normalize(q);
+}
+
+static m3g_status align_one(m3g_node *n, m3g_node *ref)
+{
+    m3g_align_slot *z = &n->align[0], *y = &n->align[1];
+    const m3g_node *root;
+    int i, ok;
+    m3g_status st;
+
+    if (z->target == M3G_NONE && y->target == M3G_NONE)
+        return M3G_OK;
+    root = root_of(n);
+    for (i = 0; i < 2; i++) {
+        const m3g_node *r = n->align[i].ref;
+        if (r && ((r != n && is_ancestor_or_self(n, r)) || root_of(r) != root))
+            return M3G_INVALID_OPERATION;
+        if (n->align[i].target != M3G_NONE && !r && ref == n)
+            return M3G_INVALID_OPERATION;
+    }
+    if (z->target != M3G_NONE) {
+        vec3 dir, src = {0.0f, 0.0f, 1.0f};
+        st = target_direction(n, z->ref ? z->ref : ref, z->target, 0, dir, &ok);
+        if (st != M3G_OK)
+            return st;
+        if (ok)
+            rotation_between(src, dir, n->transformable.orientation);
+    }
+    if (y->target != M3G_NONE) {
+        vec3 dir, src = {0.0f, 1.0f, 0.0f};
+        const int constrained = z->target != M3G_NONE;
+        st = target_direction(n, y->ref ? y->ref : ref, y->target, constrained, dir, &ok);
+        if (st != M3G_OK)
+            return st;
+        if (ok && constrained) {
+            /* about the node's Z axis only: the projection on its XY plane */
+            float xy = sqrtf(dir[0] * dir[0] + dir[1] * dir[1]);
+            if (xy > 1e-5f) {
+                /* R_z(a) takes +Y to (-sin a, cos a, 0) */
+                float half = 0.5f * atan2f(-dir[0] / xy, dir[1] / xy);
+                versor rot = {0.0f, 0.0f, sinf(half), cosf(half)}, r;
+                glm_quat_mul(n->transformable.orientation, rot, r);
+                memcpy(n->transformable.orientation, r, sizeof r);
+                m3g_quat_normalize(n->transformable.orientation);
+            }
+        } else if (ok) {
+            rotation_between(src, dir, n->transformable.orientation);
+        }
+    }
+    return M3G_OK;
+}
+
+static m3g_status align_subtree(m3g_node *n, m3g_node *ref)
+{
+    m3g_status st = align_one(n, ref);
+    int i, count;
+    if (st != M3G_OK)
+        return st;
+    count = children_of(n, NULL, 0);
+    if (count < 0)
+        return M3G_NO_MEMORY;
+    for (i = 0; i < count; i++) {
+        m3g_node *c = child_at(n, i);
+        if (c && (st = align_subtree(c, ref)) != M3G_OK)
+            return st;
+    }
+    return M3G_OK;
+}
+
+m3g_status m3g_node_align(m3g_node *n, m3g_node *ref)
+{
+    if (ref && root_of(ref) != root_of(n))
+        return M3G_INVALID_VALUE;
+    return align_subtree(n, ref ? ref : n);
 }

@@ -20,6 +20,17 @@ struct m3g_transformable {
     m3g_transform matrix; /* M */
 };
 
+/* One axis of a node's alignment (spec section 5.3; node.c). `ref` is a weak
+ * reference: not counted (a node may align to its own ancestor, which would
+ * make a counted cycle); while non-NULL the slot is linked through `next`
+ * into ref->align_referrers, and when the referenced node is destroyed the
+ * slot is cleared (ref NULL, target M3G_NONE). */
+typedef struct m3g_align_slot {
+    m3g_node *ref;
+    struct m3g_align_slot *next;
+    int32_t target; /* M3G_NONE .. M3G_Z_AXIS */
+} m3g_align_slot;
+
 struct m3g_node {
     m3g_transformable transformable;
     m3g_node *parent; /* not counted: the parent holds the child */
@@ -27,6 +38,8 @@ struct m3g_node {
     uint8_t rendering_enabled;
     uint8_t picking_enabled;
     int32_t scope;
+    m3g_align_slot align[2];          /* [0] Z axis, [1] Y axis */
+    m3g_align_slot *align_referrers;  /* the slots of other nodes whose ref is this node */
 };
 
 struct m3g_group {

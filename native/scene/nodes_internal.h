@@ -1,0 +1,63 @@
+/*
+ * nodes_internal.h - structs of Camera, Light and Sprite3D, and the Node
+ * entries every concrete Node class must chain to for alignment (node.c).
+ */
+#ifndef M3G_NODES_INTERNAL_H
+#define M3G_NODES_INTERNAL_H
+
+#include "scene_internal.h"
+
+struct m3g_camera {
+    m3g_node node;
+    int projection_type;  /* M3G_GENERIC, M3G_PARALLEL, M3G_PERSPECTIVE */
+    float fovy;           /* degrees (perspective) or height (parallel) */
+    float aspect;
+    float near_distance;
+    float far_distance;
+    m3g_transform generic; /* the GENERIC matrix (identity until set) */
+};
+
+struct m3g_light {
+    m3g_node node;
+    int mode;
+    uint32_t color; /* 0x00RRGGBB */
+    float intensity;
+    float attenuation[3]; /* constant, linear, quadratic */
+    float spot_angle;
+    float spot_exponent;
+};
+
+struct m3g_sprite3d {
+    m3g_node node;
+    int scaled;
+    m3g_object *image;      /* counted, never NULL */
+    m3g_object *appearance; /* counted, may be NULL */
+    int32_t crop[4];        /* x, y, width, height (negative sizes mirror) */
+};
+
+extern const m3g_class m3g_class_camera;
+extern const m3g_class m3g_class_light;
+extern const m3g_class m3g_class_sprite3d;
+
+/*
+ * Alignment life cycle. Every concrete Node class must:
+ * - call m3g_node_destroy from its destroy entry (it unlinks the node's own
+ *   alignment references and clears those of the nodes aligned to it);
+ * - call m3g_node_duplicate (scene_internal.h) first thing in its duplicate
+ *   entry, before anything that can fail (it links the copy's alignment
+ *   references, so the copy is destroyable);
+ * - after duplicating the nodes below it (children, a skeleton), call
+ *   m3g_node_duplicate_alignment(src, dst) so that the copies' alignment
+ *   references into the duplicated subtree point at the copies.
+ */
+void m3g_node_destroy(m3g_object *obj);
+void m3g_node_duplicate_alignment(m3g_object *src, m3g_object *dst);
+
+/*
+ * The projection matrix of a Camera into *out. Returns 0 when it cannot be
+ * computed (a PERSPECTIVE or PARALLEL camera with near == far, or animated to
+ * a zero field of view / height); *out is then the zero matrix.
+ */
+int m3g_camera_projection(const m3g_camera *c, m3g_transform *out);
+
+#endif
