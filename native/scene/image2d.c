@@ -59,9 +59,10 @@ static m3g_status check_size(int format, int width, int height, size_t *bytes)
     int64_t n;
     if (bpp == 0 || width < 1 || height < 1)
         return M3G_INVALID_VALUE;
-    n = (int64_t)width * height * bpp; /* < 2^31 * 2^31 * 4: no overflow */
-    if (n > INT32_MAX)
+    n = (int64_t)width * height; /* < 2^62: no overflow */
+    if (n > INT32_MAX / bpp)
         return M3G_INVALID_VALUE;
+    n *= bpp;
     *bytes = (size_t)n;
     return M3G_OK;
 }
