@@ -22,7 +22,7 @@
 #ifndef M3G_GEOMETRY_INTERNAL_H
 #define M3G_GEOMETRY_INTERNAL_H
 
-#include "scene_internal.h"
+#include "nodes_internal.h" /* the Node alignment life cycle the Mesh classes chain to */
 
 /* --- VertexArray ------------------------------------------------------------ */
 

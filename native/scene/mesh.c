@@ -92,6 +92,7 @@ void m3g_mesh_destroy(m3g_object *obj)
     m3g_free_array(m->appearances, (size_t)m->submesh_count, sizeof *m->appearances);
     m3g_object_unref((m3g_object *)m->vertex_buffer);
     cache_free(&m->cache);
+    m3g_node_destroy(obj);
 }
 
 int m3g_mesh_references(m3g_object *obj, m3g_object **refs)

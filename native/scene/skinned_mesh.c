@@ -154,6 +154,8 @@ static m3g_status skinned_mesh_duplicate(m3g_object *src_obj, m3g_object *dst_ob
         return st;
     dst->skeleton = (m3g_group *)copy;
     skeleton_node(dst)->parent = &dst->mesh.node;
+    /* Alignment references into the skeleton now point at the copies. */
+    m3g_node_duplicate_alignment(src_obj, dst_obj);
 
     if (src->bone_count) {
         dst->bones = (m3g_bone *)m3g_alloc_array((size_t)src->bone_count, sizeof *dst->bones);
