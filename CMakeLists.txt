@@ -42,12 +42,17 @@ endif()
 file(GLOB M3G_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/native/core/*.c
   ${CMAKE_SOURCE_DIR}/native/anim/*.c
-  ${CMAKE_SOURCE_DIR}/native/scene/*.c)
+  ${CMAKE_SOURCE_DIR}/native/scene/*.c
+  ${CMAKE_SOURCE_DIR}/native/io/*.c)
+
+# The .m3g loader's zlib sections and PNG images.
+find_package(ZLIB REQUIRED)
+find_package(PNG REQUIRED)
 
 add_library(m3g_objects OBJECT ${M3G_CORE_SOURCES})
 target_include_directories(m3g_objects
   PUBLIC ${CMAKE_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_SOURCE_DIR}/native ${CGLM_INCLUDE_DIR})
+  PRIVATE ${CMAKE_SOURCE_DIR}/native ${CGLM_INCLUDE_DIR} ${ZLIB_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS})
 target_compile_definitions(m3g_objects PRIVATE CGLM_ALL_UNALIGNED M3G_SHARED_BUILD)
 
 add_library(m3g SHARED $<TARGET_OBJECTS:m3g_objects>)
@@ -55,6 +60,7 @@ add_library(m3g_static STATIC $<TARGET_OBJECTS:m3g_objects>)
 set_target_properties(m3g_static PROPERTIES OUTPUT_NAME m3g)
 foreach(t m3g m3g_static)
   target_include_directories(${t} PUBLIC ${CMAKE_SOURCE_DIR}/include)
+  target_link_libraries(${t} PUBLIC PNG::PNG ZLIB::ZLIB)
   if(UNIX)
     target_link_libraries(${t} PUBLIC m)
   endif()

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   openjdk-17-jdk-headless
-  libcglm-dev
+  libcglm-dev zlib1g-dev libpng-dev
   googletest libgtest-dev
   junit4 libhamcrest-java
 )

@@ -35,7 +35,8 @@ for target in "${targets[@]}"; do
     "$build/tests/footprint/heap_footprint"
   else
     qemu="qemu-${triple%%-*}"; [ "$qemu" = qemu-aarch64 ] || qemu=qemu-arm
-    "$qemu" -L "/usr/$triple" "$build/tests/footprint/heap_footprint"
+    libs="$root/.deps/$triple/lib/$triple:$root/.deps/$triple/usr/lib/$triple"
+    "$qemu" -L "/usr/$triple" -E LD_LIBRARY_PATH="$libs" "$build/tests/footprint/heap_footprint"
   fi
   echo
 done
