@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the ARM cross compilers and qemu-user, and unpacks each target's
-# zlib and libpng (Debian's packages for that architecture, fetched with
+# zlib, libpng, EGL and GLES (Debian's packages for that architecture, fetched with
 # `apt-get download`) into .deps/<triple>/, where the toolchain files in
 # cmake/toolchains look for them (and qemu-user finds them at run time). Unpacking instead of installing them as
 # multiarch packages keeps the host's own libraries (libc6 and the rest, which
@@ -16,7 +16,10 @@ tools=(
   gcc-aarch64-linux-gnu g++-aarch64-linux-gnu
   qemu-user googletest
 )
-libs=(zlib1g zlib1g-dev libpng16-16 libpng-dev)
+# zlib and libpng (the loader); EGL and OpenGL ES 1.1 headers and libraries
+# (the EGL backend; KHR/khrplatform.h ships in libgl-dev).
+libs=(zlib1g zlib1g-dev libpng16-16 libpng-dev
+      libglvnd0 libegl1 libegl-dev libgles1 libgles-dev libgl-dev)
 declare -A triple=([armel]=arm-linux-gnueabi [armhf]=arm-linux-gnueabihf [arm64]=aarch64-linux-gnu)
 
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
@@ -32,7 +35,7 @@ fi
 updated=0
 for a in armel armhf arm64; do
   dest="$root/.deps/${triple[$a]}"
-  [ -f "$dest/.complete" ] && continue
+  [ -f "$dest/.complete" ] && [ "$(cat "$dest/.complete")" = "${libs[*]}" ] && continue
   if ! dpkg --print-foreign-architectures | grep -qx "$a"; then
     $sudo dpkg --add-architecture "$a"
     updated=0
@@ -54,5 +57,5 @@ for a in armel armhf arm64; do
     target="$(readlink "$link")"
     case "$target" in /*) ln -sfn "$dest$target" "$link" ;; esac
   done
-  touch "$dest/.complete"
+  echo "${libs[*]}" > "$dest/.complete"
 done
