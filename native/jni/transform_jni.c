@@ -6,6 +6,7 @@
 #include "m3g_jni_errors.h"
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
+#include "geometry_jni.h" /* transform(VertexArray, ...) */
 
 /* Loads the receiver's matrix; NPE for a missing one (never from Transform itself). */
 static int load(JNIEnv *env, jfloatArray m, m3g_transform *t, const char *where)
@@ -225,4 +226,40 @@ JNIEXPORT void JNICALL M3GJNI_FN(transformTransform)(JNIEnv *env, jclass cls, jf
         }
         done += n;
     } while (done < len);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(transformTransformVertexArray)(JNIEnv *env, jclass cls,
+                                                                jfloatArray m, jobject jin,
+                                                                jfloatArray out, jboolean w)
+{
+    (void)cls;
+    const char *where = "Transform.transform";
+    m3g_transform t;
+    if (!load(env, m, &t, where)) {
+        return;
+    }
+    m3g_vertex_array *in = m3gjni_vertex_array(env, jin, where);
+    if ((*env)->ExceptionCheck(env)) {
+        return;
+    }
+    jsize len = m3gjni_length(env, out);
+    int n = in != NULL ? 4 * m3g_vertex_array_get_vertex_count(in) : 0;
+    float dummy[4];
+    float *buf = NULL;
+    if (in != NULL && out != NULL && len >= n && m3g_vertex_array_get_component_count(in) != 4 &&
+        (buf = (float *)malloc((size_t)n * sizeof *buf)) == NULL) {
+        m3gjni_throw_oom(env, where);
+        return;
+    }
+    /* The core judges every argument; buf is only needed when it can succeed. */
+    float *dst = out == NULL ? NULL : (buf != NULL ? buf : dummy);
+    m3g_status s = m3g_transform_transform_vertex_array(&t, in, dst, (int)len, w == JNI_TRUE);
+    if (m3gjni_check(env, s, where,
+                     in == NULL    ? "vertexArray is null"
+                     : out == NULL ? "out is null"
+                                   : "out length %d < 4 * %d vertices, or a 4-component array",
+                     (int)len, n / 4)) {
+        (*env)->SetFloatArrayRegion(env, out, 0, n, buf);
+    }
+    free(buf);
 }

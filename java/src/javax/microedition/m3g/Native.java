@@ -277,6 +277,75 @@ final class Native {
 
     // VertexArray, VertexBuffer, IndexBuffer, TriangleStripArray, Mesh,
     // SkinnedMesh, MorphingMesh -------------------------------------------------
+    // VertexArray
+    static synchronized native long vertexArrayCreate(int numVertices, int numComponents,
+                                                      int componentSize);
+    static synchronized native int vertexArrayGetVertexCount(VertexArray a);
+    static synchronized native int vertexArrayGetComponentCount(VertexArray a);
+    static synchronized native int vertexArrayGetComponentType(VertexArray a);
+    static synchronized native void vertexArraySetBytes(VertexArray a, int first, int count,
+                                                        byte[] values);
+    static synchronized native void vertexArraySetShorts(VertexArray a, int first, int count,
+                                                         short[] values);
+    static synchronized native void vertexArrayGetBytes(VertexArray a, int first, int count,
+                                                        byte[] values);
+    static synchronized native void vertexArrayGetShorts(VertexArray a, int first, int count,
+                                                         short[] values);
+    /** Transform.transform(VertexArray, float[], boolean) on the Transform's float[16]. */
+    static synchronized native void transformTransformVertexArray(float[] m, VertexArray in,
+                                                                  float[] out, boolean w);
+    // VertexBuffer
+    static synchronized native long vertexBufferCreate();
+    static synchronized native int vertexBufferGetVertexCount(VertexBuffer b);
+    static synchronized native void vertexBufferSetPositions(VertexBuffer b, VertexArray a,
+                                                             float scale, float[] bias);
+    static synchronized native VertexArray vertexBufferGetPositions(VertexBuffer b,
+                                                                    float[] scaleBias);
+    static synchronized native void vertexBufferSetNormals(VertexBuffer b, VertexArray a);
+    static synchronized native VertexArray vertexBufferGetNormals(VertexBuffer b);
+    static synchronized native void vertexBufferSetColors(VertexBuffer b, VertexArray a);
+    static synchronized native VertexArray vertexBufferGetColors(VertexBuffer b);
+    static synchronized native void vertexBufferSetTexCoords(VertexBuffer b, int unit,
+                                                             VertexArray a, float scale,
+                                                             float[] bias);
+    static synchronized native VertexArray vertexBufferGetTexCoords(VertexBuffer b, int unit,
+                                                                    float[] scaleBias);
+    static synchronized native void vertexBufferSetDefaultColor(VertexBuffer b, int argb);
+    static synchronized native int vertexBufferGetDefaultColor(VertexBuffer b);
+    // IndexBuffer, TriangleStripArray
+    static synchronized native int indexBufferGetIndexCount(IndexBuffer b);
+    static synchronized native void indexBufferGetIndices(IndexBuffer b, int[] indices);
+    static synchronized native long triangleStripArrayCreateImplicit(int firstIndex,
+                                                                     int[] stripLengths);
+    static synchronized native long triangleStripArrayCreateExplicit(int[] indices,
+                                                                     int[] stripLengths);
+    // Mesh
+    static synchronized native long meshCreate(VertexBuffer vertices, IndexBuffer[] submeshes,
+                                               Appearance[] appearances);
+    static synchronized native int meshGetSubmeshCount(Mesh m);
+    static synchronized native VertexBuffer meshGetVertexBuffer(Mesh m);
+    static synchronized native IndexBuffer meshGetIndexBuffer(Mesh m, int index);
+    static synchronized native Appearance meshGetAppearance(Mesh m, int index);
+    static synchronized native void meshSetAppearance(Mesh m, int index, Appearance a);
+    // SkinnedMesh
+    static synchronized native long skinnedMeshCreate(VertexBuffer vertices,
+                                                      IndexBuffer[] submeshes,
+                                                      Appearance[] appearances, Group skeleton);
+    static synchronized native Group skinnedMeshGetSkeleton(SkinnedMesh m);
+    static synchronized native void skinnedMeshAddTransform(SkinnedMesh m, Node bone, int weight,
+                                                            int firstVertex, int numVertices);
+    static synchronized native void skinnedMeshGetBoneTransform(SkinnedMesh m, Node bone,
+                                                                float[] transform);
+    static synchronized native int skinnedMeshGetBoneVertices(SkinnedMesh m, Node bone,
+                                                              int[] indices, float[] weights);
+    // MorphingMesh
+    static synchronized native long morphingMeshCreate(VertexBuffer base, VertexBuffer[] targets,
+                                                       IndexBuffer[] submeshes,
+                                                       Appearance[] appearances);
+    static synchronized native int morphingMeshGetMorphTargetCount(MorphingMesh m);
+    static synchronized native VertexBuffer morphingMeshGetMorphTarget(MorphingMesh m, int index);
+    static synchronized native void morphingMeshSetWeights(MorphingMesh m, float[] weights);
+    static synchronized native void morphingMeshGetWeights(MorphingMesh m, float[] weights);
     // (end of geometry section)
 
     // Camera, Light, Sprite3D, Node alignment, picking, RayIntersection ----------

@@ -63,6 +63,10 @@ public class Transform {
         Native.transformSetIdentity(m);
     }
 
+    public void transform(VertexArray in, float[] out, boolean W) {
+        Native.transformTransformVertexArray(m, in, out, W);
+    }
+
     public void transform(float[] vectors) {
         Native.transformTransform(m, vectors);
     }
