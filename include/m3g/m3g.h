@@ -38,6 +38,7 @@
 #include "morphing_mesh.h"
 #include "sprite3d.h"
 #include "ray_intersection.h"
+#include "loader.h"
 
 #define M3G_VERSION_MAJOR 1
 #define M3G_VERSION_MINOR 1

@@ -1,0 +1,104 @@
+/*
+ * loader.h - the .m3g file loader (JSR 184 Loader, file format 1.0).
+ *
+ * Nothing read from a file is trusted: every length, index, enum, boolean,
+ * float and checksum is checked before use, counts are checked against the
+ * bytes left before anything is allocated, and the allocations the file asks
+ * for are capped by m3g_loader_options.allocation_limit. Any failure is one
+ * M3G_IO (or M3G_NO_MEMORY when the allocator itself fails) with a message
+ * saying what and where; on failure nothing is returned and nothing leaks.
+ */
+#ifndef M3G_LOADER_H
+#define M3G_LOADER_H
+
+#include "m3g_types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/*
+ * Bytes handed to the loader by a resolver. The loader only reads `data`
+ * and, when it is done with them (before m3g_loader_load returns, on success
+ * and on failure), calls release(release_ctx, data, size) if release is not
+ * NULL. A resolver that returns static data leaves release NULL.
+ */
+typedef struct m3g_loader_blob {
+    const uint8_t *data;
+    size_t size;
+    void (*release)(void *release_ctx, const uint8_t *data, size_t size);
+    void *release_ctx;
+} m3g_loader_blob;
+
+/*
+ * Resolves an external reference (object type 255): fills *out with the
+ * bytes named by `uri` (a .m3g file or a PNG image) and returns M3G_OK, or
+ * returns any other status (the load then fails with M3G_IO). Each distinct
+ * URI is asked for at most once per load; a URI that refers back to a file
+ * being loaded is a reference loop (M3G_IO).
+ */
+typedef m3g_status (*m3g_loader_resolve_fn)(void *ctx, const char *uri, m3g_loader_blob *out);
+
+/*
+ * Called once per object that has user parameters, after the whole load has
+ * succeeded and before m3g_loader_load returns (parameter ids are distinct;
+ * `data[i]` has `lengths[i]` bytes and is only valid during the call). A
+ * status other than M3G_OK fails the load with that status. The JNI glue
+ * uses it to build the Hashtable<Integer, byte[]> user objects.
+ */
+typedef m3g_status (*m3g_loader_user_parameters_fn)(void *ctx, m3g_object *obj, int count,
+                                                    const uint32_t *ids,
+                                                    const uint8_t *const *data,
+                                                    const uint32_t *lengths);
+
+typedef struct m3g_loader_options {
+    m3g_loader_resolve_fn resolve; /* NULL: any external reference fails */
+    void *resolve_ctx;
+    m3g_loader_user_parameters_fn user_parameters; /* NULL: parameters are dropped */
+    void *user_parameters_ctx;
+    /* Cap on the bytes the file may make the loader allocate (decompressed
+     * sections, arrays, images), over all referenced files. 0: default. */
+    size_t allocation_limit;
+    /* Maximum nesting of external references (file -> file -> ...). 0: default. */
+    int max_depth;
+} m3g_loader_options;
+
+#define M3G_LOADER_DEFAULT_ALLOCATION_LIMIT ((size_t)64 * 1024 * 1024)
+#define M3G_LOADER_DEFAULT_MAX_DEPTH 16
+
+/* Fills opts with the defaults (no resolver, no parameter callback). */
+M3G_API void m3g_loader_options_init(m3g_loader_options *opts);
+
+/*
+ * Loads a .m3g file (or a PNG image, which yields one immutable Image2D)
+ * from memory. On M3G_OK, *roots is an array (m3g_alloc'ed) of the
+ * root-level objects, those no other loaded object references, in file
+ * order; each is a new reference owned by the caller; release them all with
+ * m3g_loader_free_roots. On failure *roots is NULL, *root_count 0, and
+ * `error` (if not NULL and error_size > 0) holds a NUL-terminated message.
+ * opts NULL: defaults. data NULL with size 0 is an empty (bad) file.
+ * Returns M3G_NULL_POINTER when roots or root_count is NULL, or data is NULL
+ * with size > 0.
+ */
+M3G_API m3g_status m3g_loader_load(const uint8_t *data, size_t size,
+                                   const m3g_loader_options *opts, m3g_object ***roots,
+                                   int *root_count, char *error, size_t error_size);
+
+/*
+ * Loads a file from disk. External references are resolved relative to the
+ * folder of `path` (every reference, also from nested files, is relative to
+ * that one folder): absolute URIs, "file:" or other schemes, and ".."
+ * segments are refused; each file is read at most once; loops fail. When
+ * opts->resolve is set it is used instead of the file resolver.
+ */
+M3G_API m3g_status m3g_loader_load_file(const char *path, const m3g_loader_options *opts,
+                                        m3g_object ***roots, int *root_count, char *error,
+                                        size_t error_size);
+
+/* Releases every reference in roots and the array itself. NULL is ignored. */
+M3G_API void m3g_loader_free_roots(m3g_object **roots, int root_count);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

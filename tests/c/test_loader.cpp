@@ -1,0 +1,711 @@
+/*
+ * test_loader.cpp - the .m3g loader (semantics section 8): the real files of
+ * tests/data/m3g (expected object counts read from the files' structure with
+ * an independent parser, cross-checked with testdata/README.md), external
+ * references, truncation and corruption sweeps, and hand-made files for each
+ * check. Every case runs under the counting allocator (no block may leak,
+ * also after a failure).
+ */
+#include "m3g_test_util.h"
+
+extern "C" {
+#include <m3g/loader.h>
+#include <zlib.h>
+}
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <string>
+
+using namespace m3gtest;
+
+namespace {
+
+std::string data_dir() {
+    std::string f = __FILE__;
+    size_t s = f.find_last_of('/');
+    return f.substr(0, s) + "/../data/m3g/";
+}
+
+std::vector<uint8_t> read_bytes(const std::string &name) {
+    std::ifstream in(data_dir() + name, std::ios::binary);
+    EXPECT_TRUE(in.good()) << name;
+    return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
+}
+
+struct Loaded {
+    m3g_object **roots = nullptr;
+    int count = 0;
+    m3g_status st = M3G_OK;
+    char err[512] = {0};
+    ~Loaded() { m3g_loader_free_roots(roots, count); }
+};
+
+/* Every object reachable from the roots, once. */
+void collect(m3g_object *o, std::set<m3g_object *> &seen) {
+    if (!o || !seen.insert(o).second) return;
+    int n = 0;
+    ASSERT_EQ(m3g_object_get_references(o, nullptr, 0, &n), M3G_OK);
+    std::vector<m3g_object *> refs(n ? n : 1);
+    ASSERT_EQ(m3g_object_get_references(o, refs.data(), n, &n), M3G_OK);
+    for (int i = 0; i < n; i++) collect(refs[i], seen);
+}
+
+std::map<int, int> class_counts(const Loaded &l) {
+    std::set<m3g_object *> seen;
+    for (int i = 0; i < l.count; i++) collect(l.roots[i], seen);
+    std::map<int, int> c;
+    for (m3g_object *o : seen) c[m3g_object_get_class(o)]++;
+    return c;
+}
+
+/* Resolver over tests/data/m3g, counting requests; `missing` names fail. */
+struct DirResolver {
+    std::map<std::string, int> asked;
+    std::set<std::string> missing;
+    static void release(void *, const uint8_t *data, size_t) { delete[] data; }
+    static m3g_status resolve(void *ctx, const char *uri, m3g_loader_blob *out) {
+        DirResolver *r = static_cast<DirResolver *>(ctx);
+        r->asked[uri]++;
+        if (r->missing.count(uri)) return M3G_IO;
+        std::ifstream in(data_dir() + uri, std::ios::binary);
+        if (!in.good()) return M3G_IO;
+        std::vector<uint8_t> v((std::istreambuf_iterator<char>(in)),
+                               std::istreambuf_iterator<char>());
+        uint8_t *copy = new uint8_t[v.size() ? v.size() : 1];
+        if (!v.empty()) memcpy(copy, v.data(), v.size());
+        out->data = copy;
+        out->size = v.size();
+        out->release = release;
+        out->release_ctx = nullptr;
+        return M3G_OK;
+    }
+};
+
+void load(Loaded &l, const std::vector<uint8_t> &d, const m3g_loader_options *o = nullptr) {
+    l.st = m3g_loader_load(d.data(), d.size(), o, &l.roots, &l.count, l.err, sizeof l.err);
+}
+
+/* ---- a small writer for hand-made files ----------------------------------- */
+
+struct Bytes {
+    std::vector<uint8_t> v;
+    Bytes &u8(unsigned x) { v.push_back((uint8_t)x); return *this; }
+    Bytes &u16(unsigned x) { u8(x & 0xFF); return u8((x >> 8) & 0xFF); }
+    Bytes &u32(uint32_t x) { u16(x & 0xFFFF); return u16(x >> 16); }
+    Bytes &f32(float f) { uint32_t u; memcpy(&u, &f, 4); return u32(u); }
+    Bytes &raw(const std::vector<uint8_t> &b) { v.insert(v.end(), b.begin(), b.end()); return *this; }
+    Bytes &str(const char *s) { while (*s) u8((uint8_t)*s++); return u8(0); }
+};
+
+std::vector<uint8_t> object(int type, const Bytes &data) {
+    Bytes b;
+    b.u8(type).u32((uint32_t)data.v.size()).raw(data.v);
+    return b.v;
+}
+
+std::vector<uint8_t> section(const std::vector<uint8_t> &objs, bool compress = false) {
+    std::vector<uint8_t> stored = objs;
+    if (compress) {
+        uLongf n = compressBound(objs.size());
+        stored.resize(n);
+        compress2(stored.data(), &n, objs.data(), objs.size(), 9);
+        stored.resize(n);
+    }
+    Bytes b;
+    b.u8(compress ? 1 : 0).u32((uint32_t)stored.size() + 13).u32((uint32_t)objs.size()).raw(stored);
+    uint32_t a = adler32(adler32(0, Z_NULL, 0), b.v.data(), (uInt)b.v.size());
+    b.u32(a);
+    return b.v;
+}
+
+const uint8_t kIdent[12] = {0xAB, 0x4A, 0x53, 0x52, 0x31, 0x38, 0x34, 0xBB, 0x0D, 0x0A, 0x1A, 0x0A};
+
+Bytes header_data(uint32_t total, int major = 1, int minor = 0) {
+    Bytes h;
+    h.u8(major).u8(minor).u8(0).u32(total).u32(0).str("test");
+    return h;
+}
+
+/* A file: identifier, header section, and one section with `objs`. The
+ * header's TotalFileSize is fixed up. */
+std::vector<uint8_t> make_file(const std::vector<uint8_t> &objs, bool compress = false,
+                               int major = 1, int minor = 0) {
+    std::vector<uint8_t> body = section(objs, compress);
+    uint32_t hsize = (uint32_t)section(object(0, header_data(0, major, minor))).size();
+    uint32_t total = 12 + hsize + (uint32_t)body.size();
+    std::vector<uint8_t> f(kIdent, kIdent + 12);
+    std::vector<uint8_t> h = section(object(0, header_data(total, major, minor)));
+    f.insert(f.end(), h.begin(), h.end());
+    f.insert(f.end(), body.begin(), body.end());
+    return f;
+}
+
+/* Object3D data with no tracks and no parameters. */
+Bytes obj3d(uint32_t user_id = 0) {
+    Bytes b;
+    b.u32(user_id).u32(0).u32(0);
+    return b;
+}
+
+Bytes node_fields(Bytes b) {
+    b.u8(0).u8(0);                 /* no component / general transform */
+    b.u8(1).u8(1).u8(255).u32(0xFFFFFFFFu).u8(0); /* rendering, picking, alpha, scope, align */
+    return b;
+}
+
+std::vector<uint8_t> group_obj(uint32_t user_id, std::vector<uint32_t> children = {}) {
+    Bytes b = node_fields(obj3d(user_id));
+    b.u32((uint32_t)children.size());
+    for (uint32_t c : children) b.u32(c);
+    return object(9, b);
+}
+
+std::vector<uint8_t> cat(std::initializer_list<std::vector<uint8_t>> parts) {
+    std::vector<uint8_t> r;
+    for (auto &p : parts) r.insert(r.end(), p.begin(), p.end());
+    return r;
+}
+
+class Loader : public M3GTest {};
+
+/* ---- real files -------------------------------------------------------- */
+
+struct RealFile {
+    const char *name;
+    std::map<int, int> counts; /* class id -> objects (header excluded) */
+};
+
+/* Counts from the files' object tables (an independent Python reader over the
+ * sections); they agree with testdata/README.md (40 Groups and 23
+ * KeyframeSequences in test.m3g, 32 Groups in boy.m3g, 15 in robot.m3g, 9
+ * textures in memory.m3g). An ExternalReference to a PNG counts as Image2D. */
+const RealFile kFiles[] = {
+    {"cube.m3g", {{3, 1}, {4, 1}, {5, 1}, {8, 1}, {11, 1}, {12, 1}, {13, 1}, {14, 1}, {20, 2}, {21, 1}, {22, 1}}},
+    {"simple.m3g", {{3, 1}, {4, 1}, {5, 1}, {8, 1}, {11, 1}, {12, 1}, {13, 1}, {14, 1}, {20, 2}, {21, 1}, {22, 1}}},
+    {"helloworld.m3g", {{3, 1}, {4, 1}, {5, 1}, {8, 1}, {11, 1}, {12, 1}, {13, 1}, {14, 1}, {20, 2}, {21, 1}, {22, 1}}},
+    {"monkey_step1.m3g", {{3, 1}, {4, 1}, {5, 1}, {8, 1}, {11, 1}, {12, 1}, {13, 1}, {14, 1}, {20, 2}, {21, 1}, {22, 1}}},
+    {"viewer_teapot.m3g", {{3, 1}, {4, 1}, {5, 1}, {8, 1}, {10, 1}, {11, 1}, {12, 2}, {13, 1}, {14, 1}, {17, 1}, {20, 3}, {21, 1}, {22, 1}}},
+    {"scene.m3g", {{3, 4}, {4, 1}, {5, 1}, {8, 4}, {9, 1}, {10, 1}, {11, 4}, {12, 2}, {13, 4}, {14, 4}, {17, 1}, {20, 9}, {21, 4}, {22, 1}}},
+    {"kitune-miko.m3g", {{3, 14}, {4, 1}, {5, 1}, {10, 1}, {11, 14}, {12, 2}, {13, 3}, {14, 1}, {17, 1}, {20, 3}, {21, 1}, {22, 1}}},
+    {"test.m3g", {{1, 23}, {2, 23}, {3, 3}, {5, 1}, {8, 1}, {9, 40}, {10, 2}, {11, 3}, {12, 1}, {13, 3}, {14, 2}, {16, 1}, {17, 2}, {19, 23}, {20, 9}, {21, 3}, {22, 1}}},
+    {"m3x_teapot.m3g", {{3, 1}, {5, 1}, {8, 1}, {11, 1}, {14, 1}, {20, 2}, {21, 1}, {22, 1}}},
+    {"m3x_quad.m3g", {{20, 1}}},
+    {"robot.m3g", {{1, 1}, {2, 14}, {3, 1}, {4, 1}, {5, 1}, {8, 1}, {9, 15}, {10, 1}, {11, 1}, {12, 1}, {13, 1}, {16, 1}, {17, 1}, {19, 14}, {20, 3}, {21, 1}, {22, 1}}},
+    {"memory.m3g", {{3, 9}, {4, 1}, {5, 1}, {8, 9}, {10, 1}, {11, 9}, {14, 9}, {17, 9}, {20, 18}, {21, 9}, {22, 1}}},
+    {"monkey_step3.m3g", {{3, 1}, {4, 1}, {5, 1}, {8, 1}, {10, 1}, {11, 1}, {12, 1}, {13, 1}, {14, 1}, {17, 1}, {20, 3}, {21, 1}, {22, 1}}},
+};
+
+TEST_F(Loader, RealFilesLoadWithTheirObjectCounts) {
+    for (const RealFile &f : kFiles) {
+        SCOPED_TRACE(f.name);
+        DirResolver res;
+        m3g_loader_options o;
+        m3g_loader_options_init(&o);
+        o.resolve = DirResolver::resolve;
+        o.resolve_ctx = &res;
+        Loaded l;
+        load(l, read_bytes(f.name), &o);
+        ASSERT_EQ(l.st, M3G_OK) << l.err;
+        EXPECT_GE(l.count, 1);
+        EXPECT_EQ(class_counts(l), f.counts);
+        for (auto &a : res.asked) EXPECT_EQ(a.second, 1) << a.first;
+        /* every object animates */
+        for (int i = 0; i < l.count; i++) {
+            int32_t validity = 0;
+            EXPECT_EQ(m3g_object_animate(l.roots[i], 0, &validity), M3G_OK);
+            EXPECT_EQ(m3g_object_animate(l.roots[i], 1000, &validity), M3G_OK);
+        }
+    }
+}
+
+TEST_F(Loader, WorldIsTheOnlyRootOfASceneFile) {
+    Loaded l;
+    load(l, read_bytes("simple.m3g"));
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    ASSERT_EQ(l.count, 1);
+    EXPECT_EQ(m3g_object_get_class(l.roots[0]), M3G_CLASS_WORLD);
+    m3g_world *w = m3g_as_world(l.roots[0]);
+    EXPECT_NE(m3g_world_get_active_camera(w), nullptr);
+    EXPECT_NE(m3g_world_get_background(w), nullptr);
+}
+
+TEST_F(Loader, AnimatedFileMovesItsBones) {
+    Loaded l;
+    load(l, read_bytes("test.m3g"));
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    std::set<m3g_object *> seen;
+    for (int i = 0; i < l.count; i++) collect(l.roots[i], seen);
+    /* some node with tracks changes its transform between two times */
+    bool moved = false;
+    for (m3g_object *o : seen) {
+        if (!m3g_as_node(o) || m3g_object_get_animation_track_count(o) == 0) continue;
+        int32_t v;
+        float a[4], b[4];
+        for (int i = 0; i < l.count; i++) ASSERT_EQ(m3g_object_animate(l.roots[i], 0, &v), M3G_OK);
+        m3g_transformable_get_orientation(m3g_as_transformable(o), a, 4);
+        for (int i = 0; i < l.count; i++) ASSERT_EQ(m3g_object_animate(l.roots[i], 1500, &v), M3G_OK);
+        m3g_transformable_get_orientation(m3g_as_transformable(o), b, 4);
+        if (memcmp(a, b, sizeof a) != 0) moved = true;
+    }
+    EXPECT_TRUE(moved);
+}
+
+TEST_F(Loader, BoyFailsOnItsMissingPngAndLoadsWithOne) {
+    {
+        Loaded l;
+        load(l, read_bytes("boy.m3g")); /* no resolver */
+        EXPECT_EQ(l.st, M3G_IO);
+        EXPECT_NE(std::string(l.err).find("boy_128X128.png"), std::string::npos) << l.err;
+        EXPECT_EQ(l.roots, nullptr);
+    }
+    {
+        DirResolver res; /* the file is not there */
+        m3g_loader_options o;
+        m3g_loader_options_init(&o);
+        o.resolve = DirResolver::resolve;
+        o.resolve_ctx = &res;
+        Loaded l;
+        load(l, read_bytes("boy.m3g"), &o);
+        EXPECT_EQ(l.st, M3G_IO);
+        EXPECT_NE(std::string(l.err).find("boy_128X128.png"), std::string::npos) << l.err;
+    }
+    {
+        /* a resolver that supplies a PNG for it */
+        struct Sub {
+            static m3g_status resolve(void *, const char *uri, m3g_loader_blob *out) {
+                if (std::string(uri) != "boy_128X128.png") return M3G_IO;
+                static std::vector<uint8_t> png = read_bytes("monkey_texture.png");
+                out->data = png.data();
+                out->size = png.size();
+                return M3G_OK;
+            }
+        };
+        m3g_loader_options o;
+        m3g_loader_options_init(&o);
+        o.resolve = Sub::resolve;
+        Loaded l;
+        load(l, read_bytes("boy.m3g"), &o);
+        ASSERT_EQ(l.st, M3G_OK) << l.err;
+        std::map<int, int> want = {{1, 1}, {2, 30}, {3, 2}, {4, 1}, {6, 2}, {8, 2}, {9, 32}, {10, 1}, {11, 1},
+                                   {12, 2}, {13, 2}, {16, 1}, {17, 1}, {19, 30}, {20, 3}, {21, 1}, {22, 1}};
+        EXPECT_EQ(class_counts(l), want);
+        for (int i = 0; i < l.count; i++) {
+            int32_t v;
+            EXPECT_EQ(m3g_object_animate(l.roots[i], 500, &v), M3G_OK);
+        }
+    }
+}
+
+TEST_F(Loader, LoadFileResolvesBesideTheFile) {
+    Loaded l;
+    l.st = m3g_loader_load_file((data_dir() + "robot.m3g").c_str(), nullptr, &l.roots, &l.count,
+                                l.err, sizeof l.err);
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    EXPECT_EQ(class_counts(l)[M3G_CLASS_IMAGE2D], 1);
+    Loaded missing;
+    missing.st = m3g_loader_load_file((data_dir() + "boy.m3g").c_str(), nullptr, &missing.roots,
+                                      &missing.count, missing.err, sizeof missing.err);
+    EXPECT_EQ(missing.st, M3G_IO);
+    Loaded none;
+    none.st = m3g_loader_load_file((data_dir() + "no-such-file.m3g").c_str(), nullptr,
+                                   &none.roots, &none.count, none.err, sizeof none.err);
+    EXPECT_EQ(none.st, M3G_IO);
+}
+
+TEST_F(Loader, PngLoadsAsOneImmutableImage) {
+    Loaded l;
+    load(l, read_bytes("robot_texture.png"));
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    ASSERT_EQ(l.count, 1);
+    m3g_image2d *img = m3g_as_image2d(l.roots[0]);
+    ASSERT_NE(img, nullptr);
+    EXPECT_FALSE(m3g_image2d_is_mutable(img));
+    EXPECT_GT(m3g_image2d_get_width(img), 0);
+}
+
+/* ---- sweeps -------------------------------------------------------------- */
+
+TEST_F(Loader, TruncationAtEveryOffsetFailsCleanly) {
+    for (const char *name : {"simple.m3g", "m3x_quad.m3g", "m3x_teapot.m3g", "test.m3g"}) {
+        std::vector<uint8_t> d = read_bytes(name);
+        size_t stride = d.size() > 20000 ? 97 : 1;
+        for (size_t n = 0; n < d.size(); n += stride) {
+            std::vector<uint8_t> t(d.begin(), d.begin() + n);
+            Loaded l;
+            load(l, t);
+            ASSERT_EQ(l.st, M3G_IO) << name << " cut at " << n;
+            ASSERT_EQ(l.roots, nullptr);
+            ASSERT_NE(l.err[0], 0);
+        }
+    }
+}
+
+TEST_F(Loader, SingleByteCorruptionFailsCleanly) {
+    for (const char *name : {"simple.m3g", "m3x_teapot.m3g", "kitune-miko.m3g"}) {
+        std::vector<uint8_t> d = read_bytes(name);
+        size_t stride = d.size() > 20000 ? 211 : 1;
+        for (size_t i = 0; i < d.size(); i += stride) {
+            std::vector<uint8_t> c = d;
+            c[i] ^= 0x5A;
+            Loaded l;
+            load(l, c);
+            /* the checksum catches every change of section bytes; the
+             * identifier check the rest */
+            ASSERT_EQ(l.st, M3G_IO) << name << " byte " << i;
+        }
+    }
+}
+
+TEST_F(Loader, CorruptionBehindAValidChecksumFailsOrLoadsWithoutLeaking) {
+    /* flip object bytes and recompute the section checksum: every check of
+     * the object readers gets exercised; must not crash or leak */
+    std::vector<uint8_t> d = read_bytes("simple.m3g");
+    for (size_t i = 12; i < d.size(); i++) {
+        for (uint8_t x : {0x01, 0x80, 0xFF}) {
+            std::vector<uint8_t> c = d;
+            c[i] ^= x;
+            /* recompute every section's Adler-32 */
+            size_t pos = 12;
+            while (pos + 13 <= c.size()) {
+                uint32_t total = c[pos + 1] | c[pos + 2] << 8 | c[pos + 3] << 16 | (uint32_t)c[pos + 4] << 24;
+                if (total < 13 || total > c.size() - pos) break;
+                uint32_t a = adler32(adler32(0, Z_NULL, 0), &c[pos], total - 4);
+                for (int k = 0; k < 4; k++) c[pos + total - 4 + k] = (uint8_t)(a >> (8 * k));
+                pos += total;
+            }
+            Loaded l;
+            load(l, c);
+            if (l.st != M3G_OK) {
+                ASSERT_EQ(l.st, M3G_IO) << i;
+            }
+        }
+    }
+}
+
+TEST_F(Loader, OutOfMemoryAtEveryAllocationFailsCleanly) {
+    std::vector<uint8_t> d = read_bytes("simple.m3g");
+    for (long n = 0; n < 2000; n++) {
+        fail_allocation_after(n);
+        Loaded l;
+        load(l, d);
+        bool failed = failed_allocations() > 0 && alloc_stats().fail_countdown == -1 && l.st != M3G_OK;
+        stop_failing_allocations();
+        if (l.st == M3G_OK) {
+            EXPECT_GT(n, 10); /* the sweep went through many allocations */
+            break;
+        }
+        (void)failed;
+        ASSERT_TRUE(l.st == M3G_NO_MEMORY || l.st == M3G_IO) << n;
+        ASSERT_EQ(l.roots, nullptr);
+    }
+}
+
+/* ---- hand-made files, one per check -------------------------------------- */
+
+TEST_F(Loader, MinimalHandMadeFileLoads) {
+    Loaded l;
+    load(l, make_file(group_obj(42)));
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    ASSERT_EQ(l.count, 1);
+    EXPECT_EQ(m3g_object_get_user_id(l.roots[0]), 42);
+    Loaded z;
+    load(z, make_file(group_obj(7), true));
+    ASSERT_EQ(z.st, M3G_OK) << z.err;
+    EXPECT_EQ(m3g_object_get_user_id(z.roots[0]), 7);
+}
+
+TEST_F(Loader, RootsAreTheUnreferencedObjects) {
+    /* 2: child group, 3: parent group (child 2), 4: lone group */
+    Loaded l;
+    load(l, make_file(cat({group_obj(1), group_obj(2, {2}), group_obj(3)})));
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    ASSERT_EQ(l.count, 2);
+    EXPECT_EQ(m3g_object_get_user_id(l.roots[0]), 2);
+    EXPECT_EQ(m3g_object_get_user_id(l.roots[1]), 3);
+}
+
+TEST_F(Loader, BadIdentifier) {
+    std::vector<uint8_t> f = make_file(group_obj(1));
+    f[1] = 'X';
+    Loaded l;
+    load(l, f);
+    EXPECT_EQ(l.st, M3G_IO);
+    EXPECT_NE(std::string(l.err).find("identifier"), std::string::npos) << l.err;
+    Loaded e;
+    load(e, {});
+    EXPECT_EQ(e.st, M3G_IO);
+}
+
+TEST_F(Loader, BadChecksum) {
+    std::vector<uint8_t> f = make_file(group_obj(1));
+    f.back() ^= 1;
+    Loaded l;
+    load(l, f);
+    EXPECT_EQ(l.st, M3G_IO);
+    EXPECT_NE(std::string(l.err).find("Checksum"), std::string::npos) << l.err;
+    EXPECT_NE(std::string(l.err).find("section 1"), std::string::npos) << l.err;
+}
+
+TEST_F(Loader, Version20IsRefused) {
+    Loaded l;
+    load(l, make_file(group_obj(1), false, 2, 0));
+    EXPECT_EQ(l.st, M3G_IO);
+    EXPECT_NE(std::string(l.err).find("version 2.0"), std::string::npos) << l.err;
+}
+
+TEST_F(Loader, WrongTotalFileSize) {
+    std::vector<uint8_t> f = make_file(group_obj(1));
+    f.push_back(0); /* trailing byte: not a section, size mismatch */
+    Loaded l;
+    load(l, f);
+    EXPECT_EQ(l.st, M3G_IO);
+}
+
+TEST_F(Loader, ForwardObjectIndex) {
+    /* object 2 names object 3 as child */
+    Loaded l;
+    load(l, make_file(cat({group_obj(1, {3}), group_obj(2)})));
+    EXPECT_EQ(l.st, M3G_IO);
+    EXPECT_NE(std::string(l.err).find("object 2 (Group), field children"), std::string::npos) << l.err;
+    Loaded self;
+    load(self, make_file(group_obj(1, {2})));
+    EXPECT_EQ(self.st, M3G_IO);
+}
+
+TEST_F(Loader, WrongClassIndex) {
+    /* a Material (index 2), then a Group naming it as a child */
+    Bytes m = obj3d();
+    m.u8(0).u8(0).u8(0).u8(0).u8(0).u8(0).u8(255).u8(0).u8(0).u8(0).u8(0).u8(0).u8(0).f32(0).u8(0);
+    Loaded l;
+    load(l, make_file(cat({object(13, m), group_obj(1, {2})})));
+    EXPECT_EQ(l.st, M3G_IO);
+    EXPECT_NE(std::string(l.err).find("is a Material, not a Node"), std::string::npos) << l.err;
+    Loaded h;
+    load(h, make_file(group_obj(1, {1}))); /* the header */
+    EXPECT_EQ(h.st, M3G_IO);
+}
+
+TEST_F(Loader, NanAndOtherBadFloats) {
+    for (uint32_t bits : {0x7FC00000u, 0x7F800000u, 0xFF800000u, 0x80000000u, 0x00000001u}) {
+        Bytes b = obj3d();
+        b.u8(1); /* hasComponentTransform */
+        float fb;
+        memcpy(&fb, &bits, 4);
+        b.f32(0).f32(0).f32(0).f32(1).f32(1).f32(1).f32(fb).f32(0).f32(0).f32(1);
+        b.u8(0).u8(1).u8(1).u8(255).u32(0).u8(0).u32(0);
+        Loaded l;
+        load(l, make_file(object(9, b)));
+        EXPECT_EQ(l.st, M3G_IO) << std::hex << bits;
+        EXPECT_NE(std::string(l.err).find("orientationAngle"), std::string::npos) << l.err;
+    }
+}
+
+TEST_F(Loader, BooleanTwo) {
+    Bytes b = obj3d();
+    b.u8(2);
+    Loaded l;
+    load(l, make_file(object(9, b)));
+    EXPECT_EQ(l.st, M3G_IO);
+    EXPECT_NE(std::string(l.err).find("hasComponentTransform"), std::string::npos) << l.err;
+}
+
+TEST_F(Loader, HugeDeclaredCountIsRefusedBeforeAllocating) {
+    Bytes b = node_fields(obj3d());
+    b.u32(0x40000000u); /* childCount */
+    long before = alloc_stats().total_allocs;
+    Loaded l;
+    load(l, make_file(object(9, b)));
+    EXPECT_EQ(l.st, M3G_IO);
+    EXPECT_NE(std::string(l.err).find("childCount"), std::string::npos) << l.err;
+    EXPECT_LT(alloc_stats().total_allocs - before, 20);
+    /* user parameters and animation tracks too */
+    Bytes p;
+    p.u32(0).u32(0xFFFFFFF0u);
+    Loaded l2;
+    load(l2, make_file(object(9, p)));
+    EXPECT_EQ(l2.st, M3G_IO);
+    Bytes q;
+    q.u32(0).u32(0).u32(1).u32(5).u32(0xFFFFFF00u);
+    Loaded l3;
+    load(l3, make_file(object(9, q)));
+    EXPECT_EQ(l3.st, M3G_IO);
+}
+
+TEST_F(Loader, CompressedSectionLengthMustMatch) {
+    std::vector<uint8_t> objs = group_obj(1);
+    std::vector<uint8_t> f = make_file(objs, true);
+    /* declare one byte more than inflates, fix the checksum */
+    size_t pos = 12 + section(object(0, header_data(0))).size();
+    f[pos + 5]++;
+    uint32_t total = f[pos + 1] | f[pos + 2] << 8 | f[pos + 3] << 16 | (uint32_t)f[pos + 4] << 24;
+    uint32_t a = adler32(adler32(0, Z_NULL, 0), &f[pos], total - 4);
+    for (int k = 0; k < 4; k++) f[pos + total - 4 + k] = (uint8_t)(a >> (8 * k));
+    Loaded l;
+    load(l, f);
+    EXPECT_EQ(l.st, M3G_IO);
+    EXPECT_NE(std::string(l.err).find("UncompressedLength"), std::string::npos) << l.err;
+    /* and a small allocation limit refuses it */
+    m3g_loader_options o;
+    m3g_loader_options_init(&o);
+    o.allocation_limit = 4;
+    Loaded s;
+    load(s, make_file(objs, true), &o);
+    EXPECT_EQ(s.st, M3G_IO);
+    EXPECT_NE(std::string(s.err).find("allocation limit"), std::string::npos) << s.err;
+}
+
+TEST_F(Loader, ObjectLengthMustBeConsumedExactly) {
+    std::vector<uint8_t> g = group_obj(1);
+    g[1]++;           /* length one more */
+    g.push_back(0);   /* and a byte to cover it */
+    Loaded l;
+    load(l, make_file(g));
+    EXPECT_EQ(l.st, M3G_IO);
+    EXPECT_NE(std::string(l.err).find("Length"), std::string::npos) << l.err;
+}
+
+TEST_F(Loader, UnknownObjectTypeAndHeaderRules) {
+    Loaded l;
+    load(l, make_file(object(23, Bytes())));
+    EXPECT_EQ(l.st, M3G_IO);
+    EXPECT_NE(std::string(l.err).find("unknown object type 23"), std::string::npos) << l.err;
+    Loaded h;
+    load(h, make_file(object(0, header_data(0))));
+    EXPECT_EQ(h.st, M3G_IO);
+}
+
+TEST_F(Loader, UserParameters) {
+    struct Seen {
+        int calls = 0;
+        std::map<uint32_t, std::string> params;
+        static m3g_status cb(void *ctx, m3g_object *, int count, const uint32_t *ids,
+                             const uint8_t *const *data, const uint32_t *lengths) {
+            Seen *s = static_cast<Seen *>(ctx);
+            s->calls++;
+            for (int i = 0; i < count; i++)
+                s->params[ids[i]] = std::string((const char *)data[i], lengths[i]);
+            return M3G_OK;
+        }
+    };
+    Bytes b;
+    b.u32(5).u32(0).u32(2).u32(10).u32(3).u8('a').u8('b').u8('c').u32(11).u32(0);
+    Bytes g = node_fields(b);
+    g.u32(0);
+    Seen seen;
+    m3g_loader_options o;
+    m3g_loader_options_init(&o);
+    o.user_parameters = Seen::cb;
+    o.user_parameters_ctx = &seen;
+    Loaded l;
+    load(l, make_file(object(9, g)), &o);
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    EXPECT_EQ(seen.calls, 1);
+    EXPECT_EQ(seen.params[10], "abc");
+    EXPECT_EQ(seen.params[11], "");
+
+    Bytes d;
+    d.u32(5).u32(0).u32(2).u32(10).u32(0).u32(10).u32(0);
+    Bytes gd = node_fields(d);
+    gd.u32(0);
+    Loaded dup;
+    load(dup, make_file(object(9, gd)), &o);
+    EXPECT_EQ(dup.st, M3G_IO);
+    EXPECT_NE(std::string(dup.err).find("duplicate user parameter id 10"), std::string::npos) << dup.err;
+}
+
+TEST_F(Loader, ExternalReferencesLoopsAndCache) {
+    /* a.m3g references b.m3g twice; b references a: a loop */
+    struct Mem {
+        std::map<std::string, std::vector<uint8_t>> files;
+        std::map<std::string, int> asked;
+        static m3g_status resolve(void *ctx, const char *uri, m3g_loader_blob *out) {
+            Mem *m = static_cast<Mem *>(ctx);
+            m->asked[uri]++;
+            auto it = m->files.find(uri);
+            if (it == m->files.end()) return M3G_IO;
+            out->data = it->second.data();
+            out->size = it->second.size();
+            return M3G_OK;
+        }
+    };
+    Bytes ref_b;
+    ref_b.str("b.m3g");
+    Mem mem;
+    mem.files["b.m3g"] = make_file(group_obj(77));
+    m3g_loader_options o;
+    m3g_loader_options_init(&o);
+    o.resolve = Mem::resolve;
+    o.resolve_ctx = &mem;
+    /* 2, 3: references to b; 4: group with children 2 and 3 would be the same node twice,
+     * so use them as alignment-free separate uses: group 4 child 2 */
+    Loaded l;
+    load(l, make_file(cat({object(255, ref_b), object(255, ref_b), group_obj(1, {2})})), &o);
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    EXPECT_EQ(mem.asked["b.m3g"], 1);
+    ASSERT_EQ(l.count, 1); /* index 3 is the same object as index 2, now referenced */
+    m3g_node *child = nullptr;
+    ASSERT_EQ(m3g_group_get_child(m3g_as_group(l.roots[0]), 0, &child), M3G_OK);
+    EXPECT_EQ(m3g_object_get_user_id(M3G_OBJECT(child)), 77);
+
+    Bytes ref_a;
+    ref_a.str("a.m3g");
+    mem.files["a.m3g"] = make_file(cat({object(255, ref_b)}));
+    mem.files["b.m3g"] = make_file(cat({object(255, ref_a)}));
+    Loaded loop;
+    load(loop, mem.files["a.m3g"], &o);
+    EXPECT_EQ(loop.st, M3G_IO);
+    EXPECT_NE(std::string(loop.err).find("reference loop"), std::string::npos) << loop.err;
+
+    Loaded noresolver;
+    load(noresolver, make_file(object(255, ref_b)));
+    EXPECT_EQ(noresolver.st, M3G_IO);
+}
+
+TEST_F(Loader, FileResolverRefusesEscapes) {
+    char dir[] = "/tmp/m3g_loader_testXXXXXX";
+    ASSERT_NE(mkdtemp(dir), nullptr);
+    std::string d = dir;
+    auto write = [&](const std::string &name, const std::vector<uint8_t> &bytes) {
+        FILE *f = fopen((d + "/" + name).c_str(), "wb");
+        ASSERT_NE(f, nullptr);
+        fwrite(bytes.data(), 1, bytes.size(), f);
+        fclose(f);
+    };
+    write("inner.m3g", make_file(group_obj(5)));
+    for (const char *uri : {"inner.m3g", "/etc/passwd", "../inner.m3g", "a/../inner.m3g",
+                            "file:inner.m3g", "loop.m3g"}) {
+        Bytes r;
+        r.str(uri);
+        write("outer.m3g", make_file(object(255, r)));
+        Bytes self;
+        self.str("loop.m3g");
+        write("loop.m3g", make_file(object(255, self)));
+        Loaded l;
+        l.st = m3g_loader_load_file((d + "/outer.m3g").c_str(), nullptr, &l.roots, &l.count, l.err,
+                                    sizeof l.err);
+        if (std::string(uri) == "inner.m3g") {
+            ASSERT_EQ(l.st, M3G_OK) << l.err;
+            EXPECT_EQ(m3g_object_get_user_id(l.roots[0]), 5);
+        } else {
+            EXPECT_EQ(l.st, M3G_IO) << uri;
+        }
+    }
+    for (const char *n : {"inner.m3g", "outer.m3g", "loop.m3g"}) remove((d + "/" + n).c_str());
+    rmdir(dir);
+}
+
+TEST_F(Loader, NullArguments) {
+    m3g_object **roots;
+    int n;
+    EXPECT_EQ(m3g_loader_load(nullptr, 5, nullptr, &roots, &n, nullptr, 0), M3G_NULL_POINTER);
+    EXPECT_EQ(m3g_loader_load(kIdent, 12, nullptr, nullptr, &n, nullptr, 0), M3G_NULL_POINTER);
+    EXPECT_EQ(m3g_loader_load(nullptr, 0, nullptr, &roots, &n, nullptr, 0), M3G_IO);
+    EXPECT_EQ(m3g_loader_load_file(nullptr, nullptr, &roots, &n, nullptr, 0), M3G_NULL_POINTER);
+    m3g_loader_free_roots(nullptr, 0);
+}
+
+} // namespace
