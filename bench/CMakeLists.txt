@@ -7,7 +7,7 @@ add_library(m3g_bench_clip STATIC m3g_bench_clip.c)
 target_include_directories(m3g_bench_clip PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(m3g_bench_clip PUBLIC m3g_static)
 
-foreach(b bench_animate bench_sequence)
+foreach(b bench_animate bench_sequence bench_deform)
   add_executable(${b} ${b}.c)
   target_link_libraries(${b} PRIVATE m3g_bench_clip)
 endforeach()

@@ -68,8 +68,11 @@ M3G_API m3g_status m3g_mesh_set_appearance(m3g_mesh *m, int index, m3g_appearanc
 #endif
 
 /*
- * Float vertex data. The arrays are owned by the mesh: valid until the next
- * m3g_mesh_get_vertices on the same mesh or its destruction. An array not
+ * Float vertex data. The arrays are owned by the mesh, one buffer per kind
+ * (positions, normals, colors, each unit's texture coordinates): an array
+ * stays valid and unchanged until the next m3g_mesh_get_vertices on the same
+ * mesh that asks for that kind, or the mesh's destruction (so positions
+ * fetched first stay valid while normals are fetched next). An array not
  * asked for, or absent from the vertex buffer, is NULL.
  */
 typedef struct m3g_mesh_vertices {

@@ -89,6 +89,16 @@ static m3g_status grow_vertex_data(m3g_skinned_mesh *sm, int cap)
     return M3G_OK;
 }
 
+/* A capacity of at least `needed` vertices: doubling, so that adding
+ * transforms vertex by vertex stays linear, within 1..65535. */
+static int grown_capacity(const m3g_skinned_mesh *sm, int needed)
+{
+    int cap = sm->weighted_capacity ? 2 * sm->weighted_capacity : 64;
+    if (cap < needed)
+        cap = needed;
+    return cap > M3G_MAX_VERTEX_COUNT ? M3G_MAX_VERTEX_COUNT : cap;
+}
+
 /* `node` in copy_root's tree at the place `node` has in root's tree (node is
  * root or below it; the trees have the same shape: one is a duplicate of the
  * other). NULL if the shapes differ. */
@@ -336,7 +346,7 @@ m3g_status m3g_skinned_mesh_add_transform(m3g_skinned_mesh *sm, m3g_node *bone, 
             sm->bone_capacity = cap;
         }
         if (last > sm->weighted_capacity) {
-            st = grow_vertex_data(sm, last);
+            st = grow_vertex_data(sm, grown_capacity(sm, last));
             if (st != M3G_OK)
                 return st;
         }
@@ -344,7 +354,7 @@ m3g_status m3g_skinned_mesh_add_transform(m3g_skinned_mesh *sm, m3g_node *bone, 
         sm->bones[bi].node = bone;
         sm->bones[bi].at_rest = at_rest;
     } else if (last > sm->weighted_capacity) {
-        st = grow_vertex_data(sm, last);
+        st = grow_vertex_data(sm, grown_capacity(sm, last));
         if (st != M3G_OK)
             return st;
     }
