@@ -105,3 +105,79 @@ JNIEXPORT jboolean JNICALL M3GJNI_FN(nodeGetTransformTo)(JNIEnv *env, jclass cls
     }
     return m3gjni_store_matrix(env, m, &out) ? JNI_TRUE : JNI_FALSE;
 }
+
+/* ---- alignment ------------------------------------------------------------ */
+
+JNIEXPORT void JNICALL M3GJNI_FN(nodeSetAlignment)(JNIEnv *env, jclass cls, jobject jn,
+                                                   jobject jzref, jint ztarget, jobject jyref,
+                                                   jint ytarget)
+{
+    (void)cls;
+    const char *where = "Node.setAlignment";
+    m3g_node *n = m3gjni_node(env, jn, where);
+    m3g_node *zref = m3gjni_node(env, jzref, where);
+    m3g_node *yref = m3gjni_node(env, jyref, where);
+    if ((*env)->ExceptionCheck(env)) {
+        return;
+    }
+    m3g_status s = m3g_node_set_alignment(n, zref, ztarget, yref, ytarget);
+    const char *detail = (ztarget < M3G_NONE || ztarget > M3G_Z_AXIS || ytarget < M3G_NONE ||
+                          ytarget > M3G_Z_AXIS)
+                             ? "a target is not NONE, ORIGIN, X_AXIS, Y_AXIS or Z_AXIS"
+                         : (zref == n || yref == n) ? "a node cannot be its own reference"
+                                                    : "the same reference and target for both axes";
+    m3gjni_check(env, s, where, "%s", detail);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(nodeAlign)(JNIEnv *env, jclass cls, jobject jn, jobject jref)
+{
+    (void)cls;
+    const char *where = "Node.align";
+    m3g_node *n = m3gjni_node(env, jn, where);
+    m3g_node *ref = m3gjni_node(env, jref, where);
+    if ((*env)->ExceptionCheck(env)) {
+        return;
+    }
+    m3g_status s = m3g_node_align(n, ref);
+    const char *detail = s == M3G_INVALID_VALUE ? "the reference is in another scene graph"
+                         : s == M3G_INVALID_OPERATION
+                             ? "an alignment reference is below its node, in another scene "
+                               "graph, or missing"
+                         : s == M3G_ARITHMETIC ? "a transform to a reference is singular"
+                                               : NULL;
+    m3gjni_check(env, s, where, detail == NULL ? NULL : "%s", detail);
+}
+
+JNIEXPORT jobject JNICALL M3GJNI_FN(nodeGetAlignmentReference)(JNIEnv *env, jclass cls,
+                                                               jobject jn, jint axis)
+{
+    (void)cls;
+    const char *where = "Node.getAlignmentReference";
+    m3g_node *n = m3gjni_node(env, jn, where);
+    if (n == NULL) {
+        return NULL;
+    }
+    m3g_node *ref = NULL;
+    if (!m3gjni_check(env, m3g_node_get_alignment_reference(n, axis, &ref), where,
+                      "axis %d is not Y_AXIS or Z_AXIS", (int)axis)) {
+        return NULL;
+    }
+    return m3gjni_peer(env, M3G_OBJECT(ref));
+}
+
+JNIEXPORT jint JNICALL M3GJNI_FN(nodeGetAlignmentTarget)(JNIEnv *env, jclass cls, jobject jn,
+                                                         jint axis)
+{
+    (void)cls;
+    const char *where = "Node.getAlignmentTarget";
+    m3g_node *n = m3gjni_node(env, jn, where);
+    if (n == NULL) {
+        return 0;
+    }
+    int target = 0;
+    if (!m3gjni_check(env, m3g_node_get_alignment_target(n, axis, &target), where,
+                      "axis %d is not Y_AXIS or Z_AXIS", (int)axis)) {
+        return 0;
+    }
+    return target;
+}

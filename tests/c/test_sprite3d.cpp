@@ -38,7 +38,9 @@ std::vector<m3g_object *> references(m3g_object *o) {
     int n = -1;
     EXPECT_EQ(m3g_object_get_references(o, nullptr, 0, &n), M3G_OK);
     std::vector<m3g_object *> v((size_t)(n > 0 ? n : 0), nullptr);
-    if (n > 0) EXPECT_EQ(m3g_object_get_references(o, v.data(), n, &n), M3G_OK);
+    if (n > 0) {
+        EXPECT_EQ(m3g_object_get_references(o, v.data(), n, &n), M3G_OK);
+    }
     return v;
 }
 

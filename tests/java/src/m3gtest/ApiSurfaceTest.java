@@ -58,17 +58,7 @@ public class ApiSurfaceTest {
     /** Members that wait for other classes (Camera, Background, RayIntersection,
      * VertexArray) or for a C alignment API. */
     private static final List<String> NOT_YET = Arrays.asList(
-        "  public boolean pick(int, float, float, Camera, RayIntersection)",
-        "  public boolean pick(int, float, float, float, float, float, float, RayIntersection)",
-        "  public final void align(Node)",
-        "  public Node getAlignmentReference(int)",
-        "  public int getAlignmentTarget(int)",
-        "  public void setAlignment(Node, int, Node, int)",
-        "  public void transform(VertexArray, float[], boolean)",
-        "  public Camera getActiveCamera()",
-        "  public Background getBackground()",
-        "  public void setActiveCamera(Camera)",
-        "  public void setBackground(Background)");
+        "  public void transform(VertexArray, float[], boolean)");
 
     private static String type(Class<?> c) {
         return c.isArray() ? type(c.getComponentType()) + "[]" : c.getSimpleName();

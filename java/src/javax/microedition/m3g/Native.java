@@ -349,5 +349,70 @@ final class Native {
     // (end of geometry section)
 
     // Camera, Light, Sprite3D, Node alignment, picking, RayIntersection ----------
+    static synchronized native long cameraCreate();
+    static synchronized native void cameraSetPerspective(Camera c, float fovy, float aspect,
+                                                         float near, float far);
+    static synchronized native void cameraSetParallel(Camera c, float height, float aspect,
+                                                      float near, float far);
+    static synchronized native void cameraSetGeneric(Camera c, float[] m);
+    /** Fills m (may be null) with the projection matrix; returns the projection type. */
+    static synchronized native int cameraGetProjectionMatrix(Camera c, float[] m);
+    static synchronized native int cameraGetProjectionParams(Camera c, float[] params);
+
+    static synchronized native long lightCreate();
+    static synchronized native void lightSetMode(Light l, int mode);
+    static synchronized native int lightGetMode(Light l);
+    static synchronized native void lightSetColor(Light l, int rgb);
+    static synchronized native int lightGetColor(Light l);
+    static synchronized native void lightSetIntensity(Light l, float intensity);
+    static synchronized native float lightGetIntensity(Light l);
+    static synchronized native void lightSetAttenuation(Light l, float constant, float linear,
+                                                        float quadratic);
+    /** which: 0 constant, 1 linear, 2 quadratic. */
+    static synchronized native float lightGetAttenuation(Light l, int which);
+    static synchronized native void lightSetSpotAngle(Light l, float angle);
+    static synchronized native float lightGetSpotAngle(Light l);
+    static synchronized native void lightSetSpotExponent(Light l, float exponent);
+    static synchronized native float lightGetSpotExponent(Light l);
+
+    static synchronized native long sprite3dCreate(boolean scaled, Image2D image,
+                                                   Appearance appearance);
+    static synchronized native boolean sprite3dIsScaled(Sprite3D s);
+    static synchronized native void sprite3dSetImage(Sprite3D s, Image2D image);
+    static synchronized native Image2D sprite3dGetImage(Sprite3D s);
+    static synchronized native void sprite3dSetAppearance(Sprite3D s, Appearance appearance);
+    static synchronized native Appearance sprite3dGetAppearance(Sprite3D s);
+    static synchronized native void sprite3dSetCrop(Sprite3D s, int x, int y, int width,
+                                                    int height);
+    /** which: 0 x, 1 y, 2 width, 3 height. */
+    static synchronized native int sprite3dGetCrop(Sprite3D s, int which);
+
+    static synchronized native void nodeSetAlignment(Node n, Node zRef, int zTarget, Node yRef,
+                                                     int yTarget);
+    static synchronized native void nodeAlign(Node n, Node reference);
+    static synchronized native Node nodeGetAlignmentReference(Node n, int axis);
+    static synchronized native int nodeGetAlignmentTarget(Node n, int axis);
+
+    /** The intersected node, or null for no hit; ri (may be null) is filled on a hit. */
+    static synchronized native Node groupPickRay(Group g, int scope, float ox, float oy,
+                                                 float oz, float dx, float dy, float dz,
+                                                 float[] ri);
+    static synchronized native Node groupPickCamera(Group g, int scope, float x, float y,
+                                                    Camera camera, float[] ri);
+
+    /** Length of a RayIntersection's float[] (layout in native/jni/nodes_jni.h). */
+    static synchronized native int rayIntersectionSize();
+    static synchronized native void rayIntersectionInit(float[] ri);
+    static synchronized native float rayIntersectionGetDistance(float[] ri);
+    static synchronized native int rayIntersectionGetSubmeshIndex(float[] ri);
+    /** axis: 0 x, 1 y, 2 z. */
+    static synchronized native float rayIntersectionGetNormal(float[] ri, int axis);
+    static synchronized native float rayIntersectionGetTexture(float[] ri, int index, boolean t);
+    static synchronized native void rayIntersectionGetRay(float[] ri, float[] ray);
+
+    static synchronized native void worldSetActiveCamera(World w, Camera camera);
+    static synchronized native Camera worldGetActiveCamera(World w);
+    static synchronized native void worldSetBackground(World w, Background background);
+    static synchronized native Background worldGetBackground(World w);
     // (end of nodes section)
 }

@@ -1,9 +1,6 @@
 package javax.microedition.m3g;
 
-/**
- * A scene graph node. Alignment (setAlignment, align, getAlignment*) is not
- * here yet: the C core has no alignment API so far.
- */
+/** A scene graph node: transform, alpha, enables, scope, parent, alignment. */
 public abstract class Node extends Transformable {
 
     public static final int NONE = 144;
@@ -14,6 +11,18 @@ public abstract class Node extends Transformable {
 
     Node(long handle, boolean created) {
         super(handle, created);
+    }
+
+    public final void align(Node reference) {
+        Native.nodeAlign(this, reference);
+    }
+
+    public Node getAlignmentReference(int axis) {
+        return Native.nodeGetAlignmentReference(this, axis);
+    }
+
+    public int getAlignmentTarget(int axis) {
+        return Native.nodeGetAlignmentTarget(this, axis);
     }
 
     public float getAlphaFactor() {
@@ -38,6 +47,10 @@ public abstract class Node extends Transformable {
 
     public boolean isRenderingEnabled() {
         return Native.nodeIsRenderingEnabled(this);
+    }
+
+    public void setAlignment(Node zRef, int zTarget, Node yRef, int yTarget) {
+        Native.nodeSetAlignment(this, zRef, zTarget, yRef, yTarget);
     }
 
     public void setAlphaFactor(float alphaFactor) {
