@@ -1,0 +1,6 @@
+# Command-line tools.
+# m3g-info: loads a .m3g file (external references beside it) and prints its
+# root objects as a tree with classes, user IDs and per-class counts.
+add_executable(m3g-info m3g_info.c)
+target_link_libraries(m3g-info PRIVATE m3g_static)
+install(TARGETS m3g-info RUNTIME DESTINATION bin)
