@@ -708,4 +708,121 @@ TEST_F(Loader, NullArguments) {
     m3g_loader_free_roots(nullptr, 0);
 }
 
+/* ---- the choices of semantics 8.5, pinned with hand-made files ------------ */
+
+std::vector<uint8_t> vertex_array_obj(int size, int comps, int enc, int count,
+                                      const std::vector<int> &vals) {
+    Bytes b = obj3d();
+    b.u8(size).u8(comps).u8(enc).u16(count);
+    for (int v : vals) size == 1 ? b.u8(v & 0xFF) : b.u16(v & 0xFFFF);
+    return object(20, b);
+}
+
+TEST_F(Loader, VertexArrayDeltaIsPerComponent) {
+    /* 3 vertices, 2 components: (1,10) (+1,+10) (+1,-30) -> (1,10) (2,20) (3,-10) */
+    Loaded l;
+    load(l, make_file(vertex_array_obj(2, 2, 1, 3, {1, 10, 1, 10, 1, -30})));
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    int16_t v[6];
+    ASSERT_EQ(m3g_vertex_array_get_shorts(m3g_as_vertex_array(l.roots[0]), 0, 3, v, 6), M3G_OK);
+    EXPECT_EQ(std::vector<int>(v, v + 6), (std::vector<int>{1, 10, 2, 20, 3, -10}));
+    /* bytes wrap around: 127 + 2 -> -127 */
+    Loaded b;
+    load(b, make_file(vertex_array_obj(1, 2, 1, 2, {127, 0, 2, 0xFF})));
+    ASSERT_EQ(b.st, M3G_OK) << b.err;
+    int8_t w[4];
+    ASSERT_EQ(m3g_vertex_array_get_bytes(m3g_as_vertex_array(b.roots[0]), 0, 2, w, 4), M3G_OK);
+    EXPECT_EQ(std::vector<int>(w, w + 4), (std::vector<int>{127, 0, -127, -1}));
+    /* component size 3 is an error */
+    Loaded bad;
+    load(bad, make_file(vertex_array_obj(3, 2, 0, 1, {0, 0, 0, 0, 0, 0})));
+    EXPECT_EQ(bad.st, M3G_IO);
+    EXPECT_NE(std::string(bad.err).find("componentSize"), std::string::npos) << bad.err;
+}
+
+TEST_F(Loader, BackgroundClearFlagsInSpecOrder) {
+    Bytes b = obj3d();
+    b.u8(1).u8(2).u8(3).u8(4); /* RGBA */
+    b.u32(0).u8(32).u8(32).u32(0).u32(0).u32(0).u32(0);
+    b.u8(1).u8(0); /* depthClearEnabled = true, colorClearEnabled = false */
+    Loaded l;
+    load(l, make_file(object(4, b)));
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    m3g_background *bg = m3g_as_background(l.roots[0]);
+    EXPECT_TRUE(m3g_background_is_depth_clear_enabled(bg));
+    EXPECT_FALSE(m3g_background_is_color_clear_enabled(bg));
+    EXPECT_EQ(m3g_background_get_color(bg), 0x04010203u);
+}
+
+TEST_F(Loader, AppearanceLayerIsSigned) {
+    Bytes b = obj3d();
+    b.u8(0xFE).u32(0).u32(0).u32(0).u32(0).u32(0); /* layer -2 */
+    Loaded l;
+    load(l, make_file(object(3, b)));
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    EXPECT_EQ(m3g_appearance_get_layer(m3g_as_appearance(l.roots[0])), -2);
+}
+
+TEST_F(Loader, MorphingMeshInitialWeightsAreApplied) {
+    /* 2: positions, 3: base VB, 4: target VB, 5: strip, 6: morphing mesh */
+    auto vb = [](uint32_t positions) {
+        Bytes b = obj3d();
+        b.u8(255).u8(255).u8(255).u8(255).u32(positions).f32(0).f32(0).f32(0).f32(1);
+        b.u32(0).u32(0).u32(0);
+        return object(21, b);
+    };
+    Bytes tsa = obj3d();
+    tsa.u8(0).u32(0).u32(1).u32(3);
+    Bytes mm = node_fields(obj3d(9));
+    mm.u32(3).u32(1).u32(5).u32(0); /* vertexBuffer, 1 submesh (strip 5, no appearance) */
+    mm.u32(1).u32(4).f32(0.25f);    /* one target, weight 0.25 */
+    Loaded l;
+    load(l, make_file(cat({vertex_array_obj(2, 3, 0, 3, {0, 0, 0, 1, 0, 0, 0, 1, 0}), vb(2), vb(2),
+                           object(11, tsa), object(15, mm)})));
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    ASSERT_EQ(l.count, 1);
+    m3g_morphing_mesh *m = m3g_as_morphing_mesh(l.roots[0]);
+    ASSERT_NE(m, nullptr);
+    float w = 0;
+    ASSERT_EQ(m3g_morphing_mesh_get_weights(m, &w, 1), M3G_OK);
+    EXPECT_FLOAT_EQ(w, 0.25f);
+    EXPECT_EQ(m3g_object_get_user_id(l.roots[0]), 9);
+}
+
+TEST_F(Loader, KeyframeEncodingsAndAnimationReferences) {
+    /* 2: sequence (encoding 1: bias 10, scale 255 -> value = 10 + q), 3: controller,
+     * 4: track (TRANSLATION), 5: group animated by it */
+    Bytes ks = obj3d();
+    ks.u8(176).u8(192).u8(1).u32(100).u32(0).u32(1).u32(3).u32(2);
+    ks.f32(10).f32(10).f32(10).f32(255).f32(255).f32(255);
+    ks.u32(0).u8(0).u8(1).u8(2).u32(100).u8(100).u8(101).u8(102);
+    Bytes ac = obj3d();
+    ac.f32(2).f32(1).u32(0).u32(0).f32(0).u32(0); /* speed 2, weight 1, always active */
+    Bytes tr = obj3d();
+    tr.u32(2).u32(3).u32(275);
+    Bytes g;
+    g.u32(0).u32(1).u32(4).u32(0); /* one animation track: 4 */
+    g = node_fields(g);
+    g.u32(0);
+    Loaded l;
+    load(l, make_file(cat({object(19, ks), object(1, ac), object(2, tr), object(9, g)})));
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    ASSERT_EQ(l.count, 1);
+    m3g_object *grp = l.roots[0];
+    int32_t v;
+    ASSERT_EQ(m3g_object_animate(grp, 25, &v), M3G_OK); /* sequence time 50: halfway */
+    float t[3];
+    ASSERT_EQ(m3g_transformable_get_translation(m3g_as_transformable(grp), t, 3), M3G_OK);
+    EXPECT_NEAR(t[0], 60, 1e-3);
+    EXPECT_NEAR(t[1], 61, 1e-3);
+    EXPECT_NEAR(t[2], 62, 1e-3);
+    /* an unknown keyframe encoding */
+    Bytes bad = obj3d();
+    bad.u8(176).u8(192).u8(3).u32(100).u32(0).u32(0).u32(1).u32(1);
+    Loaded b;
+    load(b, make_file(object(19, bad)));
+    EXPECT_EQ(b.st, M3G_IO);
+    EXPECT_NE(std::string(b.err).find("encoding"), std::string::npos) << b.err;
+}
+
 } // namespace
