@@ -825,4 +825,77 @@ TEST_F(Loader, KeyframeEncodingsAndAnimationReferences) {
     EXPECT_NE(std::string(b.err).find("encoding"), std::string::npos) << b.err;
 }
 
+/* The file with every section stored uncompressed (same objects), so that
+ * corruption reaches the object readers behind a valid checksum. */
+std::vector<uint8_t> uncompressed_copy(const std::vector<uint8_t> &d) {
+    std::vector<std::vector<uint8_t>> sections;
+    size_t pos = 12;
+    while (pos + 13 <= d.size()) {
+        uint32_t total = d[pos + 1] | d[pos + 2] << 8 | d[pos + 3] << 16 | (uint32_t)d[pos + 4] << 24;
+        uint32_t ulen = d[pos + 5] | d[pos + 6] << 8 | d[pos + 7] << 16 | (uint32_t)d[pos + 8] << 24;
+        std::vector<uint8_t> objs(ulen);
+        if (d[pos] == 1) {
+            uLongf n = ulen;
+            EXPECT_EQ(uncompress(objs.data(), &n, &d[pos + 9], total - 13), Z_OK);
+        } else {
+            memcpy(objs.data(), &d[pos + 9], ulen);
+        }
+        sections.push_back(objs);
+        pos += total;
+    }
+    size_t total = 12;
+    for (auto &s : sections) total += s.size() + 13;
+    /* header: TotalFileSize at object offset 5 + 3 */
+    std::vector<uint8_t> &h = sections[0];
+    for (int k = 0; k < 4; k++) h[5 + 3 + k] = (uint8_t)(total >> (8 * k));
+    std::vector<uint8_t> out(kIdent, kIdent + 12);
+    for (auto &s : sections) {
+        std::vector<uint8_t> sec = section(s);
+        out.insert(out.end(), sec.begin(), sec.end());
+    }
+    return out;
+}
+
+void fix_checksums(std::vector<uint8_t> &c) {
+    size_t pos = 12;
+    while (pos + 13 <= c.size()) {
+        uint32_t total = c[pos + 1] | c[pos + 2] << 8 | c[pos + 3] << 16 | (uint32_t)c[pos + 4] << 24;
+        if (total < 13 || total > c.size() - pos) break;
+        uint32_t a = adler32(adler32(0, Z_NULL, 0), &c[pos], total - 4);
+        for (int k = 0; k < 4; k++) c[pos + total - 4 + k] = (uint8_t)(a >> (8 * k));
+        pos += total;
+    }
+}
+
+TEST_F(Loader, CorruptedObjectsOfRealFilesFailCleanly) {
+    DirResolver res;
+    m3g_loader_options o;
+    m3g_loader_options_init(&o);
+    o.resolve = DirResolver::resolve;
+    o.resolve_ctx = &res;
+    for (const char *name : {"test.m3g", "robot.m3g", "kitune-miko.m3g", "scene.m3g"}) {
+        std::vector<uint8_t> d = uncompressed_copy(read_bytes(name));
+        {
+            Loaded l;
+            load(l, d, &o);
+            ASSERT_EQ(l.st, M3G_OK) << name << ": " << l.err;
+        }
+        uint32_t seed = 12345;
+        size_t stride = d.size() / 300 + 1;
+        for (size_t i = 12; i < d.size(); i += stride) {
+            std::vector<uint8_t> c = d;
+            seed = seed * 1103515245u + 12345u;
+            c[i] ^= (uint8_t)(1u << ((seed >> 16) & 7));
+            if ((seed >> 20) & 1) c[i] = 0xFF;
+            fix_checksums(c);
+            Loaded l;
+            load(l, c, &o);
+            if (l.st != M3G_OK) {
+                ASSERT_EQ(l.st, M3G_IO) << name << " byte " << i;
+                ASSERT_EQ(l.roots, nullptr);
+            }
+        }
+    }
+}
+
 } // namespace
