@@ -200,6 +200,12 @@ TEST_F(BackgroundTest, AnimateCropFourComponentsClampsTheSize) {
     Ref<m3g_animation_track> t = attach(b.obj(), s, M3G_CROP, c);
     animate_ok(b.obj(), 0);
     EXPECT_EQ(crop(b), (std::vector<int32_t>{0, -1, 11, 0}));
+    // (7, 8, -1.6, 2.4) -> (7, 8, clamp(-2) = 0, 2)
+    m3g_object_remove_animation_track(b.obj(), t);
+    Ref<m3g_keyframe_sequence> s2 = constant_seq({7.0f, 8.0f, -1.6f, 2.4f});
+    Ref<m3g_animation_track> t2 = attach(b.obj(), s2, M3G_CROP, c);
+    animate_ok(b.obj(), 0);
+    EXPECT_EQ(crop(b), (std::vector<int32_t>{7, 8, 0, 2}));
 }
 
 TEST_F(BackgroundTest, AnimateCropInterpolates) {
