@@ -898,4 +898,31 @@ TEST_F(Loader, CorruptedObjectsOfRealFilesFailCleanly) {
     }
 }
 
+TEST_F(Loader, UserIdsOfRealFiles) {
+    /* the only non-zero user IDs in these files (read from their object data) */
+    {
+        Loaded l;
+        load(l, read_bytes("test.m3g"));
+        ASSERT_EQ(l.st, M3G_OK) << l.err;
+        ASSERT_EQ(l.count, 1);
+        m3g_object *t = m3g_object_find(l.roots[0], 269364576);
+        ASSERT_NE(t, nullptr);
+        EXPECT_EQ(m3g_object_get_class(t), M3G_CLASS_ANIMATION_TRACK);
+    }
+    {
+        DirResolver res;
+        m3g_loader_options o;
+        m3g_loader_options_init(&o);
+        o.resolve = DirResolver::resolve;
+        o.resolve_ctx = &res;
+        Loaded l;
+        load(l, read_bytes("robot.m3g"), &o);
+        ASSERT_EQ(l.st, M3G_OK) << l.err;
+        m3g_object *sm = m3g_object_find(l.roots[0], 1);
+        ASSERT_NE(sm, nullptr);
+        EXPECT_EQ(m3g_object_get_class(sm), M3G_CLASS_SKINNED_MESH);
+        EXPECT_EQ(m3g_object_get_user_id(l.roots[0]), 0);
+    }
+}
+
 } // namespace
