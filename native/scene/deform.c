@@ -87,37 +87,46 @@ static inline void blend_normal(const float *n, float w, float x, float y, float
     acc[2] += w * (n[2] * x + n[5] * y + n[8] * z);
 }
 
-void m3g_deform_skin(const m3g_skin_job *job)
+/* The skinning loop for one layout: has_p / has_n say whether positions /
+ * normals are computed, ps / ns their component sizes. Called with
+ * constants, so each layout gets its own branch-free loop. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline void skin_layout(const m3g_skin_job *job, int has_p, int ps, int has_n, int ns)
 {
     const int n = job->vertex_count;
     const int weighted = job->weighted_count < n ? job->weighted_count : n;
     const float s = job->scale;
     const float *b = job->bias;
+    const float *mats = job->matrices;
+    const void *rp = job->raw_positions, *rn = job->raw_normals;
+    float *op = job->out_positions, *on = job->out_normals;
     int v;
     for (v = 0; v < n; v++) {
         const int k = v < weighted ? job->counts[v] : 0;
-        size_t i = (size_t)v * 3;
+        const size_t i = (size_t)v * 3;
         float px = 0, py = 0, pz = 0, nx = 0, ny = 0, nz = 0;
-        if (job->out_positions) {
-            px = raw_at(job->raw_positions, job->position_size, i);
-            py = raw_at(job->raw_positions, job->position_size, i + 1);
-            pz = raw_at(job->raw_positions, job->position_size, i + 2);
+        if (has_p) {
+            px = raw_at(rp, ps, i);
+            py = raw_at(rp, ps, i + 1);
+            pz = raw_at(rp, ps, i + 2);
         }
-        if (job->raw_normals) {
-            nx = raw_at(job->raw_normals, job->normal_size, i);
-            ny = raw_at(job->raw_normals, job->normal_size, i + 1);
-            nz = raw_at(job->raw_normals, job->normal_size, i + 2);
+        if (has_n) {
+            nx = raw_at(rn, ns, i);
+            ny = raw_at(rn, ns, i + 1);
+            nz = raw_at(rn, ns, i + 2);
         }
         if (k == 0) {
-            if (job->out_positions) {
-                job->out_positions[i] = s * px + b[0];
-                job->out_positions[i + 1] = s * py + b[1];
-                job->out_positions[i + 2] = s * pz + b[2];
+            if (has_p) {
+                op[i] = s * px + b[0];
+                op[i + 1] = s * py + b[1];
+                op[i + 2] = s * pz + b[2];
             }
-            if (job->raw_normals) {
-                job->out_normals[i] = nx;
-                job->out_normals[i + 1] = ny;
-                job->out_normals[i + 2] = nz;
+            if (has_n) {
+                on[i] = nx;
+                on[i + 1] = ny;
+                on[i + 2] = nz;
             }
         } else {
             const uint16_t *bones = job->bones + 4 * (size_t)v;
@@ -125,18 +134,39 @@ void m3g_deform_skin(const m3g_skin_job *job)
             float pa[3] = {0, 0, 0}, na[3] = {0, 0, 0};
             int j;
             for (j = 0; j < k; j++) {
-                const float *m = job->matrices + 21 * (size_t)bones[j];
-                if (job->out_positions)
+                const float *m = mats + 21 * (size_t)bones[j];
+                if (has_p)
                     blend_position(m, w[j], px, py, pz, pa);
-                if (job->raw_normals)
+                if (has_n)
                     blend_normal(m + 12, w[j], nx, ny, nz, na);
             }
-            if (job->out_positions)
-                memcpy(job->out_positions + i, pa, sizeof pa);
-            if (job->raw_normals)
-                memcpy(job->out_normals + i, na, sizeof na);
+            if (has_p) {
+                op[i] = pa[0];
+                op[i + 1] = pa[1];
+                op[i + 2] = pa[2];
+            }
+            if (has_n) {
+                on[i] = na[0];
+                on[i + 1] = na[1];
+                on[i + 2] = na[2];
+            }
         }
     }
+}
+
+void m3g_deform_skin(const m3g_skin_job *job)
+{
+    const int has_p = job->out_positions != NULL, has_n = job->raw_normals != NULL;
+    const int ps = job->position_size, ns = job->normal_size;
+    /* The common layouts get their own loops; the rest share a generic one. */
+    if (has_p && has_n && ps == 2 && ns == 2)
+        skin_layout(job, 1, 2, 1, 2);
+    else if (has_p && has_n && ps == 2 && ns == 1)
+        skin_layout(job, 1, 2, 1, 1);
+    else if (has_p && !has_n && ps == 2)
+        skin_layout(job, 1, 2, 0, 1);
+    else
+        skin_layout(job, has_p, ps, has_n, ns);
 }
 
 /* --- morphing ------------------------------------------------------------------ */
