@@ -27,12 +27,8 @@ import org.junit.Test;
  */
 public class ApiSurfaceTest {
 
-    /** Classes of later issues. */
-    private static final List<String> NOT_YET_CLASSES = Arrays.asList(
-        "Appearance", "Background", "Camera", "CompositingMode", "Fog", "Graphics3D", "Image2D",
-        "IndexBuffer", "Light", "Loader", "Material", "Mesh", "MorphingMesh", "PolygonMode",
-        "RayIntersection", "SkinnedMesh", "Sprite3D", "Texture2D", "TriangleStripArray",
-        "VertexArray", "VertexBuffer");
+    /** Classes of later issues: Graphics3D comes with the renderer. */
+    private static final List<String> NOT_YET_CLASSES = Arrays.asList("Graphics3D", "Loader");
 
     /** api.txt's declarations, up to its "# disputed" part. */
     private static List<String> apiLines() throws IOException {
@@ -55,10 +51,8 @@ public class ApiSurfaceTest {
         return out;
     }
 
-    /** Members that wait for other classes (Camera, Background, RayIntersection,
-     * VertexArray) or for a C alignment API. */
-    private static final List<String> NOT_YET = Arrays.asList(
-        "  public void transform(VertexArray, float[], boolean)");
+    /** Members of carried classes that wait for a later issue (none now). */
+    private static final List<String> NOT_YET = Arrays.<String>asList();
 
     private static String type(Class<?> c) {
         return c.isArray() ? type(c.getComponentType()) + "[]" : c.getSimpleName();
@@ -70,6 +64,15 @@ public class ApiSurfaceTest {
             b.append(i == 0 ? "" : ", ").append(type(ps[i]));
         }
         return b.append(')').toString();
+    }
+
+    /** " throws A, B" as api.txt writes it, or "". */
+    private static String throwsClause(Class<?>[] exceptions) {
+        StringBuilder b = new StringBuilder();
+        for (int i = 0; i < exceptions.length; i++) {
+            b.append(i == 0 ? " throws " : ", ").append(type(exceptions[i]));
+        }
+        return b.toString();
     }
 
     private static boolean visible(Member m) {
@@ -120,7 +123,8 @@ public class ApiSurfaceTest {
         for (Method m : c.getDeclaredMethods()) {
             if (visible(m) && !m.isBridge()) {
                 out.add("  " + mods(m.getModifiers()) + " " + type(m.getReturnType()) + " "
-                        + m.getName() + params(m.getParameterTypes()));
+                        + m.getName() + params(m.getParameterTypes())
+                        + throwsClause(m.getExceptionTypes()));
             }
         }
         return out;
