@@ -415,4 +415,12 @@ final class Native {
     static synchronized native void worldSetBackground(World w, Background background);
     static synchronized native Background worldGetBackground(World w);
     // (end of nodes section)
+
+    // ---- Loader (native/jni/loader_jni.c) ----
+    /** The root objects of data[offset..]; user parameters become Hashtable user objects. */
+    static synchronized native Object3D[] loaderLoadBytes(byte[] data, int offset)
+            throws java.io.IOException;
+    /** The root objects of the file at name; external references resolve beside it. */
+    static synchronized native Object3D[] loaderLoadFile(String name) throws java.io.IOException;
+    // (end of loader section)
 }
