@@ -12,7 +12,7 @@ import javax.microedition.m3g.Node;
 import javax.microedition.m3g.Transform;
 import org.junit.Test;
 
-/** semantics.md section 5.3 (alignment is not in the C API yet). */
+/** semantics.md section 5.3 (alignment has its own suite: AlignmentTest). */
 public class NodeTest {
 
     @Test
