@@ -3,90 +3,6 @@
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
 
-/* The Appearance of a peer (see m3gjni_group for the contract). */
-static m3g_appearance *appearance_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_appearance *r = m3g_as_appearance(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
-/* The CompositingMode of a peer (see m3gjni_group for the contract). */
-static m3g_compositing_mode *compositing_mode_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_compositing_mode *r = m3g_as_compositing_mode(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
-/* The Fog of a peer (see m3gjni_group for the contract). */
-static m3g_fog *fog_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_fog *r = m3g_as_fog(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
-/* The PolygonMode of a peer (see m3gjni_group for the contract). */
-static m3g_polygon_mode *polygon_mode_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_polygon_mode *r = m3g_as_polygon_mode(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
-/* The Material of a peer (see m3gjni_group for the contract). */
-static m3g_material *material_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_material *r = m3g_as_material(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
-/* The Texture2D of a peer (see m3gjni_group for the contract). */
-static m3g_texture2d *texture2d_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_texture2d *r = m3g_as_texture2d(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
 JNIEXPORT jlong JNICALL M3GJNI_FN(appearanceCreate)(JNIEnv *env, jclass cls)
 {
     (void)cls;
@@ -102,7 +18,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(appearanceSetLayer)(JNIEnv *env, jclass cls, jo
 {
     (void)cls;
     const char *where = "Appearance.setLayer";
-    m3g_appearance *o = appearance_of(env, jo, where);
+    m3g_appearance *o = m3gjni_appearance(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_appearance_set_layer(o, layer), where, "layer %d outside [-63, 63]",
                      (int)layer);
@@ -112,7 +28,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(appearanceSetLayer)(JNIEnv *env, jclass cls, jo
 JNIEXPORT jint JNICALL M3GJNI_FN(appearanceGetLayer)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_appearance *o = appearance_of(env, jo, "Appearance.getLayer");
+    m3g_appearance *o = m3gjni_appearance(env, jo, "Appearance.getLayer");
     return o == NULL ? 0 : m3g_appearance_get_layer(o);
 }
 
@@ -121,8 +37,8 @@ JNIEXPORT void JNICALL M3GJNI_FN(appearanceSetCompositingMode)(JNIEnv *env, jcla
 {
     (void)cls;
     const char *where = "Appearance.setCompositingMode";
-    m3g_appearance *a = appearance_of(env, ja, where);
-    m3g_compositing_mode *c = compositing_mode_of(env, jc, where);
+    m3g_appearance *a = m3gjni_appearance(env, ja, where);
+    m3g_compositing_mode *c = m3gjni_compositing_mode(env, jc, where);
     if (a == NULL || (*env)->ExceptionCheck(env)) {
         return;
     }
@@ -133,7 +49,7 @@ JNIEXPORT jobject JNICALL M3GJNI_FN(appearanceGetCompositingMode)(JNIEnv *env, j
                                                                   jobject ja)
 {
     (void)cls;
-    m3g_appearance *a = appearance_of(env, ja, "Appearance.getCompositingMode");
+    m3g_appearance *a = m3gjni_appearance(env, ja, "Appearance.getCompositingMode");
     return a == NULL ? NULL : m3gjni_peer(env, M3G_OBJECT(m3g_appearance_get_compositing_mode(a)));
 }
 
@@ -141,8 +57,8 @@ JNIEXPORT void JNICALL M3GJNI_FN(appearanceSetFog)(JNIEnv *env, jclass cls, jobj
 {
     (void)cls;
     const char *where = "Appearance.setFog";
-    m3g_appearance *a = appearance_of(env, ja, where);
-    m3g_fog *c = fog_of(env, jc, where);
+    m3g_appearance *a = m3gjni_appearance(env, ja, where);
+    m3g_fog *c = m3gjni_fog(env, jc, where);
     if (a == NULL || (*env)->ExceptionCheck(env)) {
         return;
     }
@@ -152,7 +68,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(appearanceSetFog)(JNIEnv *env, jclass cls, jobj
 JNIEXPORT jobject JNICALL M3GJNI_FN(appearanceGetFog)(JNIEnv *env, jclass cls, jobject ja)
 {
     (void)cls;
-    m3g_appearance *a = appearance_of(env, ja, "Appearance.getFog");
+    m3g_appearance *a = m3gjni_appearance(env, ja, "Appearance.getFog");
     return a == NULL ? NULL : m3gjni_peer(env, M3G_OBJECT(m3g_appearance_get_fog(a)));
 }
 
@@ -161,8 +77,8 @@ JNIEXPORT void JNICALL M3GJNI_FN(appearanceSetPolygonMode)(JNIEnv *env, jclass c
 {
     (void)cls;
     const char *where = "Appearance.setPolygonMode";
-    m3g_appearance *a = appearance_of(env, ja, where);
-    m3g_polygon_mode *c = polygon_mode_of(env, jc, where);
+    m3g_appearance *a = m3gjni_appearance(env, ja, where);
+    m3g_polygon_mode *c = m3gjni_polygon_mode(env, jc, where);
     if (a == NULL || (*env)->ExceptionCheck(env)) {
         return;
     }
@@ -172,7 +88,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(appearanceSetPolygonMode)(JNIEnv *env, jclass c
 JNIEXPORT jobject JNICALL M3GJNI_FN(appearanceGetPolygonMode)(JNIEnv *env, jclass cls, jobject ja)
 {
     (void)cls;
-    m3g_appearance *a = appearance_of(env, ja, "Appearance.getPolygonMode");
+    m3g_appearance *a = m3gjni_appearance(env, ja, "Appearance.getPolygonMode");
     return a == NULL ? NULL : m3gjni_peer(env, M3G_OBJECT(m3g_appearance_get_polygon_mode(a)));
 }
 
@@ -181,8 +97,8 @@ JNIEXPORT void JNICALL M3GJNI_FN(appearanceSetMaterial)(JNIEnv *env, jclass cls,
 {
     (void)cls;
     const char *where = "Appearance.setMaterial";
-    m3g_appearance *a = appearance_of(env, ja, where);
-    m3g_material *c = material_of(env, jc, where);
+    m3g_appearance *a = m3gjni_appearance(env, ja, where);
+    m3g_material *c = m3gjni_material(env, jc, where);
     if (a == NULL || (*env)->ExceptionCheck(env)) {
         return;
     }
@@ -192,7 +108,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(appearanceSetMaterial)(JNIEnv *env, jclass cls,
 JNIEXPORT jobject JNICALL M3GJNI_FN(appearanceGetMaterial)(JNIEnv *env, jclass cls, jobject ja)
 {
     (void)cls;
-    m3g_appearance *a = appearance_of(env, ja, "Appearance.getMaterial");
+    m3g_appearance *a = m3gjni_appearance(env, ja, "Appearance.getMaterial");
     return a == NULL ? NULL : m3gjni_peer(env, M3G_OBJECT(m3g_appearance_get_material(a)));
 }
 
@@ -201,8 +117,8 @@ JNIEXPORT void JNICALL M3GJNI_FN(appearanceSetTexture)(JNIEnv *env, jclass cls, 
 {
     (void)cls;
     const char *where = "Appearance.setTexture";
-    m3g_appearance *a = appearance_of(env, ja, where);
-    m3g_texture2d *t = texture2d_of(env, jt, where);
+    m3g_appearance *a = m3gjni_appearance(env, ja, where);
+    m3g_texture2d *t = m3gjni_texture2d(env, jt, where);
     if (a == NULL || (*env)->ExceptionCheck(env)) {
         return;
     }
@@ -215,7 +131,7 @@ JNIEXPORT jobject JNICALL M3GJNI_FN(appearanceGetTexture)(JNIEnv *env, jclass cl
 {
     (void)cls;
     const char *where = "Appearance.getTexture";
-    m3g_appearance *a = appearance_of(env, ja, where);
+    m3g_appearance *a = m3gjni_appearance(env, ja, where);
     m3g_texture2d *t = NULL;
     if (a == NULL || !m3gjni_check(env, m3g_appearance_get_texture(a, unit, &t), where,
                                    "unit %d outside [0, %d]", (int)unit,

@@ -3,34 +3,6 @@
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
 
-/* The Background of a peer (see m3gjni_group for the contract). */
-static m3g_background *background_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_background *r = m3g_as_background(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
-/* The Image2D of a peer (see m3gjni_group for the contract). */
-static m3g_image2d *image2d_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_image2d *r = m3g_as_image2d(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
 JNIEXPORT jlong JNICALL M3GJNI_FN(backgroundCreate)(JNIEnv *env, jclass cls)
 {
     (void)cls;
@@ -44,7 +16,7 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(backgroundCreate)(JNIEnv *env, jclass cls)
 JNIEXPORT void JNICALL M3GJNI_FN(backgroundSetColor)(JNIEnv *env, jclass cls, jobject jo, jint argb)
 {
     (void)cls;
-    m3g_background *o = background_of(env, jo, "Background.setColor");
+    m3g_background *o = m3gjni_background(env, jo, "Background.setColor");
     if (o != NULL) {
         m3g_background_set_color(o, (uint32_t)argb);
     }
@@ -53,7 +25,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(backgroundSetColor)(JNIEnv *env, jclass cls, jo
 JNIEXPORT jint JNICALL M3GJNI_FN(backgroundGetColor)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_background *o = background_of(env, jo, "Background.getColor");
+    m3g_background *o = m3gjni_background(env, jo, "Background.getColor");
     return o == NULL ? 0 : (jint)m3g_background_get_color(o);
 }
 
@@ -62,8 +34,8 @@ JNIEXPORT void JNICALL M3GJNI_FN(backgroundSetImage)(JNIEnv *env, jclass cls, jo
 {
     (void)cls;
     const char *where = "Background.setImage";
-    m3g_background *b = background_of(env, jb, where);
-    m3g_image2d *img = image2d_of(env, jimage, where);
+    m3g_background *b = m3gjni_background(env, jb, where);
+    m3g_image2d *img = m3gjni_image2d(env, jimage, where);
     if (b == NULL || (*env)->ExceptionCheck(env)) {
         return;
     }
@@ -75,7 +47,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(backgroundSetImage)(JNIEnv *env, jclass cls, jo
 JNIEXPORT jobject JNICALL M3GJNI_FN(backgroundGetImage)(JNIEnv *env, jclass cls, jobject jb)
 {
     (void)cls;
-    m3g_background *b = background_of(env, jb, "Background.getImage");
+    m3g_background *b = m3gjni_background(env, jb, "Background.getImage");
     return b == NULL ? NULL : m3gjni_peer(env, M3G_OBJECT(m3g_background_get_image(b)));
 }
 
@@ -84,7 +56,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(backgroundSetImageMode)(JNIEnv *env, jclass cls
 {
     (void)cls;
     const char *where = "Background.setImageMode";
-    m3g_background *o = background_of(env, jo, where);
+    m3g_background *o = m3gjni_background(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_background_set_image_mode(o, modeX, modeY), where,
                      "modes (%d, %d): each must be BORDER (32) or REPEAT (33)", (int)modeX,
@@ -95,14 +67,14 @@ JNIEXPORT void JNICALL M3GJNI_FN(backgroundSetImageMode)(JNIEnv *env, jclass cls
 JNIEXPORT jint JNICALL M3GJNI_FN(backgroundGetImageModeX)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_background *o = background_of(env, jo, "Background.getImageModeX");
+    m3g_background *o = m3gjni_background(env, jo, "Background.getImageModeX");
     return o == NULL ? 0 : m3g_background_get_image_mode_x(o);
 }
 
 JNIEXPORT jint JNICALL M3GJNI_FN(backgroundGetImageModeY)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_background *o = background_of(env, jo, "Background.getImageModeY");
+    m3g_background *o = m3gjni_background(env, jo, "Background.getImageModeY");
     return o == NULL ? 0 : m3g_background_get_image_mode_y(o);
 }
 
@@ -111,7 +83,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(backgroundSetCrop)(JNIEnv *env, jclass cls, job
 {
     (void)cls;
     const char *where = "Background.setCrop";
-    m3g_background *o = background_of(env, jo, where);
+    m3g_background *o = m3gjni_background(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_background_set_crop(o, x, y, width, height), where,
                      "crop size %dx%d: width and height must be >= 0", (int)width, (int)height);
@@ -121,28 +93,28 @@ JNIEXPORT void JNICALL M3GJNI_FN(backgroundSetCrop)(JNIEnv *env, jclass cls, job
 JNIEXPORT jint JNICALL M3GJNI_FN(backgroundGetCropX)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_background *o = background_of(env, jo, "Background.getCropX");
+    m3g_background *o = m3gjni_background(env, jo, "Background.getCropX");
     return o == NULL ? 0 : m3g_background_get_crop_x(o);
 }
 
 JNIEXPORT jint JNICALL M3GJNI_FN(backgroundGetCropY)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_background *o = background_of(env, jo, "Background.getCropY");
+    m3g_background *o = m3gjni_background(env, jo, "Background.getCropY");
     return o == NULL ? 0 : m3g_background_get_crop_y(o);
 }
 
 JNIEXPORT jint JNICALL M3GJNI_FN(backgroundGetCropWidth)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_background *o = background_of(env, jo, "Background.getCropWidth");
+    m3g_background *o = m3gjni_background(env, jo, "Background.getCropWidth");
     return o == NULL ? 0 : m3g_background_get_crop_width(o);
 }
 
 JNIEXPORT jint JNICALL M3GJNI_FN(backgroundGetCropHeight)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_background *o = background_of(env, jo, "Background.getCropHeight");
+    m3g_background *o = m3gjni_background(env, jo, "Background.getCropHeight");
     return o == NULL ? 0 : m3g_background_get_crop_height(o);
 }
 
@@ -150,7 +122,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(backgroundSetColorClearEnable)(JNIEnv *env, jcl
                                                                 jboolean enable)
 {
     (void)cls;
-    m3g_background *o = background_of(env, jo, "Background.setColorClearEnable");
+    m3g_background *o = m3gjni_background(env, jo, "Background.setColorClearEnable");
     if (o != NULL) {
         m3g_background_set_color_clear_enable(o, enable != JNI_FALSE);
     }
@@ -160,7 +132,7 @@ JNIEXPORT jboolean JNICALL M3GJNI_FN(backgroundIsColorClearEnabled)(JNIEnv *env,
                                                                     jobject jo)
 {
     (void)cls;
-    m3g_background *o = background_of(env, jo, "Background.isColorClearEnabled");
+    m3g_background *o = m3gjni_background(env, jo, "Background.isColorClearEnabled");
     if (o == NULL) {
         return JNI_FALSE;
     }
@@ -171,7 +143,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(backgroundSetDepthClearEnable)(JNIEnv *env, jcl
                                                                 jboolean enable)
 {
     (void)cls;
-    m3g_background *o = background_of(env, jo, "Background.setDepthClearEnable");
+    m3g_background *o = m3gjni_background(env, jo, "Background.setDepthClearEnable");
     if (o != NULL) {
         m3g_background_set_depth_clear_enable(o, enable != JNI_FALSE);
     }
@@ -181,7 +153,7 @@ JNIEXPORT jboolean JNICALL M3GJNI_FN(backgroundIsDepthClearEnabled)(JNIEnv *env,
                                                                     jobject jo)
 {
     (void)cls;
-    m3g_background *o = background_of(env, jo, "Background.isDepthClearEnabled");
+    m3g_background *o = m3gjni_background(env, jo, "Background.isDepthClearEnabled");
     if (o == NULL) {
         return JNI_FALSE;
     }

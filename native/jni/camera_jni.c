@@ -17,7 +17,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(cameraSetPerspective)(JNIEnv *env, jclass cls, 
 {
     (void)cls;
     const char *where = "Camera.setPerspective";
-    m3g_camera *c = nodesjni_camera(env, jc, where);
+    m3g_camera *c = m3gjni_camera(env, jc, where);
     if (c != NULL) {
         m3gjni_check(env, m3g_camera_set_perspective(c, fovy, aspect, n, f), where,
                      "fovy %g (0 < fovy < 180), aspect %g, near %g, far %g (all > 0)",
@@ -31,7 +31,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(cameraSetParallel)(JNIEnv *env, jclass cls, job
 {
     (void)cls;
     const char *where = "Camera.setParallel";
-    m3g_camera *c = nodesjni_camera(env, jc, where);
+    m3g_camera *c = m3gjni_camera(env, jc, where);
     if (c != NULL) {
         m3gjni_check(env, m3g_camera_set_parallel(c, height, aspect, n, f), where,
                      "height %g and aspect %g must be > 0, near %g and far %g finite",
@@ -44,7 +44,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(cameraSetGeneric)(JNIEnv *env, jclass cls, jobj
 {
     (void)cls;
     const char *where = "Camera.setGeneric";
-    m3g_camera *c = nodesjni_camera(env, jc, where);
+    m3g_camera *c = m3gjni_camera(env, jc, where);
     if (c == NULL) {
         return;
     }
@@ -61,7 +61,7 @@ JNIEXPORT jint JNICALL M3GJNI_FN(cameraGetProjectionMatrix)(JNIEnv *env, jclass 
 {
     (void)cls;
     const char *where = "Camera.getProjection";
-    m3g_camera *c = nodesjni_camera(env, jc, where);
+    m3g_camera *c = m3gjni_camera(env, jc, where);
     if (c == NULL) {
         return 0;
     }
@@ -82,7 +82,7 @@ JNIEXPORT jint JNICALL M3GJNI_FN(cameraGetProjectionParams)(JNIEnv *env, jclass 
 {
     (void)cls;
     const char *where = "Camera.getProjection";
-    m3g_camera *c = nodesjni_camera(env, jc, where);
+    m3g_camera *c = m3gjni_camera(env, jc, where);
     if (c == NULL) {
         return 0;
     }

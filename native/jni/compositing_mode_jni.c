@@ -3,20 +3,6 @@
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
 
-/* The CompositingMode of a peer (see m3gjni_group for the contract). */
-static m3g_compositing_mode *compositing_mode_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_compositing_mode *r = m3g_as_compositing_mode(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
 JNIEXPORT jlong JNICALL M3GJNI_FN(compositingModeCreate)(JNIEnv *env, jclass cls)
 {
     (void)cls;
@@ -32,7 +18,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(compositingModeSetBlending)(JNIEnv *env, jclass
 {
     (void)cls;
     const char *where = "CompositingMode.setBlending";
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, where);
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_compositing_mode_set_blending(o, mode), where,
                      "mode %d is not one of ALPHA (64) .. REPLACE (68)", (int)mode);
@@ -42,7 +28,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(compositingModeSetBlending)(JNIEnv *env, jclass
 JNIEXPORT jint JNICALL M3GJNI_FN(compositingModeGetBlending)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, "CompositingMode.getBlending");
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, "CompositingMode.getBlending");
     return o == NULL ? 0 : m3g_compositing_mode_get_blending(o);
 }
 
@@ -51,7 +37,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(compositingModeSetAlphaThreshold)(JNIEnv *env, 
 {
     (void)cls;
     const char *where = "CompositingMode.setAlphaThreshold";
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, where);
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_compositing_mode_set_alpha_threshold(o, threshold), where,
                      "threshold %g outside [0, 1]", (double)threshold);
@@ -62,7 +48,7 @@ JNIEXPORT jfloat JNICALL M3GJNI_FN(compositingModeGetAlphaThreshold)(JNIEnv *env
                                                                      jobject jo)
 {
     (void)cls;
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, "CompositingMode.getAlphaThreshold");
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, "CompositingMode.getAlphaThreshold");
     return o == NULL ? 0.0f : m3g_compositing_mode_get_alpha_threshold(o);
 }
 
@@ -70,7 +56,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(compositingModeSetDepthOffset)(JNIEnv *env, jcl
                                                                 jfloat factor, jfloat units)
 {
     (void)cls;
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, "CompositingMode.setDepthOffset");
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, "CompositingMode.setDepthOffset");
     if (o != NULL) {
         m3g_compositing_mode_set_depth_offset(o, factor, units);
     }
@@ -80,7 +66,7 @@ JNIEXPORT jfloat JNICALL M3GJNI_FN(compositingModeGetDepthOffsetFactor)(JNIEnv *
                                                                         jobject jo)
 {
     (void)cls;
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, "CompositingMode.getDepthOffsetFactor");
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, "CompositingMode.getDepthOffsetFactor");
     return o == NULL ? 0.0f : m3g_compositing_mode_get_depth_offset_factor(o);
 }
 
@@ -88,7 +74,7 @@ JNIEXPORT jfloat JNICALL M3GJNI_FN(compositingModeGetDepthOffsetUnits)(JNIEnv *e
                                                                        jobject jo)
 {
     (void)cls;
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, "CompositingMode.getDepthOffsetUnits");
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, "CompositingMode.getDepthOffsetUnits");
     return o == NULL ? 0.0f : m3g_compositing_mode_get_depth_offset_units(o);
 }
 
@@ -96,7 +82,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(compositingModeSetDepthTestEnable)(JNIEnv *env,
                                                                     jobject jo, jboolean enable)
 {
     (void)cls;
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, "CompositingMode.setDepthTestEnable");
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, "CompositingMode.setDepthTestEnable");
     if (o != NULL) {
         m3g_compositing_mode_set_depth_test_enable(o, enable != JNI_FALSE);
     }
@@ -106,7 +92,7 @@ JNIEXPORT jboolean JNICALL M3GJNI_FN(compositingModeIsDepthTestEnabled)(JNIEnv *
                                                                         jobject jo)
 {
     (void)cls;
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, "CompositingMode.isDepthTestEnabled");
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, "CompositingMode.isDepthTestEnabled");
     if (o == NULL) {
         return JNI_FALSE;
     }
@@ -117,7 +103,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(compositingModeSetDepthWriteEnable)(JNIEnv *env
                                                                      jobject jo, jboolean enable)
 {
     (void)cls;
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, "CompositingMode.setDepthWriteEnable");
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, "CompositingMode.setDepthWriteEnable");
     if (o != NULL) {
         m3g_compositing_mode_set_depth_write_enable(o, enable != JNI_FALSE);
     }
@@ -127,7 +113,7 @@ JNIEXPORT jboolean JNICALL M3GJNI_FN(compositingModeIsDepthWriteEnabled)(JNIEnv 
                                                                          jobject jo)
 {
     (void)cls;
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, "CompositingMode.isDepthWriteEnabled");
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, "CompositingMode.isDepthWriteEnabled");
     if (o == NULL) {
         return JNI_FALSE;
     }
@@ -138,7 +124,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(compositingModeSetColorWriteEnable)(JNIEnv *env
                                                                      jobject jo, jboolean enable)
 {
     (void)cls;
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, "CompositingMode.setColorWriteEnable");
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, "CompositingMode.setColorWriteEnable");
     if (o != NULL) {
         m3g_compositing_mode_set_color_write_enable(o, enable != JNI_FALSE);
     }
@@ -148,7 +134,7 @@ JNIEXPORT jboolean JNICALL M3GJNI_FN(compositingModeIsColorWriteEnabled)(JNIEnv 
                                                                          jobject jo)
 {
     (void)cls;
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, "CompositingMode.isColorWriteEnabled");
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, "CompositingMode.isColorWriteEnabled");
     if (o == NULL) {
         return JNI_FALSE;
     }
@@ -159,7 +145,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(compositingModeSetAlphaWriteEnable)(JNIEnv *env
                                                                      jobject jo, jboolean enable)
 {
     (void)cls;
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, "CompositingMode.setAlphaWriteEnable");
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, "CompositingMode.setAlphaWriteEnable");
     if (o != NULL) {
         m3g_compositing_mode_set_alpha_write_enable(o, enable != JNI_FALSE);
     }
@@ -169,7 +155,7 @@ JNIEXPORT jboolean JNICALL M3GJNI_FN(compositingModeIsAlphaWriteEnabled)(JNIEnv 
                                                                          jobject jo)
 {
     (void)cls;
-    m3g_compositing_mode *o = compositing_mode_of(env, jo, "CompositingMode.isAlphaWriteEnabled");
+    m3g_compositing_mode *o = m3gjni_compositing_mode(env, jo, "CompositingMode.isAlphaWriteEnabled");
     if (o == NULL) {
         return JNI_FALSE;
     }

@@ -3,20 +3,6 @@
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
 
-/* The Fog of a peer (see m3gjni_group for the contract). */
-static m3g_fog *fog_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_fog *r = m3g_as_fog(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
 JNIEXPORT jlong JNICALL M3GJNI_FN(fogCreate)(JNIEnv *env, jclass cls)
 {
     (void)cls;
@@ -31,7 +17,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(fogSetMode)(JNIEnv *env, jclass cls, jobject jo
 {
     (void)cls;
     const char *where = "Fog.setMode";
-    m3g_fog *o = fog_of(env, jo, where);
+    m3g_fog *o = m3gjni_fog(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_fog_set_mode(o, mode), where,
                      "mode %d is not EXPONENTIAL (80) or LINEAR (81)", (int)mode);
@@ -41,7 +27,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(fogSetMode)(JNIEnv *env, jclass cls, jobject jo
 JNIEXPORT jint JNICALL M3GJNI_FN(fogGetMode)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_fog *o = fog_of(env, jo, "Fog.getMode");
+    m3g_fog *o = m3gjni_fog(env, jo, "Fog.getMode");
     return o == NULL ? 0 : m3g_fog_get_mode(o);
 }
 
@@ -49,7 +35,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(fogSetDensity)(JNIEnv *env, jclass cls, jobject
 {
     (void)cls;
     const char *where = "Fog.setDensity";
-    m3g_fog *o = fog_of(env, jo, where);
+    m3g_fog *o = m3gjni_fog(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_fog_set_density(o, density), where, "density %g < 0",
                      (double)density);
@@ -59,7 +45,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(fogSetDensity)(JNIEnv *env, jclass cls, jobject
 JNIEXPORT jfloat JNICALL M3GJNI_FN(fogGetDensity)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_fog *o = fog_of(env, jo, "Fog.getDensity");
+    m3g_fog *o = m3gjni_fog(env, jo, "Fog.getDensity");
     return o == NULL ? 0.0f : m3g_fog_get_density(o);
 }
 
@@ -67,7 +53,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(fogSetLinear)(JNIEnv *env, jclass cls, jobject 
                                                jfloat nearDistance, jfloat farDistance)
 {
     (void)cls;
-    m3g_fog *o = fog_of(env, jo, "Fog.setLinear");
+    m3g_fog *o = m3gjni_fog(env, jo, "Fog.setLinear");
     if (o != NULL) {
         m3g_fog_set_linear(o, nearDistance, farDistance);
     }
@@ -76,21 +62,21 @@ JNIEXPORT void JNICALL M3GJNI_FN(fogSetLinear)(JNIEnv *env, jclass cls, jobject 
 JNIEXPORT jfloat JNICALL M3GJNI_FN(fogGetNearDistance)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_fog *o = fog_of(env, jo, "Fog.getNearDistance");
+    m3g_fog *o = m3gjni_fog(env, jo, "Fog.getNearDistance");
     return o == NULL ? 0.0f : m3g_fog_get_near_distance(o);
 }
 
 JNIEXPORT jfloat JNICALL M3GJNI_FN(fogGetFarDistance)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_fog *o = fog_of(env, jo, "Fog.getFarDistance");
+    m3g_fog *o = m3gjni_fog(env, jo, "Fog.getFarDistance");
     return o == NULL ? 0.0f : m3g_fog_get_far_distance(o);
 }
 
 JNIEXPORT void JNICALL M3GJNI_FN(fogSetColor)(JNIEnv *env, jclass cls, jobject jo, jint rgb)
 {
     (void)cls;
-    m3g_fog *o = fog_of(env, jo, "Fog.setColor");
+    m3g_fog *o = m3gjni_fog(env, jo, "Fog.setColor");
     if (o != NULL) {
         m3g_fog_set_color(o, (uint32_t)rgb);
     }
@@ -99,6 +85,6 @@ JNIEXPORT void JNICALL M3GJNI_FN(fogSetColor)(JNIEnv *env, jclass cls, jobject j
 JNIEXPORT jint JNICALL M3GJNI_FN(fogGetColor)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_fog *o = fog_of(env, jo, "Fog.getColor");
+    m3g_fog *o = m3gjni_fog(env, jo, "Fog.getColor");
     return o == NULL ? 0 : (jint)m3g_fog_get_color(o);
 }

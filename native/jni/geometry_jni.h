@@ -12,31 +12,7 @@
 
 #include <stdlib.h>
 
-/*
- * Checked downcasts of a peer's handle, with the contract of m3gjni_group:
- * a null peer gives NULL with no exception; a peer of the wrong class (a glue
- * bug) gives NULL with IllegalStateException pending.
- */
-#define M3GJNI_GEOMETRY_CAST(type)                                                        \
-    static inline m3g_##type *m3gjni_##type(JNIEnv *env, jobject peer, const char *where) \
-    {                                                                                     \
-        m3g_object *o = m3gjni_object(env, peer);                                         \
-        if (o == NULL) {                                                                  \
-            return NULL;                                                                  \
-        }                                                                                 \
-        m3g_##type *r = m3g_as_##type(o);                                                 \
-        if (r == NULL) {                                                                  \
-            m3gjni_throw_internal(env, where, "peer of an unexpected class");             \
-        }                                                                                 \
-        return r;                                                                         \
-    }
-
-M3GJNI_GEOMETRY_CAST(vertex_array)
-M3GJNI_GEOMETRY_CAST(vertex_buffer)
-M3GJNI_GEOMETRY_CAST(index_buffer)
-M3GJNI_GEOMETRY_CAST(mesh)
-M3GJNI_GEOMETRY_CAST(skinned_mesh)
-M3GJNI_GEOMETRY_CAST(morphing_mesh)
+/* Checked downcasts: m3gjni_vertex_array etc., from m3g_jni_peer.h. */
 
 /*
  * The native objects of a Java array of peers. A null array gives *out NULL

@@ -3,20 +3,6 @@
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
 
-/* The Image2D of a peer (see m3gjni_group for the contract). */
-static m3g_image2d *image2d_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_image2d *r = m3g_as_image2d(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
 /* Why the core refused a format/size (only called after it did). */
 static const char *size_reason(jint format, jint width, jint height)
 {
@@ -145,7 +131,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(image2dSet)(JNIEnv *env, jclass cls, jobject ji
 {
     (void)cls;
     const char *where = "Image2D.set";
-    m3g_image2d *img = image2d_of(env, ji, where);
+    m3g_image2d *img = m3gjni_image2d(env, ji, where);
     bytes_in px;
     if (img == NULL || !bytes_get(env, pixels, &px)) {
         return;
@@ -168,28 +154,28 @@ JNIEXPORT void JNICALL M3GJNI_FN(image2dSet)(JNIEnv *env, jclass cls, jobject ji
 JNIEXPORT jint JNICALL M3GJNI_FN(image2dGetFormat)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_image2d *o = image2d_of(env, jo, "Image2D.getFormat");
+    m3g_image2d *o = m3gjni_image2d(env, jo, "Image2D.getFormat");
     return o == NULL ? 0 : m3g_image2d_get_format(o);
 }
 
 JNIEXPORT jint JNICALL M3GJNI_FN(image2dGetWidth)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_image2d *o = image2d_of(env, jo, "Image2D.getWidth");
+    m3g_image2d *o = m3gjni_image2d(env, jo, "Image2D.getWidth");
     return o == NULL ? 0 : m3g_image2d_get_width(o);
 }
 
 JNIEXPORT jint JNICALL M3GJNI_FN(image2dGetHeight)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_image2d *o = image2d_of(env, jo, "Image2D.getHeight");
+    m3g_image2d *o = m3gjni_image2d(env, jo, "Image2D.getHeight");
     return o == NULL ? 0 : m3g_image2d_get_height(o);
 }
 
 JNIEXPORT jboolean JNICALL M3GJNI_FN(image2dIsMutable)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_image2d *o = image2d_of(env, jo, "Image2D.isMutable");
+    m3g_image2d *o = m3gjni_image2d(env, jo, "Image2D.isMutable");
     if (o == NULL) {
         return JNI_FALSE;
     }

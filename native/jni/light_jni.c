@@ -15,7 +15,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(lightSetMode)(JNIEnv *env, jclass cls, jobject 
 {
     (void)cls;
     const char *where = "Light.setMode";
-    m3g_light *l = nodesjni_light(env, jl, where);
+    m3g_light *l = m3gjni_light(env, jl, where);
     if (l != NULL) {
         m3gjni_check(env, m3g_light_set_mode(l, mode), where,
                      "mode %d is not AMBIENT, DIRECTIONAL, OMNI or SPOT", (int)mode);
@@ -25,14 +25,14 @@ JNIEXPORT void JNICALL M3GJNI_FN(lightSetMode)(JNIEnv *env, jclass cls, jobject 
 JNIEXPORT jint JNICALL M3GJNI_FN(lightGetMode)(JNIEnv *env, jclass cls, jobject jl)
 {
     (void)cls;
-    m3g_light *l = nodesjni_light(env, jl, "Light.getMode");
+    m3g_light *l = m3gjni_light(env, jl, "Light.getMode");
     return l == NULL ? 0 : m3g_light_get_mode(l);
 }
 
 JNIEXPORT void JNICALL M3GJNI_FN(lightSetColor)(JNIEnv *env, jclass cls, jobject jl, jint rgb)
 {
     (void)cls;
-    m3g_light *l = nodesjni_light(env, jl, "Light.setColor");
+    m3g_light *l = m3gjni_light(env, jl, "Light.setColor");
     if (l != NULL) {
         m3g_light_set_color(l, (uint32_t)rgb);
     }
@@ -41,7 +41,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(lightSetColor)(JNIEnv *env, jclass cls, jobject
 JNIEXPORT jint JNICALL M3GJNI_FN(lightGetColor)(JNIEnv *env, jclass cls, jobject jl)
 {
     (void)cls;
-    m3g_light *l = nodesjni_light(env, jl, "Light.getColor");
+    m3g_light *l = m3gjni_light(env, jl, "Light.getColor");
     return l == NULL ? 0 : (jint)m3g_light_get_color(l);
 }
 
@@ -49,7 +49,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(lightSetIntensity)(JNIEnv *env, jclass cls, job
                                                     jfloat intensity)
 {
     (void)cls;
-    m3g_light *l = nodesjni_light(env, jl, "Light.setIntensity");
+    m3g_light *l = m3gjni_light(env, jl, "Light.setIntensity");
     if (l != NULL) {
         m3g_light_set_intensity(l, intensity);
     }
@@ -58,7 +58,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(lightSetIntensity)(JNIEnv *env, jclass cls, job
 JNIEXPORT jfloat JNICALL M3GJNI_FN(lightGetIntensity)(JNIEnv *env, jclass cls, jobject jl)
 {
     (void)cls;
-    m3g_light *l = nodesjni_light(env, jl, "Light.getIntensity");
+    m3g_light *l = m3gjni_light(env, jl, "Light.getIntensity");
     return l == NULL ? 0.0f : m3g_light_get_intensity(l);
 }
 
@@ -67,7 +67,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(lightSetAttenuation)(JNIEnv *env, jclass cls, j
 {
     (void)cls;
     const char *where = "Light.setAttenuation";
-    m3g_light *l = nodesjni_light(env, jl, where);
+    m3g_light *l = m3gjni_light(env, jl, where);
     if (l != NULL) {
         m3gjni_check(env, m3g_light_set_attenuation(l, c, lin, q), where,
                      "constant %g, linear %g, quadratic %g: none may be negative, not all zero",
@@ -80,7 +80,7 @@ JNIEXPORT jfloat JNICALL M3GJNI_FN(lightGetAttenuation)(JNIEnv *env, jclass cls,
                                                         jint which)
 {
     (void)cls;
-    m3g_light *l = nodesjni_light(env, jl, "Light.getAttenuation");
+    m3g_light *l = m3gjni_light(env, jl, "Light.getAttenuation");
     if (l == NULL) {
         return 0.0f;
     }
@@ -94,7 +94,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(lightSetSpotAngle)(JNIEnv *env, jclass cls, job
 {
     (void)cls;
     const char *where = "Light.setSpotAngle";
-    m3g_light *l = nodesjni_light(env, jl, where);
+    m3g_light *l = m3gjni_light(env, jl, where);
     if (l != NULL) {
         m3gjni_check(env, m3g_light_set_spot_angle(l, angle), where,
                      "angle %g is not in [0, 90]", (double)angle);
@@ -104,7 +104,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(lightSetSpotAngle)(JNIEnv *env, jclass cls, job
 JNIEXPORT jfloat JNICALL M3GJNI_FN(lightGetSpotAngle)(JNIEnv *env, jclass cls, jobject jl)
 {
     (void)cls;
-    m3g_light *l = nodesjni_light(env, jl, "Light.getSpotAngle");
+    m3g_light *l = m3gjni_light(env, jl, "Light.getSpotAngle");
     return l == NULL ? 0.0f : m3g_light_get_spot_angle(l);
 }
 
@@ -113,7 +113,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(lightSetSpotExponent)(JNIEnv *env, jclass cls, 
 {
     (void)cls;
     const char *where = "Light.setSpotExponent";
-    m3g_light *l = nodesjni_light(env, jl, where);
+    m3g_light *l = m3gjni_light(env, jl, where);
     if (l != NULL) {
         m3gjni_check(env, m3g_light_set_spot_exponent(l, exponent), where,
                      "exponent %g is not in [0, 128]", (double)exponent);
@@ -123,6 +123,6 @@ JNIEXPORT void JNICALL M3GJNI_FN(lightSetSpotExponent)(JNIEnv *env, jclass cls, 
 JNIEXPORT jfloat JNICALL M3GJNI_FN(lightGetSpotExponent)(JNIEnv *env, jclass cls, jobject jl)
 {
     (void)cls;
-    m3g_light *l = nodesjni_light(env, jl, "Light.getSpotExponent");
+    m3g_light *l = m3gjni_light(env, jl, "Light.getSpotExponent");
     return l == NULL ? 0.0f : m3g_light_get_spot_exponent(l);
 }

@@ -193,28 +193,6 @@ jobject m3gjni_peer(JNIEnv *env, m3g_object *obj)
     return peer;
 }
 
-/* Java typing guarantees the class; a mismatch is a glue bug, reported, never a crash. */
-#define CAST_FN(type)                                                                     \
-    m3g_##type *m3gjni_##type(JNIEnv *env, jobject peer, const char *where)             \
-    {                                                                                     \
-        m3g_object *o = m3gjni_object(env, peer);                                         \
-        if (o == NULL) {                                                                  \
-            return NULL;                                                                  \
-        }                                                                                 \
-        m3g_##type *r = m3g_as_##type(o);                                                 \
-        if (r == NULL) {                                                                  \
-            m3gjni_throw_internal(env, where, "peer of an unexpected class");             \
-        }                                                                                 \
-        return r;                                                                         \
-    }
-
-CAST_FN(transformable)
-CAST_FN(node)
-CAST_FN(group)
-CAST_FN(keyframe_sequence)
-CAST_FN(animation_controller)
-CAST_FN(animation_track)
-
 /* ---- life cycle natives ------------------------------------------------- */
 
 JNIEXPORT jlong JNICALL M3GJNI_FN(bindPeer)(JNIEnv *env, jclass cls, jlong handle, jobject peer)

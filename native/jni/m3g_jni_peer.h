@@ -13,6 +13,8 @@
 #include <jni.h>
 #include <m3g/m3g.h>
 
+#include "m3g_jni_errors.h"
+
 #define M3GJNI_FN(name) Java_javax_microedition_m3g_Native_##name
 
 /* The native object of a peer: NULL for a null peer (no exception), or NULL
@@ -28,18 +30,51 @@ m3g_object *m3gjni_object(JNIEnv *env, jobject peer);
 jobject m3gjni_peer(JNIEnv *env, m3g_object *obj);
 
 /*
- * Checked downcasts of a peer's handle. A null peer gives NULL with no
- * exception; a peer of the wrong class gives NULL with IllegalStateException
- * pending (a glue bug: Java typing makes it impossible). Use
- * (*env)->ExceptionCheck to tell the two apart where the argument may be null.
+ * Checked downcasts of a peer's handle, m3gjni_<class>(env, peer, where). A
+ * null peer gives NULL with no exception; a peer of the wrong class gives
+ * NULL with IllegalStateException pending (a glue bug: Java typing makes it
+ * impossible). Use (*env)->ExceptionCheck to tell the two apart where the
+ * argument may be null.
  */
-m3g_transformable *m3gjni_transformable(JNIEnv *env, jobject peer, const char *where);
-m3g_node *m3gjni_node(JNIEnv *env, jobject peer, const char *where);
-m3g_group *m3gjni_group(JNIEnv *env, jobject peer, const char *where);
-m3g_keyframe_sequence *m3gjni_keyframe_sequence(JNIEnv *env, jobject peer, const char *where);
-m3g_animation_controller *m3gjni_animation_controller(JNIEnv *env, jobject peer,
-                                                      const char *where);
-m3g_animation_track *m3gjni_animation_track(JNIEnv *env, jobject peer, const char *where);
+#define M3GJNI_CAST(type)                                                                  \
+    static inline m3g_##type *m3gjni_##type(JNIEnv *env, jobject peer, const char *where)  \
+    {                                                                                      \
+        m3g_object *o = m3gjni_object(env, peer);                                          \
+        m3g_##type *r;                                                                     \
+        if (o == NULL) {                                                                   \
+            return NULL;                                                                   \
+        }                                                                                  \
+        r = m3g_as_##type(o);                                                              \
+        if (r == NULL) {                                                                   \
+            m3gjni_throw_internal(env, where, "peer of an unexpected class");              \
+        }                                                                                  \
+        return r;                                                                          \
+    }
+M3GJNI_CAST(transformable)
+M3GJNI_CAST(node)
+M3GJNI_CAST(group)
+M3GJNI_CAST(world)
+M3GJNI_CAST(keyframe_sequence)
+M3GJNI_CAST(animation_controller)
+M3GJNI_CAST(animation_track)
+M3GJNI_CAST(appearance)
+M3GJNI_CAST(compositing_mode)
+M3GJNI_CAST(polygon_mode)
+M3GJNI_CAST(material)
+M3GJNI_CAST(fog)
+M3GJNI_CAST(image2d)
+M3GJNI_CAST(texture2d)
+M3GJNI_CAST(background)
+M3GJNI_CAST(vertex_array)
+M3GJNI_CAST(vertex_buffer)
+M3GJNI_CAST(index_buffer)
+M3GJNI_CAST(triangle_strip_array)
+M3GJNI_CAST(mesh)
+M3GJNI_CAST(skinned_mesh)
+M3GJNI_CAST(morphing_mesh)
+M3GJNI_CAST(camera)
+M3GJNI_CAST(light)
+M3GJNI_CAST(sprite3d)
 
 /* Handle <-> jlong. */
 static inline jlong m3gjni_to_handle(const void *obj)

@@ -3,20 +3,6 @@
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
 
-/* The Material of a peer (see m3gjni_group for the contract). */
-static m3g_material *material_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_material *r = m3g_as_material(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
 JNIEXPORT jlong JNICALL M3GJNI_FN(materialCreate)(JNIEnv *env, jclass cls)
 {
     (void)cls;
@@ -32,7 +18,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(materialSetColor)(JNIEnv *env, jclass cls, jobj
 {
     (void)cls;
     const char *where = "Material.setColor";
-    m3g_material *o = material_of(env, jo, where);
+    m3g_material *o = m3gjni_material(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_material_set_color(o, target, (uint32_t)argb), where,
                      "target %d is not a non-empty OR of AMBIENT, DIFFUSE, EMISSIVE, SPECULAR",
@@ -44,7 +30,7 @@ JNIEXPORT jint JNICALL M3GJNI_FN(materialGetColor)(JNIEnv *env, jclass cls, jobj
 {
     (void)cls;
     const char *where = "Material.getColor";
-    m3g_material *o = material_of(env, jo, where);
+    m3g_material *o = m3gjni_material(env, jo, where);
     uint32_t argb = 0;
     if (o == NULL ||
         !m3gjni_check(env, m3g_material_get_color(o, target, &argb), where,
@@ -60,7 +46,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(materialSetShininess)(JNIEnv *env, jclass cls, 
 {
     (void)cls;
     const char *where = "Material.setShininess";
-    m3g_material *o = material_of(env, jo, where);
+    m3g_material *o = m3gjni_material(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_material_set_shininess(o, shininess), where,
                      "shininess %g outside [0, 128]", (double)shininess);
@@ -70,7 +56,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(materialSetShininess)(JNIEnv *env, jclass cls, 
 JNIEXPORT jfloat JNICALL M3GJNI_FN(materialGetShininess)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_material *o = material_of(env, jo, "Material.getShininess");
+    m3g_material *o = m3gjni_material(env, jo, "Material.getShininess");
     return o == NULL ? 0.0f : m3g_material_get_shininess(o);
 }
 
@@ -78,7 +64,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(materialSetVertexColorTrackingEnable)(JNIEnv *e
                                                                        jobject jo, jboolean enable)
 {
     (void)cls;
-    m3g_material *o = material_of(env, jo, "Material.setVertexColorTrackingEnable");
+    m3g_material *o = m3gjni_material(env, jo, "Material.setVertexColorTrackingEnable");
     if (o != NULL) {
         m3g_material_set_vertex_color_tracking_enable(o, enable != JNI_FALSE);
     }
@@ -88,7 +74,7 @@ JNIEXPORT jboolean JNICALL M3GJNI_FN(materialIsVertexColorTrackingEnabled)(JNIEn
                                                                            jobject jo)
 {
     (void)cls;
-    m3g_material *o = material_of(env, jo, "Material.isVertexColorTrackingEnabled");
+    m3g_material *o = m3gjni_material(env, jo, "Material.isVertexColorTrackingEnabled");
     if (o == NULL) {
         return JNI_FALSE;
     }

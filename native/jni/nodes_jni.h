@@ -9,32 +9,7 @@
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
 
-/*
- * Checked downcasts of a peer's handle, with the contract of m3gjni_group:
- * a null peer gives NULL with no exception; a peer of the wrong class (a glue
- * bug: Java typing rules it out) gives NULL with IllegalStateException
- * pending.
- */
-#define M3GJNI_NODES_CAST(type)                                                           \
-    static inline m3g_##type *nodesjni_##type(JNIEnv *env, jobject peer, const char *where) \
-    {                                                                                     \
-        m3g_object *o = m3gjni_object(env, peer);                                         \
-        if (o == NULL) {                                                                  \
-            return NULL;                                                                  \
-        }                                                                                 \
-        m3g_##type *r = m3g_as_##type(o);                                                 \
-        if (r == NULL) {                                                                  \
-            m3gjni_throw_internal(env, where, "peer of an unexpected class");             \
-        }                                                                                 \
-        return r;                                                                         \
-    }
-
-M3GJNI_NODES_CAST(camera)
-M3GJNI_NODES_CAST(light)
-M3GJNI_NODES_CAST(sprite3d)
-M3GJNI_NODES_CAST(image2d)
-M3GJNI_NODES_CAST(appearance)
-M3GJNI_NODES_CAST(background)
+/* Checked downcasts: m3gjni_camera etc., from m3g_jni_peer.h. */
 
 /* 1 when an exception is pending (an argument was refused). */
 static inline int nodesjni_failed(JNIEnv *env)

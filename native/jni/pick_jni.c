@@ -55,7 +55,7 @@ JNIEXPORT jobject JNICALL M3GJNI_FN(groupPickCamera)(JNIEnv *env, jclass cls, jo
     (void)cls;
     const char *where = "Group.pick";
     m3g_group *g = m3gjni_group(env, jg, where);
-    m3g_camera *c = nodesjni_camera(env, jcamera, where);
+    m3g_camera *c = m3gjni_camera(env, jcamera, where);
     if (nodesjni_failed(env) || g == NULL) {
         return NULL;
     }

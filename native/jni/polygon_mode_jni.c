@@ -3,20 +3,6 @@
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
 
-/* The PolygonMode of a peer (see m3gjni_group for the contract). */
-static m3g_polygon_mode *polygon_mode_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_polygon_mode *r = m3g_as_polygon_mode(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
 JNIEXPORT jlong JNICALL M3GJNI_FN(polygonModeCreate)(JNIEnv *env, jclass cls)
 {
     (void)cls;
@@ -32,7 +18,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(polygonModeSetCulling)(JNIEnv *env, jclass cls,
 {
     (void)cls;
     const char *where = "PolygonMode.setCulling";
-    m3g_polygon_mode *o = polygon_mode_of(env, jo, where);
+    m3g_polygon_mode *o = m3gjni_polygon_mode(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_polygon_mode_set_culling(o, mode), where,
                      "mode %d is not CULL_BACK (160), CULL_FRONT (161) or CULL_NONE (162)",
@@ -43,7 +29,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(polygonModeSetCulling)(JNIEnv *env, jclass cls,
 JNIEXPORT jint JNICALL M3GJNI_FN(polygonModeGetCulling)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_polygon_mode *o = polygon_mode_of(env, jo, "PolygonMode.getCulling");
+    m3g_polygon_mode *o = m3gjni_polygon_mode(env, jo, "PolygonMode.getCulling");
     return o == NULL ? 0 : m3g_polygon_mode_get_culling(o);
 }
 
@@ -52,7 +38,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(polygonModeSetShading)(JNIEnv *env, jclass cls,
 {
     (void)cls;
     const char *where = "PolygonMode.setShading";
-    m3g_polygon_mode *o = polygon_mode_of(env, jo, where);
+    m3g_polygon_mode *o = m3gjni_polygon_mode(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_polygon_mode_set_shading(o, mode), where,
                      "mode %d is not SHADE_FLAT (164) or SHADE_SMOOTH (165)", (int)mode);
@@ -62,7 +48,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(polygonModeSetShading)(JNIEnv *env, jclass cls,
 JNIEXPORT jint JNICALL M3GJNI_FN(polygonModeGetShading)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_polygon_mode *o = polygon_mode_of(env, jo, "PolygonMode.getShading");
+    m3g_polygon_mode *o = m3gjni_polygon_mode(env, jo, "PolygonMode.getShading");
     return o == NULL ? 0 : m3g_polygon_mode_get_shading(o);
 }
 
@@ -71,7 +57,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(polygonModeSetWinding)(JNIEnv *env, jclass cls,
 {
     (void)cls;
     const char *where = "PolygonMode.setWinding";
-    m3g_polygon_mode *o = polygon_mode_of(env, jo, where);
+    m3g_polygon_mode *o = m3gjni_polygon_mode(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_polygon_mode_set_winding(o, mode), where,
                      "mode %d is not WINDING_CCW (168) or WINDING_CW (169)", (int)mode);
@@ -81,7 +67,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(polygonModeSetWinding)(JNIEnv *env, jclass cls,
 JNIEXPORT jint JNICALL M3GJNI_FN(polygonModeGetWinding)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_polygon_mode *o = polygon_mode_of(env, jo, "PolygonMode.getWinding");
+    m3g_polygon_mode *o = m3gjni_polygon_mode(env, jo, "PolygonMode.getWinding");
     return o == NULL ? 0 : m3g_polygon_mode_get_winding(o);
 }
 
@@ -89,7 +75,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(polygonModeSetTwoSidedLightingEnable)(JNIEnv *e
                                                                        jobject jo, jboolean enable)
 {
     (void)cls;
-    m3g_polygon_mode *o = polygon_mode_of(env, jo, "PolygonMode.setTwoSidedLightingEnable");
+    m3g_polygon_mode *o = m3gjni_polygon_mode(env, jo, "PolygonMode.setTwoSidedLightingEnable");
     if (o != NULL) {
         m3g_polygon_mode_set_two_sided_lighting_enable(o, enable != JNI_FALSE);
     }
@@ -99,7 +85,7 @@ JNIEXPORT jboolean JNICALL M3GJNI_FN(polygonModeIsTwoSidedLightingEnabled)(JNIEn
                                                                            jobject jo)
 {
     (void)cls;
-    m3g_polygon_mode *o = polygon_mode_of(env, jo, "PolygonMode.isTwoSidedLightingEnabled");
+    m3g_polygon_mode *o = m3gjni_polygon_mode(env, jo, "PolygonMode.isTwoSidedLightingEnabled");
     if (o == NULL) {
         return JNI_FALSE;
     }
@@ -111,7 +97,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(polygonModeSetLocalCameraLightingEnable)(JNIEnv
                                                                           jboolean enable)
 {
     (void)cls;
-    m3g_polygon_mode *o = polygon_mode_of(env, jo, "PolygonMode.setLocalCameraLightingEnable");
+    m3g_polygon_mode *o = m3gjni_polygon_mode(env, jo, "PolygonMode.setLocalCameraLightingEnable");
     if (o != NULL) {
         m3g_polygon_mode_set_local_camera_lighting_enable(o, enable != JNI_FALSE);
     }
@@ -122,7 +108,7 @@ JNIEXPORT jboolean JNICALL M3GJNI_FN(polygonModeIsLocalCameraLightingEnabled)(JN
                                                                               jobject jo)
 {
     (void)cls;
-    m3g_polygon_mode *o = polygon_mode_of(env, jo, "PolygonMode.isLocalCameraLightingEnabled");
+    m3g_polygon_mode *o = m3gjni_polygon_mode(env, jo, "PolygonMode.isLocalCameraLightingEnabled");
     if (o == NULL) {
         return JNI_FALSE;
     }
@@ -134,7 +120,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(polygonModeSetPerspectiveCorrectionEnable)(JNIE
                                                                             jboolean enable)
 {
     (void)cls;
-    m3g_polygon_mode *o = polygon_mode_of(env, jo, "PolygonMode.setPerspectiveCorrectionEnable");
+    m3g_polygon_mode *o = m3gjni_polygon_mode(env, jo, "PolygonMode.setPerspectiveCorrectionEnable");
     if (o != NULL) {
         m3g_polygon_mode_set_perspective_correction_enable(o, enable != JNI_FALSE);
     }
@@ -145,7 +131,7 @@ JNIEXPORT jboolean JNICALL M3GJNI_FN(polygonModeIsPerspectiveCorrectionEnabled)(
                                                                                 jobject jo)
 {
     (void)cls;
-    m3g_polygon_mode *o = polygon_mode_of(env, jo, "PolygonMode.isPerspectiveCorrectionEnabled");
+    m3g_polygon_mode *o = m3gjni_polygon_mode(env, jo, "PolygonMode.isPerspectiveCorrectionEnabled");
     if (o == NULL) {
         return JNI_FALSE;
     }

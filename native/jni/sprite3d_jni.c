@@ -6,8 +6,8 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(sprite3dCreate)(JNIEnv *env, jclass cls, jbool
 {
     (void)cls;
     const char *where = "Sprite3D.<init>";
-    m3g_image2d *img = nodesjni_image2d(env, jimage, where);
-    m3g_appearance *app = nodesjni_appearance(env, jappearance, where);
+    m3g_image2d *img = m3gjni_image2d(env, jimage, where);
+    m3g_appearance *app = m3gjni_appearance(env, jappearance, where);
     if (nodesjni_failed(env)) {
         return 0;
     }
@@ -22,7 +22,7 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(sprite3dCreate)(JNIEnv *env, jclass cls, jbool
 JNIEXPORT jboolean JNICALL M3GJNI_FN(sprite3dIsScaled)(JNIEnv *env, jclass cls, jobject js)
 {
     (void)cls;
-    m3g_sprite3d *s = nodesjni_sprite3d(env, js, "Sprite3D.isScaled");
+    m3g_sprite3d *s = m3gjni_sprite3d(env, js, "Sprite3D.isScaled");
     return s != NULL && m3g_sprite3d_is_scaled(s) ? JNI_TRUE : JNI_FALSE;
 }
 
@@ -31,8 +31,8 @@ JNIEXPORT void JNICALL M3GJNI_FN(sprite3dSetImage)(JNIEnv *env, jclass cls, jobj
 {
     (void)cls;
     const char *where = "Sprite3D.setImage";
-    m3g_sprite3d *s = nodesjni_sprite3d(env, js, where);
-    m3g_image2d *img = nodesjni_image2d(env, jimage, where);
+    m3g_sprite3d *s = m3gjni_sprite3d(env, js, where);
+    m3g_image2d *img = m3gjni_image2d(env, jimage, where);
     if (nodesjni_failed(env)) {
         return;
     }
@@ -42,7 +42,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(sprite3dSetImage)(JNIEnv *env, jclass cls, jobj
 JNIEXPORT jobject JNICALL M3GJNI_FN(sprite3dGetImage)(JNIEnv *env, jclass cls, jobject js)
 {
     (void)cls;
-    m3g_sprite3d *s = nodesjni_sprite3d(env, js, "Sprite3D.getImage");
+    m3g_sprite3d *s = m3gjni_sprite3d(env, js, "Sprite3D.getImage");
     return s == NULL ? NULL : m3gjni_peer(env, M3G_OBJECT(m3g_sprite3d_get_image(s)));
 }
 
@@ -51,8 +51,8 @@ JNIEXPORT void JNICALL M3GJNI_FN(sprite3dSetAppearance)(JNIEnv *env, jclass cls,
 {
     (void)cls;
     const char *where = "Sprite3D.setAppearance";
-    m3g_sprite3d *s = nodesjni_sprite3d(env, js, where);
-    m3g_appearance *app = nodesjni_appearance(env, jappearance, where);
+    m3g_sprite3d *s = m3gjni_sprite3d(env, js, where);
+    m3g_appearance *app = m3gjni_appearance(env, jappearance, where);
     if (nodesjni_failed(env)) {
         return;
     }
@@ -62,7 +62,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(sprite3dSetAppearance)(JNIEnv *env, jclass cls,
 JNIEXPORT jobject JNICALL M3GJNI_FN(sprite3dGetAppearance)(JNIEnv *env, jclass cls, jobject js)
 {
     (void)cls;
-    m3g_sprite3d *s = nodesjni_sprite3d(env, js, "Sprite3D.getAppearance");
+    m3g_sprite3d *s = m3gjni_sprite3d(env, js, "Sprite3D.getAppearance");
     return s == NULL ? NULL : m3gjni_peer(env, M3G_OBJECT(m3g_sprite3d_get_appearance(s)));
 }
 
@@ -71,7 +71,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(sprite3dSetCrop)(JNIEnv *env, jclass cls, jobje
 {
     (void)cls;
     const char *where = "Sprite3D.setCrop";
-    m3g_sprite3d *s = nodesjni_sprite3d(env, js, where);
+    m3g_sprite3d *s = m3gjni_sprite3d(env, js, where);
     if (s != NULL) {
         m3gjni_check(env, m3g_sprite3d_set_crop(s, x, y, w, h), where,
                      "width %d and height %d must be within +-%d", (int)w, (int)h,
@@ -84,7 +84,7 @@ JNIEXPORT jint JNICALL M3GJNI_FN(sprite3dGetCrop)(JNIEnv *env, jclass cls, jobje
                                                   jint which)
 {
     (void)cls;
-    m3g_sprite3d *s = nodesjni_sprite3d(env, js, "Sprite3D.getCrop");
+    m3g_sprite3d *s = m3gjni_sprite3d(env, js, "Sprite3D.getCrop");
     if (s == NULL) {
         return 0;
     }

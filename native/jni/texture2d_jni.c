@@ -3,34 +3,6 @@
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
 
-/* The Texture2D of a peer (see m3gjni_group for the contract). */
-static m3g_texture2d *texture2d_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_texture2d *r = m3g_as_texture2d(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
-/* The Image2D of a peer (see m3gjni_group for the contract). */
-static m3g_image2d *image2d_of(JNIEnv *env, jobject peer, const char *where)
-{
-    m3g_object *o = m3gjni_object(env, peer);
-    if (o == NULL) {
-        return NULL;
-    }
-    m3g_image2d *r = m3g_as_image2d(o);
-    if (r == NULL) {
-        m3gjni_throw_internal(env, where, "peer of an unexpected class");
-    }
-    return r;
-}
-
 /* Why the core refused an image (only called after it did). */
 static void image_refused(JNIEnv *env, m3g_status s, const char *where, m3g_image2d *img)
 {
@@ -48,7 +20,7 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(texture2dCreate)(JNIEnv *env, jclass cls, jobj
 {
     (void)cls;
     const char *where = "Texture2D.<init>";
-    m3g_image2d *img = image2d_of(env, jimage, where);
+    m3g_image2d *img = m3gjni_image2d(env, jimage, where);
     if ((*env)->ExceptionCheck(env)) {
         return 0;
     }
@@ -66,8 +38,8 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetImage)(JNIEnv *env, jclass cls, job
 {
     (void)cls;
     const char *where = "Texture2D.setImage";
-    m3g_texture2d *t = texture2d_of(env, jt, where);
-    m3g_image2d *img = image2d_of(env, jimage, where);
+    m3g_texture2d *t = m3gjni_texture2d(env, jt, where);
+    m3g_image2d *img = m3gjni_image2d(env, jimage, where);
     if (t == NULL || (*env)->ExceptionCheck(env)) {
         return;
     }
@@ -80,7 +52,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetImage)(JNIEnv *env, jclass cls, job
 JNIEXPORT jobject JNICALL M3GJNI_FN(texture2dGetImage)(JNIEnv *env, jclass cls, jobject jt)
 {
     (void)cls;
-    m3g_texture2d *t = texture2d_of(env, jt, "Texture2D.getImage");
+    m3g_texture2d *t = m3gjni_texture2d(env, jt, "Texture2D.getImage");
     return t == NULL ? NULL : m3gjni_peer(env, M3G_OBJECT(m3g_texture2d_get_image(t)));
 }
 
@@ -89,7 +61,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetBlending)(JNIEnv *env, jclass cls, 
 {
     (void)cls;
     const char *where = "Texture2D.setBlending";
-    m3g_texture2d *o = texture2d_of(env, jo, where);
+    m3g_texture2d *o = m3gjni_texture2d(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_texture2d_set_blending(o, func), where,
                      "func %d is not one of FUNC_ADD (224) .. FUNC_REPLACE (228)", (int)func);
@@ -99,7 +71,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetBlending)(JNIEnv *env, jclass cls, 
 JNIEXPORT jint JNICALL M3GJNI_FN(texture2dGetBlending)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_texture2d *o = texture2d_of(env, jo, "Texture2D.getBlending");
+    m3g_texture2d *o = m3gjni_texture2d(env, jo, "Texture2D.getBlending");
     return o == NULL ? 0 : m3g_texture2d_get_blending(o);
 }
 
@@ -108,7 +80,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetWrapping)(JNIEnv *env, jclass cls, 
 {
     (void)cls;
     const char *where = "Texture2D.setWrapping";
-    m3g_texture2d *o = texture2d_of(env, jo, where);
+    m3g_texture2d *o = m3gjni_texture2d(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_texture2d_set_wrapping(o, wrapS, wrapT), where,
                      "wrapping (%d, %d): each must be WRAP_CLAMP (240) or WRAP_REPEAT (241)",
@@ -119,14 +91,14 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetWrapping)(JNIEnv *env, jclass cls, 
 JNIEXPORT jint JNICALL M3GJNI_FN(texture2dGetWrappingS)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_texture2d *o = texture2d_of(env, jo, "Texture2D.getWrappingS");
+    m3g_texture2d *o = m3gjni_texture2d(env, jo, "Texture2D.getWrappingS");
     return o == NULL ? 0 : m3g_texture2d_get_wrapping_s(o);
 }
 
 JNIEXPORT jint JNICALL M3GJNI_FN(texture2dGetWrappingT)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_texture2d *o = texture2d_of(env, jo, "Texture2D.getWrappingT");
+    m3g_texture2d *o = m3gjni_texture2d(env, jo, "Texture2D.getWrappingT");
     return o == NULL ? 0 : m3g_texture2d_get_wrapping_t(o);
 }
 
@@ -135,7 +107,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetFiltering)(JNIEnv *env, jclass cls,
 {
     (void)cls;
     const char *where = "Texture2D.setFiltering";
-    m3g_texture2d *o = texture2d_of(env, jo, where);
+    m3g_texture2d *o = m3gjni_texture2d(env, jo, where);
     if (o != NULL) {
         m3gjni_check(env, m3g_texture2d_set_filtering(o, levelFilter, imageFilter), where,
                      "filtering (%d, %d): level must be FILTER_BASE_LEVEL (208), FILTER_LINEAR "
@@ -147,14 +119,14 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetFiltering)(JNIEnv *env, jclass cls,
 JNIEXPORT jint JNICALL M3GJNI_FN(texture2dGetLevelFilter)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_texture2d *o = texture2d_of(env, jo, "Texture2D.getLevelFilter");
+    m3g_texture2d *o = m3gjni_texture2d(env, jo, "Texture2D.getLevelFilter");
     return o == NULL ? 0 : m3g_texture2d_get_level_filter(o);
 }
 
 JNIEXPORT jint JNICALL M3GJNI_FN(texture2dGetImageFilter)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_texture2d *o = texture2d_of(env, jo, "Texture2D.getImageFilter");
+    m3g_texture2d *o = m3gjni_texture2d(env, jo, "Texture2D.getImageFilter");
     return o == NULL ? 0 : m3g_texture2d_get_image_filter(o);
 }
 
@@ -162,7 +134,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetBlendColor)(JNIEnv *env, jclass cls
                                                          jint rgb)
 {
     (void)cls;
-    m3g_texture2d *o = texture2d_of(env, jo, "Texture2D.setBlendColor");
+    m3g_texture2d *o = m3gjni_texture2d(env, jo, "Texture2D.setBlendColor");
     if (o != NULL) {
         m3g_texture2d_set_blend_color(o, (uint32_t)rgb);
     }
@@ -171,6 +143,6 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetBlendColor)(JNIEnv *env, jclass cls
 JNIEXPORT jint JNICALL M3GJNI_FN(texture2dGetBlendColor)(JNIEnv *env, jclass cls, jobject jo)
 {
     (void)cls;
-    m3g_texture2d *o = texture2d_of(env, jo, "Texture2D.getBlendColor");
+    m3g_texture2d *o = m3gjni_texture2d(env, jo, "Texture2D.getBlendColor");
     return o == NULL ? 0 : (jint)m3g_texture2d_get_blend_color(o);
 }

@@ -17,7 +17,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(worldSetActiveCamera)(JNIEnv *env, jclass cls, 
     (void)cls;
     const char *where = "World.setActiveCamera";
     m3g_world *w = m3g_as_world(m3gjni_object(env, jw));
-    m3g_camera *c = nodesjni_camera(env, jcamera, where);
+    m3g_camera *c = m3gjni_camera(env, jcamera, where);
     if (nodesjni_failed(env)) {
         return;
     }
@@ -47,7 +47,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(worldSetBackground)(JNIEnv *env, jclass cls, jo
     (void)cls;
     const char *where = "World.setBackground";
     m3g_world *w = m3g_as_world(m3gjni_object(env, jw));
-    m3g_background *b = nodesjni_background(env, jbackground, where);
+    m3g_background *b = m3gjni_background(env, jbackground, where);
     if (nodesjni_failed(env)) {
         return;
     }

@@ -28,7 +28,7 @@ import org.junit.Test;
 public class ApiSurfaceTest {
 
     /** Classes of later issues: Graphics3D comes with the renderer. */
-    private static final List<String> NOT_YET_CLASSES = Arrays.asList("Graphics3D", "Loader");
+    private static final List<String> NOT_YET_CLASSES = Arrays.asList("Graphics3D");
 
     /** api.txt's declarations, up to its "# disputed" part. */
     private static List<String> apiLines() throws IOException {
