@@ -94,6 +94,58 @@ int main(void)
     m3g_group_add_child(M3G_GROUP(w), M3G_NODE(g));
     printf("%-34s %8u\n", "first child of a group (list)", (unsigned)(g_live - base));
 
+    {
+        /* The scene classes, each created with defaults (sizes include what
+         * the object itself allocates; referenced objects are listed apart). */
+        m3g_object *objs[16];
+        int n = 0, k;
+        m3g_image2d *img;
+        m3g_vertex_array *va;
+        m3g_vertex_buffer *vb;
+        m3g_triangle_strip_array *tsa;
+        int32_t strip = 3;
+#define MEASURE(label, call, var)                                                  \
+        do {                                                                       \
+            size_t before = g_live;                                                \
+            if ((call) == M3G_OK) {                                                \
+                printf("%-34s %8u\n", label, (unsigned)(g_live - before));        \
+                objs[n++] = M3G_OBJECT(var);                                       \
+            } else {                                                               \
+                check(0, "create " label);                                         \
+            }                                                                      \
+        } while (0)
+        m3g_appearance *ap;
+        m3g_compositing_mode *cm;
+        m3g_polygon_mode *pm;
+        m3g_material *mat;
+        m3g_fog *fog;
+        m3g_background *bg;
+        m3g_camera *cam;
+        m3g_light *light;
+        m3g_texture2d *tex;
+        m3g_mesh *mesh;
+        m3g_index_buffer *ib;
+        MEASURE("Appearance", m3g_appearance_create(&ap), ap);
+        MEASURE("CompositingMode", m3g_compositing_mode_create(&cm), cm);
+        MEASURE("PolygonMode", m3g_polygon_mode_create(&pm), pm);
+        MEASURE("Material", m3g_material_create(&mat), mat);
+        MEASURE("Fog", m3g_fog_create(&fog), fog);
+        MEASURE("Background", m3g_background_create(&bg), bg);
+        MEASURE("Camera", m3g_camera_create(&cam), cam);
+        MEASURE("Light", m3g_light_create(&light), light);
+        MEASURE("Image2D RGB 64x64", m3g_image2d_create(M3G_RGB, 64, 64, &img), img);
+        MEASURE("Texture2D (on that image)", m3g_texture2d_create(img, &tex), tex);
+        MEASURE("VertexArray 100 x 3 x short", m3g_vertex_array_create(100, 3, 2, &va), va);
+        MEASURE("VertexBuffer (empty)", m3g_vertex_buffer_create(&vb), vb);
+        MEASURE("TriangleStripArray (1 strip)",
+                m3g_triangle_strip_array_create_implicit(0, &strip, 1, &tsa), tsa);
+        ib = M3G_INDEX_BUFFER(tsa);
+        MEASURE("Mesh (1 submesh)", m3g_mesh_create(vb, &ib, 1, &ap, 1, &mesh), mesh);
+#undef MEASURE
+        for (k = n - 1; k >= 0; k--)
+            m3g_object_unref(objs[k]);
+    }
+
     printf("\n%-34s %8s %8s\n", "KeyframeSequence, 100 keys", "unsampled", "sampled");
     for (i = 0; i < 5; i++) {
         int comps = interps[i] == M3G_SLERP || interps[i] == M3G_SQUAD ? 4 : 3;
