@@ -1,9 +1,13 @@
 /* m3g_info.c - m3g-info FILE...: loads each file with the library's loader and
- * prints the root-level objects as a tree (class, user ID, animation tracks),
- * then the number of distinct objects per class. Exit status 1 on a failed load. */
+ * prints its sections (compression, sizes, external references), the
+ * root-level objects as a tree (class, user ID, animation tracks with their
+ * property, sequences with interpolation, repeat mode, key count, duration and
+ * valid range), then the number of distinct objects per class. Exit status 1
+ * on a failed load. */
 #include <m3g/m3g.h>
 
 #include <stdio.h>
+#include <zlib.h>
 #include <stdlib.h>
 
 static const char *class_name(m3g_class_id id)
@@ -39,12 +43,110 @@ static int seen_add(seen_set *s, m3g_object *o)
     return 1;
 }
 
+static const char *interpolation_name(int i)
+{
+    switch (i) {
+    case M3G_LINEAR: return "LINEAR";
+    case M3G_SLERP: return "SLERP";
+    case M3G_SPLINE: return "SPLINE";
+    case M3G_SQUAD: return "SQUAD";
+    case M3G_STEP: return "STEP";
+    }
+    return "?";
+}
+
+static const char *property_name(int p)
+{
+    static const char *names[] = {
+        "ALPHA", "AMBIENT_COLOR", "COLOR", "CROP", "DENSITY", "DIFFUSE_COLOR",
+        "EMISSIVE_COLOR", "FAR_DISTANCE", "FIELD_OF_VIEW", "INTENSITY", "MORPH_WEIGHTS",
+        "NEAR_DISTANCE", "ORIENTATION", "PICKABILITY", "SCALE", "SHININESS", "SPECULAR_COLOR",
+        "SPOT_ANGLE", "SPOT_EXPONENT", "TRANSLATION", "VISIBILITY"};
+    return p >= M3G_ALPHA && p <= M3G_VISIBILITY ? names[p - M3G_ALPHA] : "?";
+}
+
+/* Animation details of a track or sequence, after its class name. */
+static void print_animation(m3g_object *o)
+{
+    m3g_animation_track *t = m3g_as_animation_track(o);
+    m3g_keyframe_sequence *ks = m3g_as_keyframe_sequence(o);
+    if (t)
+        printf(" %s", property_name(m3g_animation_track_get_target_property(t)));
+    if (ks)
+        printf(" %s %s, %d keys x %d, duration %d, range %d..%d",
+               interpolation_name(m3g_keyframe_sequence_get_interpolation_type(ks)),
+               m3g_keyframe_sequence_get_repeat_mode(ks) == M3G_LOOP ? "LOOP" : "CONSTANT",
+               m3g_keyframe_sequence_get_keyframe_count(ks),
+               m3g_keyframe_sequence_get_component_count(ks),
+               m3g_keyframe_sequence_get_duration(ks),
+               m3g_keyframe_sequence_get_valid_range_first(ks),
+               m3g_keyframe_sequence_get_valid_range_last(ks));
+}
+
+static uint32_t le32(const unsigned char *p)
+{
+    return (uint32_t)p[0] | (uint32_t)p[1] << 8 | (uint32_t)p[2] << 16 | (uint32_t)p[3] << 24;
+}
+
+/* External references (object type 255) among the objects of one section. */
+static void print_external_references(const unsigned char *obj, size_t size)
+{
+    size_t at = 0;
+    while (size - at >= 5) {
+        uint32_t len = le32(obj + at + 1);
+        if (len > size - at - 5)
+            return;
+        if (obj[at] == 255) {
+            size_t n = 0;
+            while (n < len && obj[at + 5 + n])
+                n++;
+            printf("    external reference: \"%.*s\"\n", (int)n, (const char *)obj + at + 5);
+        }
+        at += 5 + (size_t)len;
+    }
+}
+
+/* The file's sections, from its bytes (the loader has already validated it). */
+static void print_sections(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    unsigned char *data = NULL;
+    long size;
+    size_t at = 12;
+    int index = 0;
+    if (!f)
+        return;
+    if (fseek(f, 0, SEEK_END) == 0 && (size = ftell(f)) > 12 && fseek(f, 0, SEEK_SET) == 0 &&
+        (data = malloc((size_t)size)) != NULL && fread(data, 1, (size_t)size, f) == (size_t)size) {
+        while ((size_t)size - at >= 13) {
+            uint32_t total = le32(data + at + 1), raw = le32(data + at + 5);
+            if (total < 13 || total > (size_t)size - at)
+                break;
+            printf("section %d: %s, %u bytes stored, %u bytes of objects\n", index++,
+                   data[at] ? "zlib" : "raw", (unsigned)total, (unsigned)raw);
+            if (data[at] == 0) {
+                print_external_references(data + at + 9, total - 13);
+            } else if (raw <= 64u * 1024 * 1024) {
+                unsigned char *out = malloc(raw ? raw : 1);
+                uLongf out_len = raw;
+                if (out && uncompress(out, &out_len, data + at + 9, total - 13) == Z_OK)
+                    print_external_references(out, out_len);
+                free(out);
+            }
+            at += total;
+        }
+    }
+    free(data);
+    fclose(f);
+}
+
 static void print_tree(m3g_object *o, int depth, seen_set *seen, int max_depth)
 {
     int n = 0, i, first;
     m3g_object **refs;
     first = seen_add(seen, o);
     printf("%*s%s", depth * 2, "", class_name(m3g_object_get_class(o)));
+    print_animation(o);
     if (m3g_object_get_user_id(o))
         printf(" id=%d", (int)m3g_object_get_user_id(o));
     if (m3g_object_get_animation_track_count(o))
@@ -85,6 +187,7 @@ int main(int argc, char **argv)
             rc = 1;
             continue;
         }
+        print_sections(argv[a]);
         printf("%s: %d root object%s\n", argv[a], count, count == 1 ? "" : "s");
         for (i = 0; i < count; i++)
             print_tree(roots[i], 1, &seen, 64);
