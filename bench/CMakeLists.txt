@@ -12,6 +12,12 @@ foreach(b bench_animate bench_sequence bench_deform)
   target_link_libraries(${b} PRIVATE m3g_bench_clip)
 endforeach()
 
+# Load speed over the real files in tests/data/m3g.
+add_executable(bench_load bench_load.c)
+target_link_libraries(bench_load PRIVATE m3g_static)
+target_compile_definitions(bench_load PRIVATE
+  M3G_BENCH_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data/m3g")
+
 # Java: AnimateBench.jar next to the executables, against m3g.jar.
 if(TARGET m3g_jar)
   find_package(Java 1.8 COMPONENTS Development)
