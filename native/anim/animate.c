@@ -82,13 +82,6 @@ m3g_status m3g_object_get_animation_track(const m3g_object *obj, int index,
     return M3G_OK;
 }
 
-static int32_t clamp_to_validity(int64_t v)
-{
-    if (v < 1)
-        return 1;
-    return v > M3G_VALIDITY_INFINITE ? M3G_VALIDITY_INFINITE : (int32_t)v;
-}
-
 /* Sequence validity (sequence units) in world units. Going backwards the
  * forward-looking figure says nothing, so 1 is the safe hint; a stopped
  * controller never changes its value. */
@@ -102,7 +95,7 @@ static int32_t world_validity(int32_t seq_validity, float speed)
         return M3G_VALIDITY_INFINITE;
     if (speed == 1.0f)
         return seq_validity;
-    return clamp_to_validity((int64_t)((double)seq_validity / (double)speed));
+    return clamp_validity((int64_t)((double)seq_validity / (double)speed));
 }
 
 /* One track's weighted sample into acc (section 3 and 4). */
@@ -117,7 +110,7 @@ static m3g_status contribute(m3g_animation_track *track, int32_t t, float *acc, 
         return M3G_OK;
     if (c->start != c->end) {
         if (t < c->start) {
-            *validity = m3g_min_i32(*validity, clamp_to_validity((int64_t)c->start - t));
+            *validity = m3g_min_i32(*validity, clamp_validity((int64_t)c->start - t));
             return M3G_OK;
         }
         if (t >= c->end)
@@ -140,7 +133,7 @@ static m3g_status contribute(m3g_animation_track *track, int32_t t, float *acc, 
     *weight_sum += c->weight;
     v = world_validity(seq_validity, c->speed);
     if (c->start != c->end)
-        v = m3g_min_i32(v, clamp_to_validity((int64_t)c->end - t));
+        v = m3g_min_i32(v, clamp_validity((int64_t)c->end - t));
     *validity = m3g_min_i32(*validity, v);
     return M3G_OK;
 }
