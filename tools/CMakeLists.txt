@@ -4,3 +4,9 @@
 add_executable(m3g-info m3g_info.c)
 target_link_libraries(m3g-info PRIVATE m3g_static)
 install(TARGETS m3g-info RUNTIME DESTINATION bin)
+
+# m3g-convert: loads a .m3g file (external references beside it) and writes
+# it again with the writer, zlib-compressed or raw.
+add_executable(m3g-convert m3g_convert.c)
+target_link_libraries(m3g-convert PRIVATE m3g_static)
+install(TARGETS m3g-convert RUNTIME DESTINATION bin)

@@ -72,8 +72,8 @@ typedef struct rd {
     size_t pos;
 } rd;
 
-static const uint8_t k_ident[12] = {0xAB, 0x4A, 0x53, 0x52, 0x31, 0x38,
-                                    0x34, 0xBB, 0x0D, 0x0A, 0x1A, 0x0A};
+const uint8_t m3g_io_file_identifier[12] = {0xAB, 0x4A, 0x53, 0x52, 0x31, 0x38,
+                                            0x34, 0xBB, 0x0D, 0x0A, 0x1A, 0x0A};
 
 /* ---- errors ---------------------------------------------------------------- */
 
@@ -218,14 +218,12 @@ static m3g_status rd_i32(file_ctx *fc, rd *r, const char *field, int32_t *out)
 
 static m3g_status rd_f32(file_ctx *fc, rd *r, const char *field, float *out)
 {
-    uint32_t u, e;
+    uint32_t u;
     if (rd_u32(fc, r, field, &u))
         return M3G_IO;
-    e = (u >> 23) & 0xFF;
-    if (e == 0xFF)
-        return fail(fc, field, "float is NaN or infinite (0x%08X)", u);
-    if (e == 0 && u != 0)
-        return fail(fc, field, "float is denormal or -0 (0x%08X)", u);
+    if (!m3g_io_float_bits_ok(u))
+        return fail(fc, field, "float is %s (0x%08X)",
+                    ((u >> 23) & 0xFF) == 0xFF ? "NaN or infinite" : "denormal or -0", u);
     memcpy(out, &u, 4);
     return M3G_OK;
 }
@@ -284,7 +282,7 @@ static m3g_status rd_string(file_ctx *fc, rd *r, const char *field, const char *
     return M3G_OK;
 }
 
-static const char *class_name(m3g_class_id id)
+const char *m3g_io_class_name(m3g_class_id id)
 {
     switch (id) {
     case M3G_CLASS_ANIMATION_CONTROLLER: return "AnimationController";
@@ -336,10 +334,10 @@ static m3g_status rd_ref(file_ctx *fc, rd *r, const char *field, m3g_class_id wa
                     fc->object_index);
     e = &fc->objs[idx - 1];
     if (!e->obj)
-        return fail(fc, field, "index %u is the header, not a %s", idx, class_name(want));
+        return fail(fc, field, "index %u is the header, not a %s", idx, m3g_io_class_name(want));
     if (!m3g_object_is_instance(e->obj, want))
         return fail(fc, field, "index %u is a %s, not a %s", idx,
-                    class_name(m3g_object_get_class(e->obj)), class_name(want));
+                    m3g_io_class_name(m3g_object_get_class(e->obj)), m3g_io_class_name(want));
     e->referenced = 1;
     *out = e->obj;
     return M3G_OK;
@@ -1657,7 +1655,7 @@ static m3g_status rd_header(file_ctx *fc, rd *r, size_t file_size)
     size_t len;
     if (rd_u8(fc, r, "VersionNumber", &major) || rd_u8(fc, r, "VersionNumber", &minor))
         return M3G_IO;
-    if (major != 1 || minor != 0)
+    if (major != M3G_IO_VERSION_MAJOR || minor != M3G_IO_VERSION_MINOR)
         return fail(fc, "VersionNumber",
                     "file format version %u.%u is not supported (only 1.0)", major, minor);
     if (rd_bool(fc, r, "hasExternalReferences", &has_ext) ||
@@ -1678,7 +1676,7 @@ static const char *type_name(uint8_t type)
     if (type == 255)
         return "ExternalReference";
     if (type >= 1 && type <= 22)
-        return class_name((m3g_class_id)type);
+        return m3g_io_class_name((m3g_class_id)type);
     return "reserved type";
 }
 
@@ -1777,7 +1775,7 @@ static m3g_status rd_objects(file_ctx *fc, const uint8_t *p, size_t n, size_t fi
     return M3G_OK;
 }
 
-static void *z_alloc(void *opaque, unsigned items, unsigned size)
+void *m3g_io_zalloc(void *opaque, unsigned items, unsigned size)
 {
     size_t n = (size_t)items * size;
     size_t *b;
@@ -1791,7 +1789,7 @@ static void *z_alloc(void *opaque, unsigned items, unsigned size)
     return b + 2;
 }
 
-static void z_free(void *opaque, void *p)
+void m3g_io_zfree(void *opaque, void *p)
 {
     (void)opaque;
     if (p) {
@@ -1806,8 +1804,8 @@ static m3g_status inflate_section(file_ctx *fc, const uint8_t *src, size_t n, ui
     z_stream zs;
     int zr;
     memset(&zs, 0, sizeof zs);
-    zs.zalloc = z_alloc;
-    zs.zfree = z_free;
+    zs.zalloc = m3g_io_zalloc;
+    zs.zfree = m3g_io_zfree;
     if (inflateInit(&zs) != Z_OK)
         return fail(fc, "Objects", "zlib could not start (out of memory?)");
     zs.next_in = (Bytef *)src;
@@ -1850,7 +1848,7 @@ static m3g_status load_m3g(file_ctx *fc, const uint8_t *data, size_t size)
 {
     size_t pos = 12;
     fc->section = -1;
-    if (size < 12 || memcmp(data, k_ident, 12) != 0)
+    if (size < 12 || memcmp(data, m3g_io_file_identifier, 12) != 0)
         return fail(fc, NULL, "not a .m3g file (bad file identifier)");
     if (size == 12)
         return fail(fc, NULL, "no sections after the file identifier");
