@@ -44,24 +44,59 @@ file(GLOB M3G_CORE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_SOURCE_DIR}/native/core/*.c
   ${CMAKE_SOURCE_DIR}/native/anim/*.c
   ${CMAKE_SOURCE_DIR}/native/scene/*.c
-  ${CMAKE_SOURCE_DIR}/native/io/*.c)
+  ${CMAKE_SOURCE_DIR}/native/io/*.c
+  ${CMAKE_SOURCE_DIR}/native/render/*.c)
 
 # The .m3g loader's zlib sections and PNG images.
 find_package(ZLIB REQUIRED)
 find_package(PNG REQUIRED)
 
+# Rendering: the emitter needs the OpenGL ES 1.1 header; the backends need
+# OSMesa (default; host builds) and EGL (devices; every build). Both are
+# looked up by name at run time through their get-proc-address calls, so
+# the library links libOSMesa and libEGL but never a GL library's gl*.
+find_path(GLES_INCLUDE_DIR GLES/gl.h REQUIRED)
+# OSMesa is for hosts; a cross build for a device takes EGL only.
+if(CMAKE_CROSSCOMPILING)
+  set(_m3g_osmesa_default OFF)
+else()
+  set(_m3g_osmesa_default ON)
+endif()
+option(M3G_WITH_OSMESA "Build the OSMesa rendering backend" ${_m3g_osmesa_default})
+option(M3G_WITH_EGL "Build the EGL rendering backend" ON)
+set(M3G_RENDER_DEFINITIONS "")
+set(M3G_RENDER_LIBS "")
+list(REMOVE_ITEM M3G_CORE_SOURCES ${CMAKE_SOURCE_DIR}/native/render/backend_osmesa.c
+     ${CMAKE_SOURCE_DIR}/native/render/backend_egl.c)
+if(M3G_WITH_OSMESA)
+  find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+  find_library(OSMESA_LIBRARY OSMesa REQUIRED)
+  list(APPEND M3G_CORE_SOURCES ${CMAKE_SOURCE_DIR}/native/render/backend_osmesa.c)
+  list(APPEND M3G_RENDER_DEFINITIONS M3G_HAVE_OSMESA)
+  list(APPEND M3G_RENDER_LIBS ${OSMESA_LIBRARY})
+endif()
+if(M3G_WITH_EGL)
+  find_path(EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
+  find_library(EGL_LIBRARY EGL REQUIRED)
+  list(APPEND M3G_CORE_SOURCES ${CMAKE_SOURCE_DIR}/native/render/backend_egl.c)
+  list(APPEND M3G_RENDER_DEFINITIONS M3G_HAVE_EGL)
+  list(APPEND M3G_RENDER_LIBS ${EGL_LIBRARY})
+endif()
+
 add_library(m3g_objects OBJECT ${M3G_CORE_SOURCES})
 target_include_directories(m3g_objects
   PUBLIC ${CMAKE_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_SOURCE_DIR}/native ${CGLM_INCLUDE_DIR} ${ZLIB_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS})
-target_compile_definitions(m3g_objects PRIVATE CGLM_ALL_UNALIGNED M3G_SHARED_BUILD)
+  PRIVATE ${CMAKE_SOURCE_DIR}/native ${CGLM_INCLUDE_DIR} ${ZLIB_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS}
+          ${GLES_INCLUDE_DIR})
+target_compile_definitions(m3g_objects PRIVATE CGLM_ALL_UNALIGNED M3G_SHARED_BUILD
+                           ${M3G_RENDER_DEFINITIONS})
 
 add_library(m3g SHARED $<TARGET_OBJECTS:m3g_objects>)
 add_library(m3g_static STATIC $<TARGET_OBJECTS:m3g_objects>)
 set_target_properties(m3g_static PROPERTIES OUTPUT_NAME m3g)
 foreach(t m3g m3g_static)
   target_include_directories(${t} PUBLIC ${CMAKE_SOURCE_DIR}/include)
-  target_link_libraries(${t} PUBLIC PNG::PNG ZLIB::ZLIB)
+  target_link_libraries(${t} PUBLIC PNG::PNG ZLIB::ZLIB ${M3G_RENDER_LIBS})
   if(UNIX)
     target_link_libraries(${t} PUBLIC m)
   endif()

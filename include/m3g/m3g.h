@@ -39,6 +39,7 @@
 #include "sprite3d.h"
 #include "ray_intersection.h"
 #include "loader.h"
+#include "graphics3d.h"
 #include "writer.h"
 
 #define M3G_VERSION_MAJOR 1

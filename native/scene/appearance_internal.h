@@ -59,6 +59,7 @@ struct m3g_image2d {
     uint8_t is_mutable;
     uint8_t *pixels;  /* owned, pixel_bytes long (NULL only in a failed duplicate) */
     size_t pixel_bytes;
+    uint32_t version; /* bumped by every change of the pixels (set, rendering into it) */
 };
 
 struct m3g_texture2d {

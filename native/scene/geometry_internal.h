@@ -238,13 +238,25 @@ m3g_object *m3g_mesh_animated_reference(m3g_object *obj, int index);
 /* Ensures *buf holds at least `floats` floats (contents not kept). */
 m3g_status m3g_vertex_cache_reserve(float **buf, int *cap, int floats);
 
-/* What m3g_mesh_get_vertices asks each class for (flags of mesh.h). The
- * plain Mesh conversions, also used by the derived classes for the arrays
- * they do not deform. */
-m3g_status m3g_mesh_convert_positions(m3g_mesh *m, float **out);
-m3g_status m3g_mesh_convert_normals(m3g_mesh *m, float **out);
-m3g_status m3g_mesh_convert_colors(m3g_mesh *m, float **out);
-m3g_status m3g_mesh_convert_tex_coords(m3g_mesh *m, int unit, float **out);
+/* Releases a cache's buffers and zeroes it. */
+void m3g_vertex_cache_free(m3g_vertex_cache *cache);
+
+/* The plain conversions of a vertex buffer's arrays into `cache` (scale and
+ * bias applied; *out NULL when the array is absent). Meshes use them for the
+ * arrays they do not deform. Errors: M3G_NO_MEMORY. */
+m3g_status m3g_vertex_buffer_convert_positions(const m3g_vertex_buffer *vb, m3g_vertex_cache *cache,
+                                               float **out);
+m3g_status m3g_vertex_buffer_convert_normals(const m3g_vertex_buffer *vb, m3g_vertex_cache *cache,
+                                             float **out);
+m3g_status m3g_vertex_buffer_convert_colors(const m3g_vertex_buffer *vb, m3g_vertex_cache *cache,
+                                            float **out);
+m3g_status m3g_vertex_buffer_convert_tex_coords(const m3g_vertex_buffer *vb, m3g_vertex_cache *cache,
+                                                int unit, float **out);
+/* m3g_mesh_get_vertices for a bare vertex buffer (immediate-mode rendering):
+ * the arrays of `what`, undeformed, into `cache`. Errors: M3G_NO_MEMORY
+ * (*out then holds NULLs). */
+m3g_status m3g_vertex_buffer_get_vertices(const m3g_vertex_buffer *vb, m3g_vertex_cache *cache,
+                                          unsigned what, m3g_mesh_vertices *out);
 
 /* Deformed data of the derived classes (skinned_mesh.c, morphing_mesh.c). */
 m3g_status m3g_skinned_mesh_skin(m3g_skinned_mesh *sm, int positions, int normals,

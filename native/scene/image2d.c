@@ -233,6 +233,7 @@ m3g_status m3g_image2d_set(m3g_image2d *img, int x, int y, int w, int h, const u
     for (row = 0; row < h; row++)
         memcpy(img->pixels + ((size_t)(y + row) * (size_t)img->width + (size_t)x) * img->bpp,
                pixels + (size_t)row * row_bytes, row_bytes);
+    img->version++;
     return M3G_OK;
 }
 

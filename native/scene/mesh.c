@@ -69,7 +69,7 @@ m3g_status m3g_mesh_init(m3g_mesh *m, m3g_vertex_buffer *vb, m3g_index_buffer *c
     return M3G_OK;
 }
 
-static void cache_free(m3g_vertex_cache *c)
+void m3g_vertex_cache_free(m3g_vertex_cache *c)
 {
     int u;
     m3g_free_array(c->positions, (size_t)c->positions_cap, sizeof(float));
@@ -91,7 +91,7 @@ void m3g_mesh_destroy(m3g_object *obj)
     m3g_free_array(m->submeshes, (size_t)m->submesh_count, sizeof *m->submeshes);
     m3g_free_array(m->appearances, (size_t)m->submesh_count, sizeof *m->appearances);
     m3g_object_unref((m3g_object *)m->vertex_buffer);
-    cache_free(&m->cache);
+    m3g_vertex_cache_free(&m->cache);
     m3g_node_destroy(obj);
 }
 
@@ -239,71 +239,73 @@ m3g_status m3g_vertex_cache_reserve(float **buf, int *cap, int floats)
     return M3G_OK;
 }
 
-m3g_status m3g_mesh_convert_positions(m3g_mesh *m, float **out)
+m3g_status m3g_vertex_buffer_convert_positions(const m3g_vertex_buffer *vb, m3g_vertex_cache *cache,
+                                           float **out)
 {
-    const m3g_vertex_buffer *vb = m->vertex_buffer;
     const m3g_vertex_array *a = vb->positions;
     m3g_status st;
     *out = NULL;
     if (!a)
         return M3G_OK;
-    st = m3g_vertex_cache_reserve(&m->cache.positions, &m->cache.positions_cap,
+    st = m3g_vertex_cache_reserve(&cache->positions, &cache->positions_cap,
                                   3 * a->vertex_count);
     if (st != M3G_OK)
         return st;
     m3g_deform_convert(a->data, a->component_size, 3, a->vertex_count, vb->position_scale,
-                       vb->position_bias, m->cache.positions);
-    *out = m->cache.positions;
+                       vb->position_bias, cache->positions);
+    *out = cache->positions;
     return M3G_OK;
 }
 
-m3g_status m3g_mesh_convert_normals(m3g_mesh *m, float **out)
+m3g_status m3g_vertex_buffer_convert_normals(const m3g_vertex_buffer *vb, m3g_vertex_cache *cache,
+                                           float **out)
 {
-    const m3g_vertex_array *a = m->vertex_buffer->normals;
+    const m3g_vertex_array *a = vb->normals;
     m3g_status st;
     *out = NULL;
     if (!a)
         return M3G_OK;
-    st = m3g_vertex_cache_reserve(&m->cache.normals, &m->cache.normals_cap, 3 * a->vertex_count);
+    st = m3g_vertex_cache_reserve(&cache->normals, &cache->normals_cap, 3 * a->vertex_count);
     if (st != M3G_OK)
         return st;
     m3g_deform_convert(a->data, a->component_size, 3, a->vertex_count, 1.0f, NULL,
-                       m->cache.normals);
-    *out = m->cache.normals;
+                       cache->normals);
+    *out = cache->normals;
     return M3G_OK;
 }
 
-m3g_status m3g_mesh_convert_colors(m3g_mesh *m, float **out)
+m3g_status m3g_vertex_buffer_convert_colors(const m3g_vertex_buffer *vb, m3g_vertex_cache *cache,
+                                           float **out)
 {
-    const m3g_vertex_array *a = m->vertex_buffer->colors;
+    const m3g_vertex_array *a = vb->colors;
     m3g_status st;
     *out = NULL;
     if (!a)
         return M3G_OK;
-    st = m3g_vertex_cache_reserve(&m->cache.colors, &m->cache.colors_cap, 4 * a->vertex_count);
+    st = m3g_vertex_cache_reserve(&cache->colors, &cache->colors_cap, 4 * a->vertex_count);
     if (st != M3G_OK)
         return st;
-    m3g_deform_colors(a->data, a->component_count, a->vertex_count, m->cache.colors);
-    *out = m->cache.colors;
+    m3g_deform_colors(a->data, a->component_count, a->vertex_count, cache->colors);
+    *out = cache->colors;
     return M3G_OK;
 }
 
-m3g_status m3g_mesh_convert_tex_coords(m3g_mesh *m, int unit, float **out)
+m3g_status m3g_vertex_buffer_convert_tex_coords(const m3g_vertex_buffer *vb, m3g_vertex_cache *cache,
+                                            int unit, float **out)
 {
-    const m3g_vertex_buffer *vb = m->vertex_buffer;
     const m3g_vertex_array *a = vb->tex_coords[unit];
     m3g_status st;
     *out = NULL;
     if (!a)
         return M3G_OK;
-    st = m3g_vertex_cache_reserve(&m->cache.tex_coords[unit], &m->cache.tex_coords_cap[unit],
+    st = m3g_vertex_cache_reserve(&cache->tex_coords[unit], &cache->tex_coords_cap[unit],
                                   a->component_count * a->vertex_count);
     if (st != M3G_OK)
         return st;
     m3g_deform_convert(a->data, a->component_size, a->component_count, a->vertex_count,
                        vb->tex_coord_scale[unit], vb->tex_coord_bias[unit],
-                       m->cache.tex_coords[unit]);
-    *out = m->cache.tex_coords[unit];
+                       cache->tex_coords[unit]);
+    *out = cache->tex_coords[unit];
     return M3G_OK;
 }
 
@@ -314,28 +316,45 @@ static void default_color(const m3g_vertex_buffer *vb, float out[4])
         out[i] = (float)vb->default_color[i] / 255.0f;
 }
 
-/* The plain Mesh part of m3g_mesh_get_vertices for the arrays in `what`. */
-static m3g_status convert(m3g_mesh *m, unsigned what, m3g_mesh_vertices *out)
+/* The plain conversion of the arrays in `what` (no deformation). */
+static m3g_status convert(const m3g_vertex_buffer *vb, m3g_vertex_cache *cache, unsigned what,
+                          m3g_mesh_vertices *out)
 {
     float *p;
     m3g_status st = M3G_OK;
     int u;
     if (what & M3G_MESH_POSITIONS) {
-        st = m3g_mesh_convert_positions(m, &p);
+        st = m3g_vertex_buffer_convert_positions(vb, cache, &p);
         out->positions = p;
     }
     if (st == M3G_OK && (what & M3G_MESH_NORMALS)) {
-        st = m3g_mesh_convert_normals(m, &p);
+        st = m3g_vertex_buffer_convert_normals(vb, cache, &p);
         out->normals = p;
     }
     if (st == M3G_OK && (what & M3G_MESH_COLORS)) {
-        st = m3g_mesh_convert_colors(m, &p);
+        st = m3g_vertex_buffer_convert_colors(vb, cache, &p);
         out->colors = p;
     }
     for (u = 0; st == M3G_OK && (what & M3G_MESH_TEX_COORDS) && u < M3G_NUM_TEXTURE_UNITS; u++) {
-        st = m3g_mesh_convert_tex_coords(m, u, &p);
+        st = m3g_vertex_buffer_convert_tex_coords(vb, cache, u, &p);
         out->tex_coords[u] = p;
-        out->tex_coord_components[u] = p ? m->vertex_buffer->tex_coords[u]->component_count : 0;
+        out->tex_coord_components[u] = p ? vb->tex_coords[u]->component_count : 0;
+    }
+    return st;
+}
+
+m3g_status m3g_vertex_buffer_get_vertices(const m3g_vertex_buffer *vb, m3g_vertex_cache *cache,
+                                          unsigned what, m3g_mesh_vertices *out)
+{
+    m3g_status st;
+    memset(out, 0, sizeof *out);
+    out->vertex_count = vb->vertex_count;
+    default_color(vb, out->default_color);
+    st = convert(vb, cache, what, out);
+    if (st != M3G_OK) {
+        memset(out, 0, sizeof *out);
+        out->vertex_count = vb->vertex_count;
+        default_color(vb, out->default_color);
     }
     return st;
 }
@@ -359,9 +378,9 @@ m3g_status m3g_mesh_get_vertices(m3g_mesh *m, unsigned what, m3g_mesh_vertices *
         out->positions = pos;
         out->normals = nrm;
         if (st == M3G_OK)
-            st = convert(m, what & ~(M3G_MESH_POSITIONS | M3G_MESH_NORMALS), out);
+            st = convert(m->vertex_buffer, &m->cache, what & ~(M3G_MESH_POSITIONS | M3G_MESH_NORMALS), out);
     } else {
-        st = convert(m, what, out);
+        st = convert(m->vertex_buffer, &m->cache, what, out);
     }
     if (st != M3G_OK) {
         int n = out->vertex_count;

@@ -1,0 +1,227 @@
+/*
+ * graphics3d.h - Graphics3D: binds a rendering target and draws into it,
+ * retained (a World) or immediate (a Node, or a VertexBuffer + IndexBuffer
+ * + Appearance).
+ *
+ * A context is created for one rendering backend:
+ *  - M3G_BACKEND_OSMESA: Mesa's off-screen renderer (software, no display,
+ *    no GPU); the default where it was built in;
+ *  - M3G_BACKEND_EGL: an EGL pbuffer with an OpenGL ES 1.1 context (Mesa's
+ *    surfaceless platform when it has one, else EGL's default display): what
+ *    devices use.
+ * Both run the same fixed-function emitter (the OpenGL ES 1.1 subset that
+ * desktop OpenGL shares), so the two draw the same pixels up to the
+ * rasteriser's own rounding.
+ *
+ * Targets: an Image2D (mutable, RGB or RGBA), or a block of 32-bit ARGB
+ * pixels owned by the caller (a Java Graphics/BufferedImage, a VM's
+ * framebuffer). Binding reads the target's pixels into the backend's
+ * surface (unless hints has M3G_OVERWRITE); m3g_graphics3d_release_target
+ * writes the rendered pixels back. Between the two the caller keeps the
+ * target alive and does not touch it.
+ *
+ * Ownership: the context takes counted references to the bound Image2D,
+ * the camera and the lights given to it, and to the Image2D textures it has
+ * uploaded (dropped on release_target when nobody else holds them); all are
+ * released by m3g_graphics3d_destroy. Getters return borrowed pointers.
+ *
+ * Threading: a context is used by one thread at a time; the backend's GL
+ * context is current on that thread from bind to release.
+ */
+#ifndef M3G_GRAPHICS3D_H
+#define M3G_GRAPHICS3D_H
+
+#include "m3g_types.h"
+#include "transform.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+typedef struct m3g_graphics3d m3g_graphics3d;
+
+/* Rendering hints (bit mask) */
+#define M3G_ANTIALIAS 2
+#define M3G_DITHER 4
+#define M3G_TRUE_COLOR 8
+#define M3G_OVERWRITE 16
+
+typedef enum m3g_backend {
+    M3G_BACKEND_DEFAULT = 0, /* OSMesa when built in, else EGL */
+    M3G_BACKEND_OSMESA = 1,
+    M3G_BACKEND_EGL = 2
+} m3g_backend;
+
+/* Limits this implementation reports (Graphics3D.getProperties), with
+ * M3G_MAX_TEXTURE_DIMENSION (texture2d.h), M3G_MAX_SPRITE_CROP_DIMENSION
+ * (sprite3d.h) and M3G_NUM_TEXTURE_UNITS (appearance.h): the values of the
+ * spec lead's J2ME-Loader build. A mesh is lit by the first M3G_MAX_LIGHTS
+ * lights whose scope matches its own. */
+#define M3G_MAX_LIGHTS 8
+#define M3G_MAX_VIEWPORT_DIMENSION 4096
+
+typedef struct m3g_graphics3d_properties {
+    int support_antialiasing;
+    int support_true_color;
+    int support_dithering;
+    int support_mipmapping;
+    int support_perspective_correction;
+    int support_local_camera_lighting;
+    int max_lights;
+    int max_viewport_width;
+    int max_viewport_height;
+    int max_viewport_dimension;
+    int max_texture_dimension;
+    int max_sprite_crop_dimension;
+    int max_transforms_per_vertex;
+    int num_texture_units;
+} m3g_graphics3d_properties;
+
+/* Fills *out with the limits and capabilities above. NULL is ignored. */
+M3G_API void m3g_graphics3d_get_properties(m3g_graphics3d_properties *out);
+
+/* 1 when `backend` was built into this library (it may still fail to start
+ * on a machine without the driver: m3g_graphics3d_create tells). */
+M3G_API int m3g_backend_is_built(m3g_backend backend);
+
+/*
+ * New context on `backend`. The backend's display and GL context are set up
+ * here, so a missing driver is reported now, not at the first bind.
+ * Errors: M3G_NULL_POINTER (out NULL); M3G_INVALID_VALUE (unknown backend);
+ * M3G_INVALID_OPERATION (backend not built in, or it failed to start: no
+ * display, no config, no context); M3G_NO_MEMORY.
+ */
+M3G_API m3g_status m3g_graphics3d_create(m3g_backend backend, m3g_graphics3d **out);
+/* Releases the target (without writing back), every reference and the
+ * backend. NULL is ignored. */
+M3G_API void m3g_graphics3d_destroy(m3g_graphics3d *g);
+/* The backend the context runs on (never M3G_BACKEND_DEFAULT). */
+M3G_API m3g_backend m3g_graphics3d_get_backend(const m3g_graphics3d *g);
+
+/* --- targets ---------------------------------------------------------------- */
+
+/*
+ * Binds an Image2D target. The viewport becomes the whole image, the depth
+ * range [0, 1]. depth_buffer 0: no depth buffer (depth tests and writes are
+ * off). Errors (nothing bound): M3G_NULL_POINTER (image NULL);
+ * M3G_INVALID_OPERATION (a target is already bound); M3G_INVALID_VALUE
+ * (hints has bits other than the four above, the image is immutable or not
+ * RGB/RGBA, or larger than M3G_MAX_VIEWPORT_DIMENSION); M3G_NO_MEMORY.
+ */
+M3G_API m3g_status m3g_graphics3d_bind_image(m3g_graphics3d *g, m3g_image2d *image,
+                                             int depth_buffer, int hints);
+/*
+ * Binds caller-owned pixels: width x height 32-bit 0xAARRGGBB values (host
+ * byte order, as Java's int[]), row r at pixels + r * stride (stride in
+ * pixels, >= width), row 0 at the top. Rendering is clipped to the clip
+ * rectangle (clipped to the target), which also becomes the viewport. The
+ * pixels are read here and written back by release_target (only inside the
+ * clip rectangle). Errors (nothing bound): M3G_NULL_POINTER (pixels NULL);
+ * M3G_INVALID_OPERATION (already bound); M3G_INVALID_VALUE (width or height
+ * < 1, stride < width, bad hints, an empty clip, or a clip larger than
+ * M3G_MAX_VIEWPORT_DIMENSION); M3G_NO_MEMORY.
+ */
+M3G_API m3g_status m3g_graphics3d_bind_pixels(m3g_graphics3d *g, uint32_t *pixels, int width,
+                                              int height, int stride, int clip_x, int clip_y,
+                                              int clip_width, int clip_height, int depth_buffer,
+                                              int hints);
+/* Finishes drawing and writes the pixels back to the target, then unbinds
+ * it. Does nothing (M3G_OK) when no target is bound. Errors: M3G_NO_MEMORY
+ * (the target is still released). */
+M3G_API m3g_status m3g_graphics3d_release_target(m3g_graphics3d *g);
+/* The bound Image2D (borrowed), or NULL (no target, or a pixel target). */
+M3G_API m3g_image2d *m3g_graphics3d_get_target_image(const m3g_graphics3d *g);
+/* 1 when a target (of either kind) is bound. */
+M3G_API int m3g_graphics3d_has_target(const m3g_graphics3d *g);
+M3G_API int m3g_graphics3d_is_depth_buffer_enabled(const m3g_graphics3d *g);
+M3G_API int m3g_graphics3d_get_hints(const m3g_graphics3d *g);
+
+/* --- viewport and depth range -------------------------------------------------- */
+
+/* The viewport in target pixels, (x, y) its top left corner; it may extend
+ * past the target. Errors: M3G_INVALID_VALUE (width or height <= 0 or above
+ * M3G_MAX_VIEWPORT_DIMENSION). */
+M3G_API m3g_status m3g_graphics3d_set_viewport(m3g_graphics3d *g, int x, int y, int width,
+                                               int height);
+M3G_API int m3g_graphics3d_get_viewport_x(const m3g_graphics3d *g);
+M3G_API int m3g_graphics3d_get_viewport_y(const m3g_graphics3d *g);
+M3G_API int m3g_graphics3d_get_viewport_width(const m3g_graphics3d *g);
+M3G_API int m3g_graphics3d_get_viewport_height(const m3g_graphics3d *g);
+/* Errors: M3G_INVALID_VALUE (either value outside [0, 1] or NaN); near >
+ * far is allowed. */
+M3G_API m3g_status m3g_graphics3d_set_depth_range(m3g_graphics3d *g, float near_value,
+                                                  float far_value);
+M3G_API float m3g_graphics3d_get_depth_range_near(const m3g_graphics3d *g);
+M3G_API float m3g_graphics3d_get_depth_range_far(const m3g_graphics3d *g);
+
+/* --- camera and lights (immediate mode) ------------------------------------------ */
+
+/*
+ * The camera for immediate-mode rendering and its camera -> world transform
+ * (NULL: identity). camera NULL unsets it. Errors: M3G_INVALID_VALUE (not a
+ * Camera); M3G_ARITHMETIC (transform not invertible; nothing changes).
+ */
+M3G_API m3g_status m3g_graphics3d_set_camera(m3g_graphics3d *g, m3g_camera *camera,
+                                             const m3g_transform *transform);
+/* The camera (borrowed, may be NULL); its transform into *transform when
+ * not NULL. */
+M3G_API m3g_camera *m3g_graphics3d_get_camera(const m3g_graphics3d *g, m3g_transform *transform);
+/* Appends a light with its light -> world transform (NULL: identity); the
+ * new index into *index (may be NULL). Errors: M3G_NULL_POINTER (light
+ * NULL); M3G_INVALID_VALUE (not a Light); M3G_NO_MEMORY. */
+M3G_API m3g_status m3g_graphics3d_add_light(m3g_graphics3d *g, m3g_light *light,
+                                            const m3g_transform *transform, int *index);
+/* Replaces light `index` (light NULL leaves an empty slot). Errors:
+ * M3G_INVALID_INDEX; M3G_INVALID_VALUE (not a Light). */
+M3G_API m3g_status m3g_graphics3d_set_light(m3g_graphics3d *g, int index, m3g_light *light,
+                                            const m3g_transform *transform);
+/* *light <- light `index` (borrowed, may be NULL); its transform into
+ * *transform when not NULL. Errors: M3G_NULL_POINTER (light NULL);
+ * M3G_INVALID_INDEX. */
+M3G_API m3g_status m3g_graphics3d_get_light(const m3g_graphics3d *g, int index,
+                                            m3g_light **light, m3g_transform *transform);
+M3G_API int m3g_graphics3d_get_light_count(const m3g_graphics3d *g);
+M3G_API void m3g_graphics3d_reset_lights(m3g_graphics3d *g);
+
+/* --- drawing ----------------------------------------------------------------------- */
+
+/*
+ * Clears the viewport with `background` (NULL: color 0x00000000 and depth
+ * far). Errors: M3G_INVALID_OPERATION (no target, or a background image
+ * whose format does not match the target: an Image2D target needs its own
+ * format, a pixel target RGB or RGBA); M3G_INVALID_VALUE (not a Background).
+ */
+M3G_API m3g_status m3g_graphics3d_clear(m3g_graphics3d *g, m3g_background *background);
+/*
+ * Retained mode: the World with its active camera, background and the
+ * enabled lights inside it (spec semantics 7.3). Errors: M3G_NULL_POINTER
+ * (world NULL); M3G_INVALID_OPERATION (no target; no active camera or one
+ * outside the World; a background image of the wrong format; a mesh whose
+ * vertex data cannot be drawn, see m3g_mesh_get_vertices); M3G_NO_MEMORY.
+ */
+M3G_API m3g_status m3g_graphics3d_render_world(m3g_graphics3d *g, m3g_world *world);
+/*
+ * Immediate mode: `node` (a Mesh, Sprite3D or Group, World included) with
+ * `transform` as its local -> world transform (NULL: identity); the node's
+ * own transform and its ancestors' are ignored, its descendants' apply.
+ * Lights are the ones added to the context. Errors: M3G_NULL_POINTER (node
+ * NULL); M3G_INVALID_VALUE (another class); M3G_INVALID_OPERATION (no
+ * target, no camera, or undrawable vertex data); M3G_NO_MEMORY.
+ */
+M3G_API m3g_status m3g_graphics3d_render_node(m3g_graphics3d *g, m3g_node *node,
+                                              const m3g_transform *transform);
+/*
+ * Immediate mode: one submesh. Skipped (M3G_OK) when (scope & camera scope)
+ * is 0. Errors: M3G_NULL_POINTER (vb, ib or appearance NULL);
+ * M3G_INVALID_VALUE (an object of the wrong class); M3G_INVALID_OPERATION
+ * (no target, no camera, vb without positions, or ib refers to vertices past
+ * the vertex buffer's); M3G_NO_MEMORY.
+ */
+M3G_API m3g_status m3g_graphics3d_render_vertices(m3g_graphics3d *g, m3g_vertex_buffer *vb,
+                                                  m3g_index_buffer *ib, m3g_appearance *appearance,
+                                                  const m3g_transform *transform, int32_t scope);
+
+#ifdef __cplusplus
+}
+#endif
+#endif

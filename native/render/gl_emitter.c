@@ -1,0 +1,807 @@
+/*
+ * gl_emitter.c - turns M3G state into fixed-function OpenGL (ES 1.1 subset)
+ * calls: clears and backgrounds, appearances, lights, vertex arrays, target
+ * pixels in and out. Every call goes through g->gl (render_internal.h).
+ */
+#include "render_internal.h"
+#include <math.h>
+
+m3g_status m3g_gl_load(m3g_gl *gl, m3g_gl_lookup_fn lookup, const char **missing)
+{
+#define M3G_GL_LOAD(ret, name, params)                                                       \
+    gl->name = (ret(GL_APIENTRY *) params)lookup(#name);                                     \
+    if (!gl->name) {                                                                         \
+        if (missing)                                                                         \
+            *missing = #name;                                                                \
+        return M3G_INVALID_OPERATION;                                                        \
+    }
+    M3G_GL_FUNCTIONS(M3G_GL_LOAD)
+#undef M3G_GL_LOAD
+    return M3G_OK;
+}
+
+/* --- surface coordinates ------------------------------------------------------ */
+
+/* The viewport in GL window coordinates of the surface (origin bottom left). */
+static void viewport_rect(const m3g_graphics3d *g, GLint r[4])
+{
+    r[0] = g->viewport[0] - g->clip_x;
+    r[1] = g->clip_height - (g->viewport[1] - g->clip_y) - g->viewport[3];
+    r[2] = g->viewport[2];
+    r[3] = g->viewport[3];
+}
+
+static void set_viewport(m3g_graphics3d *g)
+{
+    GLint r[4];
+    viewport_rect(g, r);
+    g->gl.glViewport(r[0], r[1], r[2], r[3]);
+    /* Drawing and clearing stay inside the viewport (spec: clear() clears
+     * the viewport only); GL clips to the surface itself. */
+    g->gl.glScissor(r[0], r[1], r[2], r[3]);
+    g->gl.glDepthRangef(g->depth_near, g->depth_far);
+}
+
+void m3g_gl_begin_frame(m3g_graphics3d *g)
+{
+    const m3g_gl *gl = &g->gl;
+    static const GLfloat zero[4] = {0, 0, 0, 1};
+    gl->glEnable(GL_SCISSOR_TEST);
+    set_viewport(g);
+    gl->glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    gl->glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    /* M3G has no global ambient light; GL's default is 0.2. */
+    gl->glLightModelfv(GL_LIGHT_MODEL_AMBIENT, zero);
+    /* Normals come in raw integer units and through scaled transforms. */
+    gl->glEnable(GL_NORMALIZE);
+    if (g->hints & M3G_DITHER)
+        gl->glEnable(GL_DITHER);
+    else
+        gl->glDisable(GL_DITHER);
+    gl->glEnableClientState(GL_VERTEX_ARRAY);
+}
+
+/* --- pixels in and out ------------------------------------------------------------ */
+
+static int pot(int n)
+{
+    int p = 1;
+    while (p < n)
+        p <<= 1;
+    return p;
+}
+
+/* Loads an orthographic projection mapping surface pixels (y down) to clip
+ * space, identity modelview, and neutral state for a 2D copy. */
+static void begin_2d(m3g_graphics3d *g)
+{
+    const m3g_gl *gl = &g->gl;
+    float m[16] = {0};
+    m[0] = 2.0f / (float)g->clip_width;
+    m[5] = -2.0f / (float)g->clip_height;
+    m[10] = 1.0f;
+    m[12] = -1.0f;
+    m[13] = 1.0f;
+    m[15] = 1.0f;
+    gl->glMatrixMode(GL_PROJECTION);
+    gl->glLoadMatrixf(m);
+    gl->glMatrixMode(GL_MODELVIEW);
+    gl->glLoadIdentity();
+    gl->glDisable(GL_LIGHTING);
+    gl->glDisable(GL_FOG);
+    gl->glDisable(GL_BLEND);
+    gl->glDisable(GL_ALPHA_TEST);
+    gl->glDisable(GL_CULL_FACE);
+    gl->glDisable(GL_DEPTH_TEST);
+    gl->glDisable(GL_POLYGON_OFFSET_FILL);
+    gl->glDisable(GL_COLOR_MATERIAL);
+    gl->glDepthMask(GL_FALSE);
+    gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl->glDisableClientState(GL_NORMAL_ARRAY);
+    gl->glDisableClientState(GL_COLOR_ARRAY);
+    gl->glActiveTexture(GL_TEXTURE1);
+    gl->glDisable(GL_TEXTURE_2D);
+    gl->glClientActiveTexture(GL_TEXTURE1);
+    gl->glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl->glActiveTexture(GL_TEXTURE0);
+    gl->glClientActiveTexture(GL_TEXTURE0);
+    gl->glMatrixMode(GL_TEXTURE);
+    gl->glLoadIdentity();
+    gl->glMatrixMode(GL_MODELVIEW);
+    gl->glColor4f(1, 1, 1, 1);
+}
+
+m3g_status m3g_gl_draw_pixels(m3g_graphics3d *g, const uint8_t *rgba, int x, int y, int w,
+                              int h)
+{
+    const m3g_gl *gl = &g->gl;
+    int tw = pot(w), th = pot(h);
+    GLfloat s1 = (GLfloat)w / (GLfloat)tw, t1 = (GLfloat)h / (GLfloat)th;
+    GLfloat verts[8], tex[8];
+    GLuint name = 0;
+    verts[0] = (GLfloat)x;       verts[1] = (GLfloat)y;       tex[0] = 0;  tex[1] = 0;
+    verts[2] = (GLfloat)(x + w); verts[3] = (GLfloat)y;       tex[2] = s1; tex[3] = 0;
+    verts[4] = (GLfloat)x;       verts[5] = (GLfloat)(y + h); tex[4] = 0;  tex[5] = t1;
+    verts[6] = (GLfloat)(x + w); verts[7] = (GLfloat)(y + h); tex[6] = s1; tex[7] = t1;
+
+    begin_2d(g);
+    gl->glGenTextures(1, &name);
+    if (!name)
+        return M3G_NO_MEMORY;
+    gl->glBindTexture(GL_TEXTURE_2D, name);
+    /* Power-of-two storage (ES 1.1 has no NPOT), the pixels in its corner;
+     * nearest sampling at texel centres copies them exactly. */
+    gl->glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, tw, th, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    gl->glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
+    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl->glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+    gl->glEnable(GL_TEXTURE_2D);
+    gl->glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl->glVertexPointer(2, GL_FLOAT, 0, verts);
+    gl->glTexCoordPointer(2, GL_FLOAT, 0, tex);
+    gl->glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    gl->glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl->glDisable(GL_TEXTURE_2D);
+    gl->glBindTexture(GL_TEXTURE_2D, 0);
+    gl->glDeleteTextures(1, &name);
+    return M3G_OK;
+}
+
+m3g_status m3g_gl_read_surface(m3g_graphics3d *g)
+{
+    g->gl.glFinish();
+    g->gl.glReadPixels(0, 0, g->clip_width, g->clip_height, GL_RGBA, GL_UNSIGNED_BYTE,
+                       g->readback);
+    return g->gl.glGetError() == GL_OUT_OF_MEMORY ? M3G_NO_MEMORY : M3G_OK;
+}
+
+/* --- clear and background ---------------------------------------------------------- */
+
+static void color4(uint32_t argb, float alpha_scale, GLfloat out[4])
+{
+    out[0] = (GLfloat)((argb >> 16) & 0xFF) / 255.0f;
+    out[1] = (GLfloat)((argb >> 8) & 0xFF) / 255.0f;
+    out[2] = (GLfloat)(argb & 0xFF) / 255.0f;
+    out[3] = (GLfloat)((argb >> 24) & 0xFF) / 255.0f * alpha_scale;
+}
+
+/* Floor division and modulo for the REPEAT mode. */
+static int wrap(int v, int n)
+{
+    int r = v % n;
+    return r < 0 ? r + n : r;
+}
+
+/* The background image over the viewport, composed on the CPU: the crop
+ * rectangle is scaled to the viewport, nearest texel per pixel centre; in
+ * BORDER mode pixels outside the image keep the clear colour. */
+static m3g_status draw_background_image(m3g_graphics3d *g, const m3g_background *b)
+{
+    const m3g_image2d *img = b->image;
+    int vx = g->viewport[0] - g->clip_x, vy = g->viewport[1] - g->clip_y;
+    int vw = g->viewport[2], vh = g->viewport[3];
+    /* only the part of the viewport on the surface */
+    int x0 = vx < 0 ? 0 : vx, y0 = vy < 0 ? 0 : vy;
+    int x1 = vx + vw > g->clip_width ? g->clip_width : vx + vw;
+    int y1 = vy + vh > g->clip_height ? g->clip_height : vy + vh;
+    size_t need;
+    int px, py;
+    uint8_t bg[4];
+    if (x1 <= x0 || y1 <= y0 || b->crop_width <= 0 || b->crop_height <= 0)
+        return M3G_OK;
+    need = (size_t)(x1 - x0) * (size_t)(y1 - y0) * 4;
+    if (g->pixels_size < need) {
+        uint8_t *p = (uint8_t *)m3g_alloc(need);
+        if (!p)
+            return M3G_NO_MEMORY;
+        m3g_free(g->pixels, g->pixels_size);
+        g->pixels = p;
+        g->pixels_size = need;
+    }
+    bg[0] = (uint8_t)(b->color >> 16);
+    bg[1] = (uint8_t)(b->color >> 8);
+    bg[2] = (uint8_t)b->color;
+    bg[3] = (uint8_t)(b->color >> 24);
+    for (py = y0; py < y1; py++) {
+        /* image row of this pixel centre: crop_y + (py - vy + 0.5) * ch / vh */
+        double fy = (double)b->crop_y + ((double)(py - vy) + 0.5) * b->crop_height / vh;
+        int iy = (int)(fy >= 0 ? fy : fy - 1.0); /* floor, fy is far from INT range limits */
+        uint8_t *out = g->pixels + (size_t)(py - y0) * (size_t)(x1 - x0) * 4;
+        int row_out = b->mode_y == M3G_BORDER && (iy < 0 || iy >= img->height);
+        if (b->mode_y == M3G_REPEAT)
+            iy = wrap(iy, img->height);
+        for (px = x0; px < x1; px++, out += 4) {
+            double fx = (double)b->crop_x + ((double)(px - vx) + 0.5) * b->crop_width / vw;
+            int ix = (int)(fx >= 0 ? fx : fx - 1.0);
+            const uint8_t *s;
+            if (b->mode_x == M3G_REPEAT)
+                ix = wrap(ix, img->width);
+            if (row_out || ix < 0 || ix >= img->width) {
+                memcpy(out, bg, 4);
+                continue;
+            }
+            s = img->pixels + ((size_t)iy * (size_t)img->width + (size_t)ix) * (size_t)img->bpp;
+            out[0] = s[0];
+            out[1] = s[1];
+            out[2] = s[2];
+            out[3] = img->format == M3G_RGBA ? s[3] : 255;
+        }
+    }
+    return m3g_gl_draw_pixels(g, g->pixels, x0, y0, x1 - x0, y1 - y0);
+}
+
+m3g_status m3g_gl_clear(m3g_graphics3d *g, m3g_background *b)
+{
+    const m3g_gl *gl = &g->gl;
+    GLbitfield mask = 0;
+    GLfloat c[4] = {0, 0, 0, 0};
+    m3g_status st = M3G_OK;
+    if (!b || b->color_clear) {
+        if (b)
+            color4(b->color, 1.0f, c);
+        gl->glClearColor(c[0], c[1], c[2], c[3]);
+        mask |= GL_COLOR_BUFFER_BIT;
+    }
+    if (g->depth_enabled && (!b || b->depth_clear)) {
+        gl->glClearDepthf(1.0f);
+        mask |= GL_DEPTH_BUFFER_BIT;
+    }
+    gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    gl->glDepthMask(GL_TRUE);
+    set_viewport(g);
+    if (mask)
+        gl->glClear(mask);
+    if (b && b->color_clear && b->image)
+        st = draw_background_image(g, b);
+    set_viewport(g);
+    return st;
+}
+
+/* --- textures ---------------------------------------------------------------------- */
+
+static GLenum image_format(int format)
+{
+    switch (format) {
+    case M3G_IMAGE2D_ALPHA: return GL_ALPHA;
+    case M3G_LUMINANCE: return GL_LUMINANCE;
+    case M3G_LUMINANCE_ALPHA: return GL_LUMINANCE_ALPHA;
+    case M3G_RGB: return GL_RGB;
+    default: return GL_RGBA;
+    }
+}
+
+/* The GL texture holding `img`, uploaded (again) when its pixels changed.
+ * The slot keeps a reference, so the address cannot be reused meanwhile. */
+static m3g_status texture_for(m3g_graphics3d *g, m3g_image2d *img, GLuint *name)
+{
+    const m3g_gl *gl = &g->gl;
+    m3g_texture_slot *slot = NULL;
+    GLenum fmt = image_format(img->format);
+    int i;
+    for (i = 0; i < g->texture_count; i++)
+        if (g->textures[i].image == img)
+            slot = &g->textures[i];
+    if (!slot) {
+        m3g_status st = m3g_render_reserve((void **)&g->textures, &g->texture_capacity,
+                                           g->texture_count, sizeof *g->textures);
+        if (st != M3G_OK)
+            return st;
+        slot = &g->textures[g->texture_count];
+        gl->glGenTextures(1, &slot->name);
+        if (!slot->name)
+            return M3G_NO_MEMORY;
+        g->texture_count++;
+        slot->image = (m3g_image2d *)m3g_object_ref((m3g_object *)img);
+        slot->version = img->version - 1; /* forces the upload */
+    }
+    gl->glBindTexture(GL_TEXTURE_2D, slot->name);
+    if (slot->version != img->version) {
+        /* Texture2D images are powers of two already; a sprite's image may
+         * not be (ES 1.1 has no NPOT textures): it goes in the corner of
+         * power-of-two storage, without mipmaps (sprites use none). */
+        slot->width = pot(img->width);
+        slot->height = pot(img->height);
+        if (slot->width == img->width && slot->height == img->height) {
+            gl->glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+            gl->glTexImage2D(GL_TEXTURE_2D, 0, (GLint)fmt, img->width, img->height, 0, fmt,
+                             GL_UNSIGNED_BYTE, img->pixels);
+        } else {
+            gl->glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_FALSE);
+            gl->glTexImage2D(GL_TEXTURE_2D, 0, (GLint)fmt, slot->width, slot->height, 0, fmt,
+                             GL_UNSIGNED_BYTE, NULL);
+            gl->glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, img->width, img->height, fmt,
+                                GL_UNSIGNED_BYTE, img->pixels);
+        }
+        if (gl->glGetError() == GL_OUT_OF_MEMORY)
+            return M3G_NO_MEMORY;
+        slot->version = img->version;
+    }
+    *name = slot->name;
+    return M3G_OK;
+}
+
+void m3g_gl_release_textures(m3g_graphics3d *g, int all)
+{
+    int i = 0;
+    while (i < g->texture_count) {
+        m3g_texture_slot *s = &g->textures[i];
+        if (all || m3g_object_get_ref_count((m3g_object *)s->image) == 1) {
+            if (g->backend_state && !all)
+                g->gl.glDeleteTextures(1, &s->name);
+            m3g_object_unref((m3g_object *)s->image);
+            *s = g->textures[--g->texture_count];
+        } else {
+            i++;
+        }
+    }
+}
+
+static GLenum texture_function(int blending)
+{
+    switch (blending) {
+    case M3G_FUNC_ADD: return GL_ADD;
+    case M3G_FUNC_BLEND: return GL_BLEND;
+    case M3G_FUNC_DECAL: return GL_DECAL;
+    case M3G_FUNC_REPLACE: return GL_REPLACE;
+    default: return GL_MODULATE;
+    }
+}
+
+static GLint min_filter(const m3g_texture2d *t)
+{
+    int lin = t->image_filter == M3G_FILTER_LINEAR;
+    switch (t->level_filter) {
+    case M3G_FILTER_LINEAR: return lin ? GL_LINEAR_MIPMAP_LINEAR : GL_NEAREST_MIPMAP_LINEAR;
+    case M3G_FILTER_NEAREST: return lin ? GL_LINEAR_MIPMAP_NEAREST : GL_NEAREST_MIPMAP_NEAREST;
+    default: return lin ? GL_LINEAR : GL_NEAREST;
+    }
+}
+
+/* Unit u: the texture of the appearance with its coordinates, or off. */
+static m3g_status set_texture_unit(m3g_graphics3d *g, int u, const m3g_texture2d *t,
+                                   const float *coords, int comps)
+{
+    const m3g_gl *gl = &g->gl;
+    gl->glActiveTexture(GL_TEXTURE0 + u);
+    gl->glClientActiveTexture(GL_TEXTURE0 + u);
+    if (t && coords) {
+        GLuint name;
+        GLfloat blend[4];
+        m3g_transform m;
+        m3g_status st = texture_for(g, t->image, &name);
+        if (st != M3G_OK)
+            return st;
+        gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter(t));
+        gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER,
+                            t->image_filter == M3G_FILTER_LINEAR ? GL_LINEAR : GL_NEAREST);
+        gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S,
+                            t->wrap_s == M3G_WRAP_CLAMP ? GL_CLAMP_TO_EDGE : GL_REPEAT);
+        gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T,
+                            t->wrap_t == M3G_WRAP_CLAMP ? GL_CLAMP_TO_EDGE : GL_REPEAT);
+        gl->glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, (GLint)texture_function(t->blending));
+        color4(t->blend_color | 0xFF000000u, 1.0f, blend);
+        gl->glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, blend);
+        /* the Texture2D's own transform maps the coordinates (spec) */
+        m3g_transformable_composite(&t->transformable, &m);
+        gl->glMatrixMode(GL_TEXTURE);
+        gl->glLoadMatrixf(m.m);
+        gl->glMatrixMode(GL_MODELVIEW);
+        gl->glEnable(GL_TEXTURE_2D);
+        gl->glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+        gl->glTexCoordPointer(comps, GL_FLOAT, 0, coords);
+    } else {
+        gl->glDisable(GL_TEXTURE_2D);
+        gl->glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    }
+    return M3G_OK;
+}
+
+/* --- appearance ---------------------------------------------------------------------- */
+
+static void set_compositing(m3g_graphics3d *g, const m3g_compositing_mode *cm)
+{
+    const m3g_gl *gl = &g->gl;
+    int blending = cm ? cm->blending : M3G_REPLACE;
+    float threshold = cm ? cm->alpha_threshold : 0.0f;
+    int depth_test = cm ? cm->depth_test : 1, depth_write = cm ? cm->depth_write : 1;
+    int color_write = cm ? cm->color_write : 1, alpha_write = cm ? cm->alpha_write : 1;
+    switch (blending) {
+    case M3G_COMPOSITING_MODE_ALPHA:
+        gl->glEnable(GL_BLEND);
+        gl->glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        break;
+    case M3G_ALPHA_ADD:
+        gl->glEnable(GL_BLEND);
+        gl->glBlendFunc(GL_SRC_ALPHA, GL_ONE);
+        break;
+    case M3G_MODULATE:
+        gl->glEnable(GL_BLEND);
+        gl->glBlendFunc(GL_DST_COLOR, GL_ZERO);
+        break;
+    case M3G_MODULATE_X2:
+        gl->glEnable(GL_BLEND);
+        gl->glBlendFunc(GL_DST_COLOR, GL_SRC_COLOR);
+        break;
+    default:
+        gl->glDisable(GL_BLEND);
+        break;
+    }
+    if (threshold > 0.0f) {
+        gl->glEnable(GL_ALPHA_TEST);
+        gl->glAlphaFunc(GL_GEQUAL, threshold);
+    } else {
+        gl->glDisable(GL_ALPHA_TEST);
+    }
+    if (g->depth_enabled) {
+        /* a disabled depth test still writes depth in M3G: GL_ALWAYS */
+        gl->glEnable(GL_DEPTH_TEST);
+        gl->glDepthFunc(depth_test ? GL_LEQUAL : GL_ALWAYS);
+        gl->glDepthMask(depth_write ? GL_TRUE : GL_FALSE);
+    } else {
+        gl->glDisable(GL_DEPTH_TEST);
+        gl->glDepthMask(GL_FALSE);
+    }
+    if (cm && (cm->depth_offset_factor != 0.0f || cm->depth_offset_units != 0.0f)) {
+        gl->glEnable(GL_POLYGON_OFFSET_FILL);
+        gl->glPolygonOffset(cm->depth_offset_factor, cm->depth_offset_units);
+    } else {
+        gl->glDisable(GL_POLYGON_OFFSET_FILL);
+    }
+    gl->glColorMask(color_write, color_write, color_write, alpha_write);
+}
+
+static void set_polygon_mode(m3g_graphics3d *g, const m3g_polygon_mode *pm)
+{
+    const m3g_gl *gl = &g->gl;
+    int culling = pm ? pm->culling : M3G_CULL_BACK;
+    if (culling == M3G_CULL_NONE) {
+        gl->glDisable(GL_CULL_FACE);
+    } else {
+        gl->glEnable(GL_CULL_FACE);
+        gl->glCullFace(culling == M3G_CULL_FRONT ? GL_FRONT : GL_BACK);
+    }
+    gl->glFrontFace(pm && pm->winding == M3G_WINDING_CW ? GL_CW : GL_CCW);
+    gl->glShadeModel(pm && pm->shading == M3G_SHADE_FLAT ? GL_FLAT : GL_SMOOTH);
+    gl->glLightModelf(GL_LIGHT_MODEL_TWO_SIDE, pm && pm->two_sided_lighting ? 1.0f : 0.0f);
+    gl->glHint(GL_PERSPECTIVE_CORRECTION_HINT,
+               !pm || pm->perspective_correction ? GL_NICEST : GL_FASTEST);
+}
+
+static void set_fog(m3g_graphics3d *g, const m3g_fog *f)
+{
+    const m3g_gl *gl = &g->gl;
+    GLfloat c[4];
+    if (!f) {
+        gl->glDisable(GL_FOG);
+        return;
+    }
+    gl->glEnable(GL_FOG);
+    color4(f->color | 0xFF000000u, 1.0f, c);
+    gl->glFogfv(GL_FOG_COLOR, c);
+    if (f->mode == M3G_FOG_LINEAR) {
+        gl->glFogf(GL_FOG_MODE, (GLfloat)GL_LINEAR);
+        gl->glFogf(GL_FOG_START, f->near_distance);
+        gl->glFogf(GL_FOG_END, f->far_distance);
+    } else {
+        gl->glFogf(GL_FOG_MODE, (GLfloat)GL_EXP);
+        gl->glFogf(GL_FOG_DENSITY, f->density);
+    }
+}
+
+/* Lights: the first M3G_MAX_LIGHTS whose scope meets the mesh's. Positions
+ * are given in world space through the view matrix. */
+static void set_lights(m3g_graphics3d *g, const m3g_render_view *view, int32_t scope)
+{
+    const m3g_gl *gl = &g->gl;
+    static const GLfloat black[4] = {0, 0, 0, 1};
+    static const GLfloat origin[4] = {0, 0, 0, 1};
+    static const GLfloat backward[4] = {0, 0, 1, 0}; /* towards a light shining down -Z */
+    static const GLfloat forward[3] = {0, 0, -1};
+    int used = 0, i;
+    gl->glMatrixMode(GL_MODELVIEW);
+    for (i = 0; i < view->light_count && used < M3G_MAX_LIGHTS; i++) {
+        const m3g_light *l = view->lights[i].light;
+        GLenum id = GL_LIGHT0 + (GLenum)used;
+        GLfloat c[4];
+        m3g_transform m = view->view;
+        if (!l || (l->node.scope & scope) == 0)
+            continue;
+        used++;
+        m3g_transform_post_multiply(&m, &view->lights[i].transform);
+        gl->glLoadMatrixf(m.m);
+        color4(l->color | 0xFF000000u, 1.0f, c);
+        c[0] *= l->intensity;
+        c[1] *= l->intensity;
+        c[2] *= l->intensity;
+        gl->glEnable(id);
+        if (l->mode == M3G_LIGHT_AMBIENT) {
+            gl->glLightfv(id, GL_AMBIENT, c);
+            gl->glLightfv(id, GL_DIFFUSE, black);
+            gl->glLightfv(id, GL_SPECULAR, black);
+        } else {
+            gl->glLightfv(id, GL_AMBIENT, black);
+            gl->glLightfv(id, GL_DIFFUSE, c);
+            gl->glLightfv(id, GL_SPECULAR, c);
+        }
+        gl->glLightfv(id, GL_POSITION, l->mode == M3G_DIRECTIONAL ? backward : origin);
+        gl->glLightfv(id, GL_SPOT_DIRECTION, forward);
+        gl->glLightf(id, GL_SPOT_CUTOFF, l->mode == M3G_SPOT ? l->spot_angle : 180.0f);
+        gl->glLightf(id, GL_SPOT_EXPONENT, l->mode == M3G_SPOT ? l->spot_exponent : 0.0f);
+        if (l->mode == M3G_OMNI || l->mode == M3G_SPOT) {
+            gl->glLightf(id, GL_CONSTANT_ATTENUATION, l->attenuation[0]);
+            gl->glLightf(id, GL_LINEAR_ATTENUATION, l->attenuation[1]);
+            gl->glLightf(id, GL_QUADRATIC_ATTENUATION, l->attenuation[2]);
+        } else {
+            gl->glLightf(id, GL_CONSTANT_ATTENUATION, 1.0f);
+            gl->glLightf(id, GL_LINEAR_ATTENUATION, 0.0f);
+            gl->glLightf(id, GL_QUADRATIC_ATTENUATION, 0.0f);
+        }
+    }
+    for (i = used; i < M3G_MAX_LIGHTS; i++)
+        gl->glDisable(GL_LIGHT0 + (GLenum)i);
+}
+
+static void set_material(m3g_graphics3d *g, const m3g_material *m, float alpha)
+{
+    const m3g_gl *gl = &g->gl;
+    GLfloat c[4];
+    color4(m->ambient | 0xFF000000u, 1.0f, c);
+    gl->glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, c);
+    color4(m->diffuse, alpha, c);
+    gl->glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, c);
+    color4(m->emissive | 0xFF000000u, 1.0f, c);
+    gl->glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, c);
+    color4(m->specular | 0xFF000000u, 1.0f, c);
+    gl->glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, c);
+    gl->glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m->shininess);
+    if (m->vertex_color_tracking)
+        gl->glEnable(GL_COLOR_MATERIAL); /* ES 1.1: ambient and diffuse follow the colour */
+    else
+        gl->glDisable(GL_COLOR_MATERIAL);
+}
+
+/* --- drawing -------------------------------------------------------------------------- */
+
+m3g_status m3g_gl_draw_submesh(m3g_graphics3d *g, const m3g_render_view *view,
+                               const m3g_mesh_vertices *v, const m3g_index_buffer *ib, const m3g_appearance *ap,
+                               const m3g_transform *model, float alpha, int32_t scope)
+{
+    const m3g_gl *gl = &g->gl;
+    m3g_transform mv;
+    m3g_status st;
+    int u, s, offset;
+
+    if (!v->positions)
+        return M3G_INVALID_OPERATION; /* nothing to draw with */
+    if (ib->strip_index_count > 0 && ib->max_index >= v->vertex_count)
+        return M3G_INVALID_OPERATION;
+
+    set_compositing(g, ap->compositing_mode);
+    set_polygon_mode(g, ap->polygon_mode);
+    set_fog(g, ap->fog);
+
+    gl->glMatrixMode(GL_PROJECTION);
+    gl->glLoadMatrixf(view->projection.m);
+    if (ap->material) {
+        gl->glEnable(GL_LIGHTING);
+        set_lights(g, view, scope);
+        set_material(g, ap->material, alpha);
+    } else {
+        gl->glDisable(GL_LIGHTING);
+        gl->glDisable(GL_COLOR_MATERIAL);
+    }
+    mv = view->view;
+    m3g_transform_post_multiply(&mv, model);
+    gl->glMatrixMode(GL_MODELVIEW);
+    gl->glLoadMatrixf(mv.m);
+
+    gl->glVertexPointer(3, GL_FLOAT, 0, v->positions);
+    if (v->normals && ap->material) {
+        gl->glEnableClientState(GL_NORMAL_ARRAY);
+        gl->glNormalPointer(GL_FLOAT, 0, v->normals);
+    } else {
+        gl->glDisableClientState(GL_NORMAL_ARRAY);
+    }
+    if (v->colors) {
+        const float *colors = v->colors;
+        if (alpha < 1.0f) {
+            /* the alpha factor scales every vertex alpha */
+            int i, n = v->vertex_count;
+            st = m3g_vertex_cache_reserve(&g->colors, &g->colors_cap, 4 * n);
+            if (st != M3G_OK)
+                return st;
+            for (i = 0; i < 4 * n; i++)
+                g->colors[i] = (i & 3) == 3 ? v->colors[i] * alpha : v->colors[i];
+            colors = g->colors;
+        }
+        gl->glEnableClientState(GL_COLOR_ARRAY);
+        gl->glColorPointer(4, GL_FLOAT, 0, colors);
+    } else {
+        gl->glDisableClientState(GL_COLOR_ARRAY);
+        gl->glColor4f(v->default_color[0], v->default_color[1], v->default_color[2],
+                      v->default_color[3] * alpha);
+    }
+    for (u = 0; u < M3G_NUM_TEXTURE_UNITS; u++) {
+        st = set_texture_unit(g, u, ap->textures[u], v->tex_coords[u], v->tex_coord_components[u]);
+        if (st != M3G_OK)
+            return st;
+    }
+
+    for (s = 0, offset = 0; s < ib->strip_count; offset += ib->strip_lengths[s++]) {
+        if (ib->indices)
+            gl->glDrawElements(GL_TRIANGLE_STRIP, ib->strip_lengths[s], GL_UNSIGNED_SHORT,
+                               ib->indices + offset);
+        else
+            gl->glDrawArrays(GL_TRIANGLE_STRIP, ib->first_index + offset, ib->strip_lengths[s]);
+    }
+    return gl->glGetError() == GL_OUT_OF_MEMORY ? M3G_NO_MEMORY : M3G_OK;
+}
+
+/* --- sprites ---------------------------------------------------------------------------- */
+
+static void mat_vec4(const m3g_transform *t, const float v[4], float out[4])
+{
+    int r;
+    for (r = 0; r < 4; r++)
+        out[r] = t->m[r] * v[0] + t->m[4 + r] * v[1] + t->m[8 + r] * v[2] + t->m[12 + r] * v[3];
+}
+
+/*
+ * A Sprite3D: a screen-aligned quad centred on its projected origin, drawn
+ * from clip-space corners with identity matrices. Scaled: one local unit
+ * wide and high (its axes' lengths in eye space), so it shrinks with
+ * distance; unscaled: the crop rectangle's size in pixels. Only the part of
+ * the crop rectangle inside the image is drawn; negative sizes mirror.
+ */
+static m3g_status draw_sprite(m3g_graphics3d *g, const m3g_render_view *view,
+                              const m3g_render_item *item)
+{
+    const m3g_gl *gl = &g->gl;
+    const m3g_sprite3d *sp = (const m3g_sprite3d *)item->node;
+    const m3g_image2d *img = (const m3g_image2d *)sp->image;
+    const m3g_appearance *ap = item->appearance;
+    static const float o4[4] = {0, 0, 0, 1}, x4[4] = {1, 0, 0, 0}, y4[4] = {0, 1, 0, 0};
+    float eye[4], ex[4], ey[4], clip[4], corners[16], tex[8];
+    float half_w, half_h; /* in eye units (scaled) or NDC (unscaled) */
+    /* the crop rectangle, normalised, and its part inside the image */
+    int cx = sp->crop[0], cy = sp->crop[1], cw = sp->crop[2], ch = sp->crop[3];
+    int x0 = cw >= 0 ? cx : cx + cw, x1 = cw >= 0 ? cx + cw : cx;
+    int y0 = ch >= 0 ? cy : cy + ch, y1 = ch >= 0 ? cy + ch : cy;
+    int ix0 = x0 < 0 ? 0 : x0, ix1 = x1 > img->width ? img->width : x1;
+    int iy0 = y0 < 0 ? 0 : y0, iy1 = y1 > img->height ? img->height : y1;
+    float fx0, fx1, fy0, fy1; /* the visible part as fractions of the quad, left to right, top down */
+    m3g_transform mv = view->view;
+    GLuint name;
+    m3g_status st;
+    int i;
+
+    if (ix1 <= ix0 || iy1 <= iy0)
+        return M3G_OK; /* crop and image do not overlap: nothing is drawn */
+    fx0 = (float)(ix0 - x0) / (float)(x1 - x0);
+    fx1 = (float)(ix1 - x0) / (float)(x1 - x0);
+    fy0 = (float)(iy0 - y0) / (float)(y1 - y0);
+    fy1 = (float)(iy1 - y0) / (float)(y1 - y0);
+    if (cw < 0) {
+        float t = 1.0f - fx0;
+        fx0 = 1.0f - fx1;
+        fx1 = t;
+    }
+    if (ch < 0) {
+        float t = 1.0f - fy0;
+        fy0 = 1.0f - fy1;
+        fy1 = t;
+    }
+
+    m3g_transform_post_multiply(&mv, &item->model);
+    mat_vec4(&mv, o4, eye);
+    {
+        /* corner k: (left|right, top|bottom) of the visible part */
+        float fx[2] = {fx0, fx1}, fy[2] = {fy0, fy1};
+        int k;
+        if (sp->scaled) {
+            mat_vec4(&mv, x4, ex);
+            mat_vec4(&mv, y4, ey);
+            half_w = 0.5f * sqrtf(ex[0] * ex[0] + ex[1] * ex[1] + ex[2] * ex[2]);
+            half_h = 0.5f * sqrtf(ey[0] * ey[0] + ey[1] * ey[1] + ey[2] * ey[2]);
+            for (k = 0; k < 4; k++) {
+                float p[4];
+                p[0] = eye[0] + half_w * (2.0f * fx[k & 1] - 1.0f);
+                p[1] = eye[1] - half_h * (2.0f * fy[k >> 1] - 1.0f);
+                p[2] = eye[2];
+                p[3] = eye[3];
+                mat_vec4(&view->projection, p, corners + 4 * k);
+            }
+        } else {
+            mat_vec4(&view->projection, eye, clip);
+            /* NDC spans 2 over the viewport's pixels */
+            half_w = (float)(x1 - x0) / (float)g->viewport[2];
+            half_h = (float)(y1 - y0) / (float)g->viewport[3];
+            for (k = 0; k < 4; k++) {
+                float *c = corners + 4 * k;
+                c[0] = clip[0] + clip[3] * half_w * (2.0f * fx[k & 1] - 1.0f);
+                c[1] = clip[1] - clip[3] * half_h * (2.0f * fy[k >> 1] - 1.0f);
+                c[2] = clip[2];
+                c[3] = clip[3];
+            }
+        }
+        if (eye[2] >= 0.0f && !sp->scaled)
+            return M3G_OK; /* behind the camera */
+        for (k = 0; k < 4; k++) {
+            /* texture space: the visible image rectangle, mirrored as the crop */
+            float s = (float)ix0 + (float)(ix1 - ix0) * (float)(k & 1);
+            float t = (float)iy0 + (float)(iy1 - iy0) * (float)(k >> 1);
+            if (cw < 0)
+                s = (float)(ix0 + ix1) - s;
+            if (ch < 0)
+                t = (float)(iy0 + iy1) - t;
+            tex[2 * k] = s;
+            tex[2 * k + 1] = t;
+        }
+    }
+
+    set_compositing(g, ap->compositing_mode);
+    set_fog(g, ap->fog);
+    gl->glDisable(GL_CULL_FACE);
+    gl->glDisable(GL_LIGHTING);
+    gl->glDisable(GL_COLOR_MATERIAL);
+    gl->glDisableClientState(GL_NORMAL_ARRAY);
+    gl->glDisableClientState(GL_COLOR_ARRAY);
+    gl->glColor4f(1, 1, 1, item->alpha);
+    gl->glMatrixMode(GL_PROJECTION);
+    gl->glLoadIdentity();
+    gl->glMatrixMode(GL_MODELVIEW);
+    gl->glLoadIdentity();
+    gl->glActiveTexture(GL_TEXTURE1);
+    gl->glDisable(GL_TEXTURE_2D);
+    gl->glClientActiveTexture(GL_TEXTURE1);
+    gl->glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl->glActiveTexture(GL_TEXTURE0);
+    gl->glClientActiveTexture(GL_TEXTURE0);
+    st = texture_for(g, (m3g_image2d *)img, &name);
+    if (st != M3G_OK)
+        return st;
+    {
+        /* texel units -> the power-of-two storage's coordinates */
+        const m3g_texture_slot *slot = NULL;
+        for (i = 0; i < g->texture_count; i++)
+            if (g->textures[i].image == img)
+                slot = &g->textures[i];
+        for (i = 0; i < 4; i++) {
+            tex[2 * i] /= (float)slot->width;
+            tex[2 * i + 1] /= (float)slot->height;
+        }
+    }
+    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    gl->glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
+    gl->glMatrixMode(GL_TEXTURE);
+    gl->glLoadIdentity();
+    gl->glMatrixMode(GL_MODELVIEW);
+    gl->glEnable(GL_TEXTURE_2D);
+    gl->glEnableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl->glTexCoordPointer(2, GL_FLOAT, 0, tex);
+    gl->glVertexPointer(4, GL_FLOAT, 0, corners);
+    gl->glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+    return gl->glGetError() == GL_OUT_OF_MEMORY ? M3G_NO_MEMORY : M3G_OK;
+}
+
+m3g_status m3g_gl_draw_item(m3g_graphics3d *g, const m3g_render_view *view,
+                            const m3g_render_item *item)
+{
+    m3g_mesh *m;
+    m3g_mesh_vertices v;
+    m3g_status st;
+    if (item->submesh < 0)
+        return draw_sprite(g, view, item);
+    m = (m3g_mesh *)item->node;
+    st = m3g_mesh_get_vertices(m, M3G_MESH_ALL_VERTEX_DATA, &v);
+    if (st != M3G_OK)
+        return st;
+    return m3g_gl_draw_submesh(g, view, &v, m->submeshes[item->submesh], item->appearance,
+                               &item->model, item->alpha, item->node->scope);
+}

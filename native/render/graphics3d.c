@@ -1,0 +1,598 @@
+/* graphics3d.c - Graphics3D: targets, viewport, camera and lights, and the
+ * three render calls (spec semantics 7). */
+#include "render_internal.h"
+
+#define M3G_HINT_MASK (M3G_ANTIALIAS | M3G_DITHER | M3G_TRUE_COLOR | M3G_OVERWRITE)
+
+static const m3g_backend_ops *const backends[] = {
+#ifdef M3G_HAVE_OSMESA
+    &m3g_backend_osmesa,
+#endif
+#ifdef M3G_HAVE_EGL
+    &m3g_backend_egl,
+#endif
+    NULL};
+
+static const m3g_backend_ops *find_backend(m3g_backend id)
+{
+    int i;
+    for (i = 0; backends[i]; i++)
+        if (id == M3G_BACKEND_DEFAULT || backends[i]->id == id)
+            return backends[i];
+    return NULL;
+}
+
+int m3g_backend_is_built(m3g_backend backend)
+{
+    return backend != M3G_BACKEND_DEFAULT && find_backend(backend) != NULL;
+}
+
+void m3g_graphics3d_get_properties(m3g_graphics3d_properties *p)
+{
+    if (!p)
+        return;
+    p->support_antialiasing = 0;
+    p->support_true_color = 1;
+    p->support_dithering = 1;
+    p->support_mipmapping = 1;
+    p->support_perspective_correction = 1;
+    p->support_local_camera_lighting = 0; /* OpenGL ES 1.1 has no local viewer */
+    p->max_lights = M3G_MAX_LIGHTS;
+    p->max_viewport_width = M3G_MAX_VIEWPORT_DIMENSION;
+    p->max_viewport_height = M3G_MAX_VIEWPORT_DIMENSION;
+    p->max_viewport_dimension = M3G_MAX_VIEWPORT_DIMENSION;
+    p->max_texture_dimension = M3G_MAX_TEXTURE_DIMENSION;
+    p->max_sprite_crop_dimension = M3G_MAX_SPRITE_CROP_DIMENSION;
+    p->max_transforms_per_vertex = M3G_MAX_TRANSFORMS_PER_VERTEX;
+    p->num_texture_units = M3G_NUM_TEXTURE_UNITS;
+}
+
+m3g_status m3g_graphics3d_create(m3g_backend backend, m3g_graphics3d **out)
+{
+    m3g_graphics3d *g;
+    const m3g_backend_ops *ops;
+    m3g_status st;
+    if (!out)
+        return M3G_NULL_POINTER;
+    *out = NULL;
+    if (backend != M3G_BACKEND_DEFAULT && backend != M3G_BACKEND_OSMESA &&
+        backend != M3G_BACKEND_EGL)
+        return M3G_INVALID_VALUE;
+    ops = find_backend(backend);
+    if (!ops)
+        return M3G_INVALID_OPERATION;
+    g = (m3g_graphics3d *)m3g_alloc(sizeof *g);
+    if (!g)
+        return M3G_NO_MEMORY;
+    g->backend = ops;
+    g->depth_near = 0.0f;
+    g->depth_far = 1.0f;
+    g->viewport[2] = g->viewport[3] = 1;
+    m3g_transform_set_identity(&g->camera_transform);
+    st = ops->open(&g->backend_state);
+    if (st == M3G_OK)
+        st = m3g_gl_load(&g->gl, ops->lookup, NULL);
+    if (st != M3G_OK) {
+        m3g_graphics3d_destroy(g);
+        return st;
+    }
+    *out = g;
+    return M3G_OK;
+}
+
+static void unbind(m3g_graphics3d *g)
+{
+    if (g->target_kind != M3G_TARGET_NONE)
+        g->backend->end(g->backend_state);
+    m3g_object_unref((m3g_object *)g->target_image);
+    g->target_image = NULL;
+    g->target_pixels = NULL;
+    g->target_kind = M3G_TARGET_NONE;
+}
+
+void m3g_graphics3d_destroy(m3g_graphics3d *g)
+{
+    if (!g)
+        return;
+    unbind(g);
+    m3g_gl_release_textures(g, 1);
+    m3g_graphics3d_set_camera(g, NULL, NULL);
+    m3g_graphics3d_reset_lights(g);
+    if (g->backend_state)
+        g->backend->close(g->backend_state);
+    m3g_free_array(g->lights, (size_t)g->light_capacity, sizeof *g->lights);
+    m3g_free_array(g->items, (size_t)g->item_capacity, sizeof *g->items);
+    m3g_free_array(g->world_lights, (size_t)g->world_light_capacity, sizeof *g->world_lights);
+    m3g_free_array(g->textures, (size_t)g->texture_capacity, sizeof *g->textures);
+    m3g_vertex_cache_free(&g->immediate);
+    m3g_free_array(g->colors, (size_t)g->colors_cap, sizeof(float));
+    m3g_free(g->readback, g->readback_size);
+    m3g_free(g->pixels, g->pixels_size);
+    m3g_free(g, sizeof *g);
+}
+
+m3g_backend m3g_graphics3d_get_backend(const m3g_graphics3d *g)
+{
+    return g->backend->id;
+}
+
+/* --- targets ------------------------------------------------------------------- */
+
+/* Makes `*buf` hold at least `size` bytes (contents not kept). */
+static m3g_status reserve_bytes(uint8_t **buf, size_t *have, size_t size)
+{
+    uint8_t *p;
+    if (*have >= size)
+        return M3G_OK;
+    p = (uint8_t *)m3g_alloc(size);
+    if (!p)
+        return M3G_NO_MEMORY;
+    m3g_free(*buf, *have);
+    *buf = p;
+    *have = size;
+    return M3G_OK;
+}
+
+/* The target's pixels inside the clip rectangle as RGBA rows, top down. */
+static void target_to_rgba(const m3g_graphics3d *g, uint8_t *out)
+{
+    int x, y;
+    for (y = 0; y < g->clip_height; y++) {
+        for (x = 0; x < g->clip_width; x++, out += 4) {
+            int tx = g->clip_x + x, ty = g->clip_y + y;
+            if (g->target_kind == M3G_TARGET_IMAGE) {
+                const m3g_image2d *img = g->target_image;
+                const uint8_t *s = img->pixels + ((size_t)ty * (size_t)img->width + (size_t)tx) *
+                                                     (size_t)img->bpp;
+                out[0] = s[0];
+                out[1] = s[1];
+                out[2] = s[2];
+                out[3] = img->format == M3G_RGBA ? s[3] : 255;
+            } else {
+                uint32_t c = g->target_pixels[(size_t)ty * (size_t)g->target_stride + (size_t)tx];
+                out[0] = (uint8_t)(c >> 16);
+                out[1] = (uint8_t)(c >> 8);
+                out[2] = (uint8_t)c;
+                out[3] = (uint8_t)(c >> 24);
+            }
+        }
+    }
+}
+
+/* g->readback (GL rows, bottom up) into the target. */
+static void rgba_to_target(m3g_graphics3d *g)
+{
+    int x, y;
+    for (y = 0; y < g->clip_height; y++) {
+        const uint8_t *s = g->readback + (size_t)(g->clip_height - 1 - y) * (size_t)g->clip_width * 4;
+        int ty = g->clip_y + y;
+        for (x = 0; x < g->clip_width; x++, s += 4) {
+            int tx = g->clip_x + x;
+            if (g->target_kind == M3G_TARGET_IMAGE) {
+                m3g_image2d *img = g->target_image;
+                uint8_t *d = img->pixels + ((size_t)ty * (size_t)img->width + (size_t)tx) *
+                                               (size_t)img->bpp;
+                d[0] = s[0];
+                d[1] = s[1];
+                d[2] = s[2];
+                if (img->format == M3G_RGBA)
+                    d[3] = s[3];
+            } else {
+                g->target_pixels[(size_t)ty * (size_t)g->target_stride + (size_t)tx] =
+                    ((uint32_t)s[3] << 24) | ((uint32_t)s[0] << 16) | ((uint32_t)s[1] << 8) |
+                    (uint32_t)s[2];
+            }
+        }
+    }
+    if (g->target_kind == M3G_TARGET_IMAGE)
+        g->target_image->version++;
+}
+
+/* The common part of both binds, once the target fields are set. */
+static m3g_status bind(m3g_graphics3d *g, int depth_buffer, int hints)
+{
+    size_t bytes = (size_t)g->clip_width * (size_t)g->clip_height * 4;
+    m3g_status st = reserve_bytes(&g->readback, &g->readback_size, bytes);
+    if (st == M3G_OK && !(hints & M3G_OVERWRITE))
+        st = reserve_bytes(&g->pixels, &g->pixels_size, bytes);
+    if (st == M3G_OK)
+        st = g->backend->begin(g->backend_state, g->clip_width, g->clip_height);
+    if (st != M3G_OK) {
+        m3g_object_unref((m3g_object *)g->target_image);
+        g->target_image = NULL;
+        g->target_pixels = NULL;
+        g->target_kind = M3G_TARGET_NONE;
+        return st;
+    }
+    g->depth_enabled = depth_buffer != 0;
+    g->hints = hints;
+    g->viewport[0] = g->clip_x;
+    g->viewport[1] = g->clip_y;
+    g->viewport[2] = g->clip_width;
+    g->viewport[3] = g->clip_height;
+    m3g_gl_begin_frame(g);
+    /* the depth buffer starts at "far"; the colour starts as the target */
+    g->gl.glDepthMask(GL_TRUE);
+    g->gl.glClearDepthf(1.0f);
+    g->gl.glClear(GL_DEPTH_BUFFER_BIT);
+    if (!(hints & M3G_OVERWRITE)) {
+        target_to_rgba(g, g->pixels);
+        st = m3g_gl_draw_pixels(g, g->pixels, 0, 0, g->clip_width, g->clip_height);
+        if (st != M3G_OK) {
+            unbind(g);
+            return st;
+        }
+    }
+    return M3G_OK;
+}
+
+m3g_status m3g_graphics3d_bind_image(m3g_graphics3d *g, m3g_image2d *image, int depth_buffer,
+                                     int hints)
+{
+    if (!image)
+        return M3G_NULL_POINTER;
+    if (g->target_kind != M3G_TARGET_NONE)
+        return M3G_INVALID_OPERATION;
+    if (!m3g_as_image2d((m3g_object *)image) || (hints & ~M3G_HINT_MASK) || !image->is_mutable ||
+        (image->format != M3G_RGB && image->format != M3G_RGBA) ||
+        image->width > M3G_MAX_VIEWPORT_DIMENSION || image->height > M3G_MAX_VIEWPORT_DIMENSION)
+        return M3G_INVALID_VALUE;
+    g->target_kind = M3G_TARGET_IMAGE;
+    g->target_image = (m3g_image2d *)m3g_object_ref((m3g_object *)image);
+    g->target_width = image->width;
+    g->target_height = image->height;
+    g->clip_x = g->clip_y = 0;
+    g->clip_width = image->width;
+    g->clip_height = image->height;
+    return bind(g, depth_buffer, hints);
+}
+
+m3g_status m3g_graphics3d_bind_pixels(m3g_graphics3d *g, uint32_t *pixels, int width, int height,
+                                      int stride, int clip_x, int clip_y, int clip_width,
+                                      int clip_height, int depth_buffer, int hints)
+{
+    int64_t x0, y0, x1, y1;
+    if (!pixels)
+        return M3G_NULL_POINTER;
+    if (g->target_kind != M3G_TARGET_NONE)
+        return M3G_INVALID_OPERATION;
+    if (width < 1 || height < 1 || stride < width || (hints & ~M3G_HINT_MASK))
+        return M3G_INVALID_VALUE;
+    /* the clip rectangle, clipped to the target (64-bit: no overflow) */
+    x0 = clip_x > 0 ? clip_x : 0;
+    y0 = clip_y > 0 ? clip_y : 0;
+    x1 = (int64_t)clip_x + clip_width;
+    y1 = (int64_t)clip_y + clip_height;
+    if (x1 > width)
+        x1 = width;
+    if (y1 > height)
+        y1 = height;
+    if (clip_width <= 0 || clip_height <= 0 || x1 <= x0 || y1 <= y0 ||
+        x1 - x0 > M3G_MAX_VIEWPORT_DIMENSION || y1 - y0 > M3G_MAX_VIEWPORT_DIMENSION)
+        return M3G_INVALID_VALUE;
+    g->target_kind = M3G_TARGET_PIXELS;
+    g->target_pixels = pixels;
+    g->target_width = width;
+    g->target_height = height;
+    g->target_stride = stride;
+    g->clip_x = (int)x0;
+    g->clip_y = (int)y0;
+    g->clip_width = (int)(x1 - x0);
+    g->clip_height = (int)(y1 - y0);
+    return bind(g, depth_buffer, hints);
+}
+
+m3g_status m3g_graphics3d_release_target(m3g_graphics3d *g)
+{
+    m3g_status st;
+    if (g->target_kind == M3G_TARGET_NONE)
+        return M3G_OK;
+    st = m3g_gl_read_surface(g);
+    if (st == M3G_OK)
+        rgba_to_target(g);
+    m3g_gl_release_textures(g, 0);
+    unbind(g);
+    return st;
+}
+
+m3g_image2d *m3g_graphics3d_get_target_image(const m3g_graphics3d *g)
+{
+    return g->target_image;
+}
+
+int m3g_graphics3d_has_target(const m3g_graphics3d *g)
+{
+    return g->target_kind != M3G_TARGET_NONE;
+}
+
+int m3g_graphics3d_is_depth_buffer_enabled(const m3g_graphics3d *g)
+{
+    return g->depth_enabled;
+}
+
+int m3g_graphics3d_get_hints(const m3g_graphics3d *g)
+{
+    return g->hints;
+}
+
+/* --- viewport and depth range ----------------------------------------------------- */
+
+m3g_status m3g_graphics3d_set_viewport(m3g_graphics3d *g, int x, int y, int width, int height)
+{
+    if (width <= 0 || height <= 0 || width > M3G_MAX_VIEWPORT_DIMENSION ||
+        height > M3G_MAX_VIEWPORT_DIMENSION)
+        return M3G_INVALID_VALUE;
+    g->viewport[0] = x;
+    g->viewport[1] = y;
+    g->viewport[2] = width;
+    g->viewport[3] = height;
+    return M3G_OK;
+}
+
+int m3g_graphics3d_get_viewport_x(const m3g_graphics3d *g) { return g->viewport[0]; }
+int m3g_graphics3d_get_viewport_y(const m3g_graphics3d *g) { return g->viewport[1]; }
+int m3g_graphics3d_get_viewport_width(const m3g_graphics3d *g) { return g->viewport[2]; }
+int m3g_graphics3d_get_viewport_height(const m3g_graphics3d *g) { return g->viewport[3]; }
+
+m3g_status m3g_graphics3d_set_depth_range(m3g_graphics3d *g, float near_value, float far_value)
+{
+    /* written so that NaN fails too */
+    if (!(near_value >= 0.0f && near_value <= 1.0f && far_value >= 0.0f && far_value <= 1.0f))
+        return M3G_INVALID_VALUE;
+    g->depth_near = near_value;
+    g->depth_far = far_value;
+    return M3G_OK;
+}
+
+float m3g_graphics3d_get_depth_range_near(const m3g_graphics3d *g) { return g->depth_near; }
+float m3g_graphics3d_get_depth_range_far(const m3g_graphics3d *g) { return g->depth_far; }
+
+/* --- camera and lights --------------------------------------------------------------- */
+
+m3g_status m3g_graphics3d_set_camera(m3g_graphics3d *g, m3g_camera *camera,
+                                     const m3g_transform *transform)
+{
+    m3g_transform t;
+    if (camera && !m3g_as_camera((m3g_object *)camera))
+        return M3G_INVALID_VALUE;
+    if (transform)
+        t = *transform;
+    else
+        m3g_transform_set_identity(&t);
+    if (camera) {
+        m3g_transform inv = t;
+        if (m3g_transform_invert(&inv) != M3G_OK)
+            return M3G_ARITHMETIC;
+        m3g_object_ref((m3g_object *)camera);
+    }
+    m3g_object_unref((m3g_object *)g->camera);
+    g->camera = camera;
+    g->camera_transform = t;
+    return M3G_OK;
+}
+
+m3g_camera *m3g_graphics3d_get_camera(const m3g_graphics3d *g, m3g_transform *transform)
+{
+    if (transform && g->camera)
+        *transform = g->camera_transform;
+    return g->camera;
+}
+
+static void set_light_slot(m3g_render_light *slot, m3g_light *light, const m3g_transform *t)
+{
+    m3g_object_ref((m3g_object *)light);
+    m3g_object_unref((m3g_object *)slot->light);
+    slot->light = light;
+    if (t)
+        slot->transform = *t;
+    else
+        m3g_transform_set_identity(&slot->transform);
+}
+
+m3g_status m3g_graphics3d_add_light(m3g_graphics3d *g, m3g_light *light,
+                                    const m3g_transform *transform, int *index)
+{
+    m3g_status st;
+    if (!light)
+        return M3G_NULL_POINTER;
+    if (!m3g_as_light((m3g_object *)light))
+        return M3G_INVALID_VALUE;
+    st = m3g_render_reserve((void **)&g->lights, &g->light_capacity, g->light_count,
+                            sizeof *g->lights);
+    if (st != M3G_OK)
+        return st;
+    g->lights[g->light_count].light = NULL;
+    set_light_slot(&g->lights[g->light_count], light, transform);
+    if (index)
+        *index = g->light_count;
+    g->light_count++;
+    return M3G_OK;
+}
+
+m3g_status m3g_graphics3d_set_light(m3g_graphics3d *g, int index, m3g_light *light,
+                                    const m3g_transform *transform)
+{
+    if (index < 0 || index >= g->light_count)
+        return M3G_INVALID_INDEX;
+    if (light && !m3g_as_light((m3g_object *)light))
+        return M3G_INVALID_VALUE;
+    set_light_slot(&g->lights[index], light, transform);
+    return M3G_OK;
+}
+
+m3g_status m3g_graphics3d_get_light(const m3g_graphics3d *g, int index, m3g_light **light,
+                                    m3g_transform *transform)
+{
+    if (!light)
+        return M3G_NULL_POINTER;
+    if (index < 0 || index >= g->light_count)
+        return M3G_INVALID_INDEX;
+    *light = g->lights[index].light;
+    if (transform && *light)
+        *transform = g->lights[index].transform;
+    return M3G_OK;
+}
+
+int m3g_graphics3d_get_light_count(const m3g_graphics3d *g)
+{
+    return g->light_count;
+}
+
+void m3g_graphics3d_reset_lights(m3g_graphics3d *g)
+{
+    int i;
+    for (i = 0; i < g->light_count; i++)
+        m3g_object_unref((m3g_object *)g->lights[i].light);
+    g->light_count = 0;
+}
+
+/* --- drawing ----------------------------------------------------------------------------- */
+
+/* A background's image must match the target (spec semantics 5.5). */
+static int background_fits(const m3g_graphics3d *g, const m3g_background *b)
+{
+    int f;
+    if (!b || !b->image)
+        return 1;
+    f = b->image->format;
+    if (g->target_kind == M3G_TARGET_IMAGE)
+        return f == g->target_image->format;
+    return f == M3G_RGB || f == M3G_RGBA;
+}
+
+m3g_status m3g_graphics3d_clear(m3g_graphics3d *g, m3g_background *background)
+{
+    if (background && !m3g_as_background((m3g_object *)background))
+        return M3G_INVALID_VALUE;
+    if (g->target_kind == M3G_TARGET_NONE || !background_fits(g, background))
+        return M3G_INVALID_OPERATION;
+    return m3g_gl_clear(g, background);
+}
+
+/* Projection and view of `camera` placed by camera -> world `to_world`. */
+static m3g_status make_view(const m3g_camera *camera, const m3g_transform *to_world,
+                            m3g_render_view *view)
+{
+    if (!m3g_camera_projection(camera, &view->projection))
+        return M3G_ARITHMETIC;
+    view->view = *to_world;
+    if (m3g_transform_invert(&view->view) != M3G_OK)
+        return M3G_ARITHMETIC;
+    view->camera_scope = camera->node.scope;
+    return M3G_OK;
+}
+
+static m3g_status draw_queue(m3g_graphics3d *g, const m3g_render_view *view)
+{
+    m3g_status st = M3G_OK;
+    int i;
+    for (i = 0; st == M3G_OK && i < g->item_count; i++)
+        st = m3g_gl_draw_item(g, view, &g->items[i]);
+    g->item_count = 0;
+    return st;
+}
+
+m3g_status m3g_graphics3d_render_world(m3g_graphics3d *g, m3g_world *world)
+{
+    m3g_camera *camera;
+    m3g_node *top;
+    m3g_transform cam_to_world, identity;
+    m3g_render_view view;
+    m3g_background *bg;
+    m3g_status st;
+    int found = 0;
+    if (!world)
+        return M3G_NULL_POINTER;
+    if (!m3g_as_world((m3g_object *)world))
+        return M3G_INVALID_VALUE;
+    camera = (m3g_camera *)world->active_camera;
+    bg = (m3g_background *)world->background;
+    if (g->target_kind == M3G_TARGET_NONE || !camera || !background_fits(g, bg))
+        return M3G_INVALID_OPERATION;
+    for (top = &camera->node; top->parent; top = top->parent)
+        ;
+    if (top != &world->group.node)
+        return M3G_INVALID_OPERATION; /* the active camera is not in this World */
+    st = m3g_node_get_transform_to(&camera->node, &world->group.node, &cam_to_world, &found);
+    if (st != M3G_OK)
+        return st;
+    st = make_view(camera, &cam_to_world, &view);
+    if (st != M3G_OK)
+        return st;
+    st = m3g_gl_clear(g, bg);
+    if (st != M3G_OK)
+        return st;
+    m3g_transform_set_identity(&identity); /* the World's own transform is ignored */
+    st = m3g_render_gather(g, &world->group.node, &identity, view.camera_scope, 1);
+    view.lights = g->world_lights;
+    view.light_count = g->world_light_count;
+    if (st == M3G_OK)
+        st = draw_queue(g, &view);
+    g->item_count = 0;
+    return st;
+}
+
+/* The immediate-mode view: the context's camera and lights. */
+static m3g_status immediate_view(m3g_graphics3d *g, m3g_render_view *view)
+{
+    if (g->target_kind == M3G_TARGET_NONE || !g->camera)
+        return M3G_INVALID_OPERATION;
+    view->lights = g->lights;
+    view->light_count = g->light_count;
+    return make_view(g->camera, &g->camera_transform, view);
+}
+
+m3g_status m3g_graphics3d_render_node(m3g_graphics3d *g, m3g_node *node,
+                                      const m3g_transform *transform)
+{
+    m3g_render_view view;
+    m3g_transform t;
+    m3g_status st;
+    const m3g_object *o = (const m3g_object *)node;
+    if (!node)
+        return M3G_NULL_POINTER;
+    if (!m3g_object_is_instance(o, M3G_CLASS_MESH) && !m3g_object_is_instance(o, M3G_CLASS_SPRITE3D) &&
+        !m3g_object_is_instance(o, M3G_CLASS_GROUP))
+        return M3G_INVALID_VALUE;
+    st = immediate_view(g, &view);
+    if (st != M3G_OK)
+        return st;
+    if (transform)
+        t = *transform;
+    else
+        m3g_transform_set_identity(&t);
+    st = m3g_render_gather(g, node, &t, view.camera_scope, 0);
+    if (st == M3G_OK)
+        st = draw_queue(g, &view);
+    g->item_count = 0;
+    return st;
+}
+
+m3g_status m3g_graphics3d_render_vertices(m3g_graphics3d *g, m3g_vertex_buffer *vb,
+                                          m3g_index_buffer *ib, m3g_appearance *appearance,
+                                          const m3g_transform *transform, int32_t scope)
+{
+    m3g_render_view view;
+    m3g_mesh_vertices v;
+    m3g_transform t;
+    m3g_status st;
+    if (!vb || !ib || !appearance)
+        return M3G_NULL_POINTER;
+    if (!m3g_object_is_instance((m3g_object *)vb, M3G_CLASS_VERTEX_BUFFER) ||
+        !m3g_object_is_instance((m3g_object *)ib, M3G_CLASS_INDEX_BUFFER) ||
+        !m3g_object_is_instance((m3g_object *)appearance, M3G_CLASS_APPEARANCE))
+        return M3G_INVALID_VALUE;
+    st = immediate_view(g, &view);
+    if (st != M3G_OK)
+        return st;
+    if ((scope & view.camera_scope) == 0)
+        return M3G_OK;
+    if (transform)
+        t = *transform;
+    else
+        m3g_transform_set_identity(&t);
+    st = m3g_vertex_buffer_get_vertices(vb, &g->immediate, M3G_MESH_ALL_VERTEX_DATA, &v);
+    if (st != M3G_OK)
+        return st;
+    return m3g_gl_draw_submesh(g, &view, &v, ib, appearance, &t, 1.0f, scope);
+}

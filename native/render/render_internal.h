@@ -1,0 +1,212 @@
+/*
+ * render_internal.h - what the parts of the renderer share: the GL function
+ * table the emitter calls through, the backend interface, the render queue
+ * and the Graphics3D context struct. Not installed.
+ *
+ * The emitter includes only <GLES/gl.h>, so it can only name the OpenGL ES
+ * 1.1 subset; desktop OpenGL (OSMesa) has every one of those entry points
+ * with the same meaning and enum values. The functions are fetched by name
+ * from the backend (OSMesaGetProcAddress, eglGetProcAddress), so the library
+ * never links two GL implementations' gl* symbols at once.
+ */
+#ifndef M3G_RENDER_INTERNAL_H
+#define M3G_RENDER_INTERNAL_H
+
+#include "scene/appearance_internal.h"
+#include "scene/geometry_internal.h"
+#include "scene/nodes_internal.h"
+#include "render/backend.h"
+#include <GLES/gl.h>
+
+/* --- GL function table ----------------------------------------------------- */
+
+#define M3G_GL_FUNCTIONS(X)                                                                  \
+    X(void, glActiveTexture, (GLenum texture))                                               \
+    X(void, glAlphaFunc, (GLenum func, GLclampf ref))                                        \
+    X(void, glBindTexture, (GLenum target, GLuint texture))                                  \
+    X(void, glBlendFunc, (GLenum sfactor, GLenum dfactor))                                   \
+    X(void, glClear, (GLbitfield mask))                                                      \
+    X(void, glClearColor, (GLclampf r, GLclampf g, GLclampf b, GLclampf a))                  \
+    X(void, glClearDepthf, (GLclampf depth))                                                 \
+    X(void, glClientActiveTexture, (GLenum texture))                                         \
+    X(void, glColor4f, (GLfloat r, GLfloat g, GLfloat b, GLfloat a))                         \
+    X(void, glColorMask, (GLboolean r, GLboolean g, GLboolean b, GLboolean a))               \
+    X(void, glColorPointer, (GLint size, GLenum type, GLsizei stride, const GLvoid *p))      \
+    X(void, glCullFace, (GLenum mode))                                                       \
+    X(void, glDeleteTextures, (GLsizei n, const GLuint *textures))                           \
+    X(void, glDepthFunc, (GLenum func))                                                      \
+    X(void, glDepthMask, (GLboolean flag))                                                   \
+    X(void, glDepthRangef, (GLclampf n, GLclampf f))                                         \
+    X(void, glDisable, (GLenum cap))                                                         \
+    X(void, glDisableClientState, (GLenum array))                                            \
+    X(void, glDrawArrays, (GLenum mode, GLint first, GLsizei count))                         \
+    X(void, glDrawElements, (GLenum mode, GLsizei count, GLenum type, const GLvoid *idx))    \
+    X(void, glEnable, (GLenum cap))                                                          \
+    X(void, glEnableClientState, (GLenum array))                                             \
+    X(void, glFinish, (void))                                                                \
+    X(void, glFogf, (GLenum pname, GLfloat param))                                           \
+    X(void, glFogfv, (GLenum pname, const GLfloat *params))                                  \
+    X(void, glFrontFace, (GLenum mode))                                                      \
+    X(void, glGenTextures, (GLsizei n, GLuint * textures))                                   \
+    X(GLenum, glGetError, (void))                                                            \
+    X(void, glGetIntegerv, (GLenum pname, GLint * params))                                   \
+    X(void, glHint, (GLenum target, GLenum mode))                                            \
+    X(void, glLightModelf, (GLenum pname, GLfloat param))                                    \
+    X(void, glLightModelfv, (GLenum pname, const GLfloat *params))                           \
+    X(void, glLightf, (GLenum light, GLenum pname, GLfloat param))                           \
+    X(void, glLightfv, (GLenum light, GLenum pname, const GLfloat *params))                  \
+    X(void, glLoadIdentity, (void))                                                          \
+    X(void, glLoadMatrixf, (const GLfloat *m))                                               \
+    X(void, glMaterialf, (GLenum face, GLenum pname, GLfloat param))                         \
+    X(void, glMaterialfv, (GLenum face, GLenum pname, const GLfloat *params))                \
+    X(void, glMatrixMode, (GLenum mode))                                                     \
+    X(void, glNormalPointer, (GLenum type, GLsizei stride, const GLvoid *p))                 \
+    X(void, glPixelStorei, (GLenum pname, GLint param))                                      \
+    X(void, glPolygonOffset, (GLfloat factor, GLfloat units))                                \
+    X(void, glReadPixels, (GLint x, GLint y, GLsizei w, GLsizei h, GLenum format,            \
+                           GLenum type, GLvoid * pixels))                                    \
+    X(void, glScissor, (GLint x, GLint y, GLsizei w, GLsizei h))                             \
+    X(void, glShadeModel, (GLenum mode))                                                     \
+    X(void, glTexCoordPointer, (GLint size, GLenum type, GLsizei stride, const GLvoid *p))   \
+    X(void, glTexEnvfv, (GLenum target, GLenum pname, const GLfloat *params))                \
+    X(void, glTexEnvi, (GLenum target, GLenum pname, GLint param))                           \
+    X(void, glTexImage2D, (GLenum target, GLint level, GLint internalformat, GLsizei w,      \
+                           GLsizei h, GLint border, GLenum format, GLenum type,              \
+                           const GLvoid *pixels))                                            \
+    X(void, glTexParameteri, (GLenum target, GLenum pname, GLint param))                     \
+    X(void, glTexSubImage2D, (GLenum target, GLint level, GLint x, GLint y, GLsizei w,       \
+                              GLsizei h, GLenum format, GLenum type, const GLvoid *pixels))  \
+    X(void, glVertexPointer, (GLint size, GLenum type, GLsizei stride, const GLvoid *p))     \
+    X(void, glViewport, (GLint x, GLint y, GLsizei w, GLsizei h))
+
+typedef struct m3g_gl {
+#define M3G_GL_FIELD(ret, name, params) ret(GL_APIENTRY *name) params;
+    M3G_GL_FUNCTIONS(M3G_GL_FIELD)
+#undef M3G_GL_FIELD
+} m3g_gl;
+
+/* Fills every entry of *gl through lookup. Returns M3G_INVALID_OPERATION
+ * (and *missing, if not NULL, names the first one) when one is missing. */
+m3g_status m3g_gl_load(m3g_gl *gl, m3g_gl_lookup_fn lookup, const char **missing);
+
+/* --- render queue (render_queue.c) ------------------------------------------ */
+
+/* One thing to draw: a submesh of a Mesh, or a Sprite3D (submesh -1). */
+typedef struct m3g_render_item {
+    m3g_node *node;            /* borrowed: a Mesh or a Sprite3D */
+    m3g_appearance *appearance; /* borrowed, never NULL */
+    int submesh;
+    float alpha;               /* the node's effective alpha factor, 0..1 */
+    uint32_t sort_key;         /* layer, then blended after opaque */
+    int order;                 /* traversal order: ties keep it */
+    m3g_transform model;       /* node -> world */
+} m3g_render_item;
+
+/* A light as the emitter uses it: the Light and its light -> world matrix. */
+typedef struct m3g_render_light {
+    m3g_light *light; /* borrowed; NULL: an empty slot */
+    m3g_transform transform;
+} m3g_render_light;
+
+/* Growable array of `elem`-byte elements: makes room for one more. */
+m3g_status m3g_render_reserve(void **array, int *capacity, int count, size_t elem);
+
+/* --- context ----------------------------------------------------------------- */
+
+typedef struct m3g_texture_slot {
+    m3g_image2d *image; /* counted */
+    uint32_t version;   /* of the image when uploaded */
+    GLuint name;
+    int width, height;  /* of the GL storage (powers of two >= the image's) */
+} m3g_texture_slot;
+
+enum { M3G_TARGET_NONE, M3G_TARGET_IMAGE, M3G_TARGET_PIXELS };
+
+struct m3g_graphics3d {
+    const m3g_backend_ops *backend;
+    void *backend_state;
+    m3g_gl gl;
+
+    /* target */
+    int target_kind;
+    m3g_image2d *target_image; /* counted */
+    uint32_t *target_pixels;   /* caller's */
+    int target_width, target_height, target_stride;
+    /* the surface covers this rectangle of the target */
+    int clip_x, clip_y, clip_width, clip_height;
+    int depth_enabled;
+    int hints;
+    uint8_t *readback; /* clip_width * clip_height * 4 bytes, RGBA rows bottom up */
+    size_t readback_size;
+
+    int viewport[4]; /* x, y, width, height in target pixels */
+    float depth_near, depth_far;
+
+    m3g_camera *camera; /* counted */
+    m3g_transform camera_transform;
+    m3g_render_light *lights; /* counted lights */
+    int light_count, light_capacity;
+
+    /* per-frame scratch, kept between frames (no allocation once sized) */
+    m3g_render_item *items;
+    int item_count, item_capacity;
+    m3g_render_light *world_lights; /* borrowed lights of the World being drawn */
+    int world_light_count, world_light_capacity;
+    m3g_vertex_cache immediate; /* render_vertices' float arrays */
+    float *colors;              /* vertex colours with the alpha factor applied */
+    int colors_cap;
+    uint16_t *indices;          /* triangle list of the submesh being drawn */
+    int indices_cap;
+    uint8_t *pixels;            /* RGBA staging for target loads and backgrounds */
+    size_t pixels_size;
+
+    m3g_texture_slot *textures;
+    int texture_count, texture_capacity;
+};
+
+/* What the emitter needs of the frame being drawn. */
+typedef struct m3g_render_view {
+    m3g_transform projection;
+    m3g_transform view;       /* world -> camera */
+    int32_t camera_scope;
+    const m3g_render_light *lights;
+    int light_count;
+} m3g_render_view;
+
+/* --- render_queue.c ------------------------------------------------------------ */
+
+/*
+ * Gathers the drawable nodes under `root` (itself included) into g->items,
+ * with `to_world` as root's node -> world matrix, and sorts them. Nodes are
+ * skipped when rendering is disabled on them or an ancestor below `root`, or
+ * their scope misses camera_scope. Lights: when `lights` is set, the enabled
+ * Lights found are appended to g->world_lights with their world matrices.
+ */
+m3g_status m3g_render_gather(m3g_graphics3d *g, m3g_node *root, const m3g_transform *to_world,
+                             int32_t camera_scope, int gather_lights);
+
+/* --- gl_emitter.c ---------------------------------------------------------------- */
+
+/* GL state for a fresh surface: viewport, scissor, depth range, defaults. */
+void m3g_gl_begin_frame(m3g_graphics3d *g);
+/* Draws RGBA pixels (rows top down) over the surface rectangle (x, y, w, h)
+ * in surface coordinates with y down, unlit, unblended, no depth.
+ * M3G_NO_MEMORY when no texture could be made. */
+m3g_status m3g_gl_draw_pixels(m3g_graphics3d *g, const uint8_t *rgba, int x, int y, int w,
+                              int h);
+/* Reads the surface into g->readback. */
+m3g_status m3g_gl_read_surface(m3g_graphics3d *g);
+/* Clears the viewport with background (may be NULL). */
+m3g_status m3g_gl_clear(m3g_graphics3d *g, m3g_background *background);
+/* Draws one queued item. */
+m3g_status m3g_gl_draw_item(m3g_graphics3d *g, const m3g_render_view *view,
+                            const m3g_render_item *item);
+/* Draws a submesh from explicit float vertex data (immediate mode and
+ * meshes alike). */
+m3g_status m3g_gl_draw_submesh(m3g_graphics3d *g, const m3g_render_view *view,
+                               const m3g_mesh_vertices *v, const m3g_index_buffer *ib, const m3g_appearance *ap,
+                               const m3g_transform *model, float alpha, int32_t scope);
+/* Drops the uploaded textures nobody else holds; all of them when `all`. */
+void m3g_gl_release_textures(m3g_graphics3d *g, int all);
+
+#endif

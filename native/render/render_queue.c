@@ -1,0 +1,132 @@
+/*
+ * render_queue.c - the per-frame render queue: walks a subtree once,
+ * computing node -> world matrices and effective alpha factors, collects the
+ * submeshes and sprites to draw (and the lights, for a World), then sorts
+ * them by layer, opaque before blended, keeping traversal order otherwise.
+ */
+#include "render_internal.h"
+#include <stdlib.h>
+
+m3g_status m3g_render_reserve(void **array, int *capacity, int count, size_t elem)
+{
+    void *p;
+    int cap;
+    if (count < *capacity)
+        return M3G_OK;
+    cap = *capacity ? *capacity * 2 : 16;
+    p = m3g_alloc_array((size_t)cap, elem);
+    if (!p)
+        return M3G_NO_MEMORY;
+    if (*array) {
+        memcpy(p, *array, (size_t)count * elem);
+        m3g_free_array(*array, (size_t)*capacity, elem);
+    }
+    *array = p;
+    *capacity = cap;
+    return M3G_OK;
+}
+
+typedef struct gather {
+    m3g_graphics3d *g;
+    int32_t camera_scope;
+    int gather_lights;
+} gather;
+
+static m3g_status push_item(gather *st, m3g_node *n, m3g_appearance *ap, int submesh,
+                            uint32_t alpha, const m3g_transform *to_world)
+{
+    m3g_graphics3d *g = st->g;
+    m3g_render_item *it;
+    int blended;
+    m3g_status s = m3g_render_reserve((void **)&g->items, &g->item_capacity, g->item_count,
+                                      sizeof *g->items);
+    if (s != M3G_OK)
+        return s;
+    it = &g->items[g->item_count];
+    it->node = n;
+    it->appearance = ap;
+    it->submesh = submesh;
+    it->alpha = (float)alpha / 65535.0f;
+    blended = ap->compositing_mode && ap->compositing_mode->blending != M3G_REPLACE;
+    it->sort_key = ((uint32_t)(ap->layer + 64) << 1) | (uint32_t)blended;
+    it->order = g->item_count;
+    it->model = *to_world;
+    g->item_count++;
+    return M3G_OK;
+}
+
+static m3g_status visit(gather *st, m3g_node *n, const m3g_transform *to_world, uint32_t parent_alpha);
+
+static m3g_status visit_child(gather *st, m3g_node *child, const m3g_transform *to_world,
+                              uint32_t alpha)
+{
+    m3g_transform m, local;
+    m = *to_world;
+    m3g_transformable_composite(&child->transformable, &local);
+    m3g_transform_post_multiply(&m, &local);
+    return visit(st, child, &m, alpha);
+}
+
+static m3g_status visit(gather *st, m3g_node *n, const m3g_transform *to_world, uint32_t parent_alpha)
+{
+    const m3g_object *o = &n->transformable.base;
+    /* effective alpha in 16-bit fixed point, as the spec lead's core */
+    uint32_t alpha = (((uint32_t)n->alpha + 1u) * parent_alpha) >> 16;
+    m3g_status s = M3G_OK;
+    int i;
+    if (!n->rendering_enabled)
+        return M3G_OK; /* the whole subtree */
+    if (m3g_object_is_instance(o, M3G_CLASS_GROUP)) {
+        m3g_group *grp = (m3g_group *)n;
+        for (i = 0; s == M3G_OK && i < grp->child_count; i++)
+            s = visit_child(st, grp->children[i], to_world, alpha);
+    } else if (m3g_object_is_instance(o, M3G_CLASS_MESH)) {
+        m3g_mesh *m = (m3g_mesh *)n;
+        if (n->scope & st->camera_scope)
+            for (i = 0; s == M3G_OK && i < m->submesh_count; i++)
+                if (m->appearances[i])
+                    s = push_item(st, n, (m3g_appearance *)m->appearances[i], i, alpha, to_world);
+        /* meshes and lights attached to bones are drawn with the skeleton */
+        if (s == M3G_OK && m3g_object_is_instance(o, M3G_CLASS_SKINNED_MESH))
+            s = visit_child(st, (m3g_node *)((m3g_skinned_mesh *)n)->skeleton, to_world, alpha);
+    } else if (m3g_object_is_instance(o, M3G_CLASS_SPRITE3D)) {
+        m3g_sprite3d *sp = (m3g_sprite3d *)n;
+        if ((n->scope & st->camera_scope) && sp->appearance)
+            s = push_item(st, n, (m3g_appearance *)sp->appearance, -1, alpha, to_world);
+    } else if (st->gather_lights && m3g_object_is_instance(o, M3G_CLASS_LIGHT)) {
+        m3g_graphics3d *g = st->g;
+        s = m3g_render_reserve((void **)&g->world_lights, &g->world_light_capacity,
+                               g->world_light_count, sizeof *g->world_lights);
+        if (s == M3G_OK) {
+            g->world_lights[g->world_light_count].light = (m3g_light *)n;
+            g->world_lights[g->world_light_count].transform = *to_world;
+            g->world_light_count++;
+        }
+    }
+    return s;
+}
+
+static int compare_items(const void *a, const void *b)
+{
+    const m3g_render_item *x = (const m3g_render_item *)a, *y = (const m3g_render_item *)b;
+    if (x->sort_key != y->sort_key)
+        return x->sort_key < y->sort_key ? -1 : 1;
+    return x->order < y->order ? -1 : (x->order > y->order);
+}
+
+m3g_status m3g_render_gather(m3g_graphics3d *g, m3g_node *root, const m3g_transform *to_world,
+                             int32_t camera_scope, int gather_lights)
+{
+    gather st;
+    m3g_status s;
+    st.g = g;
+    st.camera_scope = camera_scope;
+    st.gather_lights = gather_lights;
+    g->item_count = 0;
+    if (gather_lights)
+        g->world_light_count = 0;
+    s = visit(&st, root, to_world, 65535u);
+    if (s == M3G_OK && g->item_count > 1)
+        qsort(g->items, (size_t)g->item_count, sizeof *g->items, compare_items);
+    return s;
+}
