@@ -27,8 +27,8 @@ import org.junit.Test;
  */
 public class ApiSurfaceTest {
 
-    /** Classes of later issues: Graphics3D comes with the renderer. */
-    private static final List<String> NOT_YET_CLASSES = Arrays.asList("Graphics3D");
+    /** Classes of later issues (none now: Graphics3D came with the renderer). */
+    private static final List<String> NOT_YET_CLASSES = Arrays.<String>asList();
 
     /** api.txt's declarations, up to its "# disputed" part. */
     private static List<String> apiLines() throws IOException {

@@ -423,4 +423,52 @@ final class Native {
     /** The root objects of the file at name; external references resolve beside it. */
     static synchronized native Object3D[] loaderLoadFile(String name) throws java.io.IOException;
     // (end of loader section)
+
+    // ---- Graphics3D (native/jni/graphics3d_jni.c) ----
+    // The first argument is the handle of the JNI-side context (m3g_graphics3d
+    // plus the native copy of a bound pixel target), made by graphics3dCreate.
+    // It is a raw handle, not a peer: the context belongs to the Graphics3D
+    // singleton and is never freed, so it cannot go away during a call.
+    /** Length of the int[] graphics3dGetProperties fills (order of Graphics3D.getProperties). */
+    static final int GRAPHICS3D_PROPERTY_COUNT = 14;
+    /**
+     * backend: "osmesa", "egl", or null / "" / "default"; IllegalStateException
+     * for another name or a backend that is not built in or cannot start.
+     */
+    static synchronized native long graphics3dCreate(String backend);
+    static synchronized native void graphics3dGetProperties(int[] out);
+    static synchronized native void graphics3dBindImage(long g, Image2D image, boolean depth,
+                                                        int hints);
+    /** Binds a copy of argb[offset + y * stride + x] (width x height); written back on release. */
+    static synchronized native void graphics3dBindPixels(long g, int[] argb, int offset,
+                                                         int stride, int width, int height,
+                                                         boolean depth, int hints);
+    /** Always throws: IllegalStateException when a target is bound, else IllegalArgumentException. */
+    static synchronized native void graphics3dRefuseTarget(long g);
+    static synchronized native void graphics3dReleaseTarget(long g);
+    static synchronized native Image2D graphics3dGetTargetImage(long g);
+    static synchronized native boolean graphics3dIsDepthBufferEnabled(long g);
+    static synchronized native int graphics3dGetHints(long g);
+    static synchronized native void graphics3dSetViewport(long g, int x, int y, int width,
+                                                          int height);
+    /** which: 0 x, 1 y, 2 width, 3 height. */
+    static synchronized native int graphics3dGetViewport(long g, int which);
+    static synchronized native void graphics3dSetDepthRange(long g, float near, float far);
+    static synchronized native float graphics3dGetDepthRange(long g, boolean far);
+    static synchronized native void graphics3dSetCamera(long g, Camera camera, float[] m);
+    static synchronized native Camera graphics3dGetCamera(long g, float[] m);
+    static synchronized native int graphics3dAddLight(long g, Light light, float[] m);
+    static synchronized native void graphics3dSetLight(long g, int index, Light light,
+                                                       float[] m);
+    static synchronized native Light graphics3dGetLight(long g, int index, float[] m);
+    static synchronized native int graphics3dGetLightCount(long g);
+    static synchronized native void graphics3dResetLights(long g);
+    static synchronized native void graphics3dClear(long g, Background background);
+    static synchronized native void graphics3dRenderWorld(long g, World world);
+    static synchronized native void graphics3dRenderNode(long g, Node node, float[] m);
+    static synchronized native void graphics3dRenderVertices(long g, VertexBuffer vertices,
+                                                             IndexBuffer triangles,
+                                                             Appearance appearance, float[] m,
+                                                             int scope);
+    // (end of Graphics3D section)
 }

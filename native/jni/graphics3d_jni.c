@@ -1,0 +1,636 @@
+/*
+ * graphics3d_jni.c - natives of Graphics3D.
+ *
+ * The Java singleton holds a handle to a g3djni: the m3g_graphics3d context
+ * plus the native copy of a bound pixel target. Pixel targets never pin a
+ * Java array across calls: bind copies the Java int[] into a native buffer
+ * and binds that; release lets the core write into it, copies it back into
+ * the Java int[] and frees it. Between the two the glue holds a global
+ * reference to the array (so it stays the same object), never its elements.
+ *
+ * The context is never destroyed (a singleton for the life of the VM).
+ */
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <m3g/graphics3d.h>
+
+#include "m3g_jni_errors.h"
+#include "m3g_jni_peer.h"
+#include "m3g_jni_util.h"
+
+typedef struct g3djni {
+    m3g_graphics3d *g;
+    /* A bound pixel target: the native copy (width * height, stride width)
+     * and where it came from in the Java array. pixels NULL: none. */
+    uint32_t *pixels;
+    jintArray array; /* global reference */
+    jint offset, stride, width, height;
+} g3djni;
+
+/* Must match Native.GRAPHICS3D_PROPERTY_COUNT and Graphics3D.getProperties. */
+#define G3DJNI_PROPERTY_COUNT 14
+
+#define G3DJNI_HINT_BITS (M3G_ANTIALIAS | M3G_DITHER | M3G_TRUE_COLOR | M3G_OVERWRITE)
+
+static g3djni *ctx_of(JNIEnv *env, jlong handle, const char *where)
+{
+    g3djni *c = (g3djni *)(intptr_t)handle;
+    if (c == NULL || c->g == NULL) {
+        m3gjni_throw_internal(env, where, "no native Graphics3D context");
+        return NULL;
+    }
+    return c;
+}
+
+/* 1 when an exception is pending (an argument was refused). */
+static int failed(JNIEnv *env)
+{
+    return (*env)->ExceptionCheck(env) ? 1 : 0;
+}
+
+/* A Java matrix (may be null) into *t; returns t, NULL for a null matrix,
+ * or NULL with an exception pending (check failed()). */
+static const m3g_transform *matrix_in(JNIEnv *env, jfloatArray m, m3g_transform *t)
+{
+    if (m == NULL || failed(env)) {
+        return NULL;
+    }
+    return m3gjni_load_matrix(env, m, t) ? t : NULL;
+}
+
+static const char *backend_name(jint backend)
+{
+    switch (backend) {
+    case M3G_BACKEND_DEFAULT:
+        return "default";
+    case M3G_BACKEND_OSMESA:
+        return "osmesa";
+    case M3G_BACKEND_EGL:
+        return "egl";
+    default:
+        return "unknown";
+    }
+}
+
+/* Frees the native copy of a pixel target and drops the array reference. */
+static void drop_pixels(JNIEnv *env, g3djni *c)
+{
+    free(c->pixels);
+    c->pixels = NULL;
+    if (c->array != NULL) {
+        (*env)->DeleteGlobalRef(env, c->array);
+        c->array = NULL;
+    }
+}
+
+/* ---- context and properties ------------------------------------------------ */
+
+/* backend name (-Dorg.openm3g.backend) -> backend; -1 for an unknown name. */
+static int parse_backend(const char *name)
+{
+    if (name == NULL || name[0] == '\0' || strcmp(name, "default") == 0) {
+        return M3G_BACKEND_DEFAULT;
+    }
+    if (strcmp(name, "osmesa") == 0) {
+        return M3G_BACKEND_OSMESA;
+    }
+    if (strcmp(name, "egl") == 0) {
+        return M3G_BACKEND_EGL;
+    }
+    return -1;
+}
+
+JNIEXPORT jlong JNICALL M3GJNI_FN(graphics3dCreate)(JNIEnv *env, jclass cls, jstring jname)
+{
+    (void)cls;
+    const char *where = "Graphics3D";
+    int backend = M3G_BACKEND_DEFAULT;
+    if (jname != NULL) {
+        const char *name = (*env)->GetStringUTFChars(env, jname, NULL);
+        if (name == NULL) {
+            return 0; /* OutOfMemoryError pending */
+        }
+        backend = parse_backend(name);
+        if (backend < 0) {
+            /* Not the caller's argument but the VM's configuration: the
+             * renderer is unusable, as for a backend that cannot start. */
+            m3gjni_check(env, M3G_INVALID_OPERATION, where,
+                         "unknown backend \"%.64s\" in -Dorg.openm3g.backend "
+                         "(osmesa, egl or default)",
+                         name);
+        }
+        (*env)->ReleaseStringUTFChars(env, jname, name);
+        if (backend < 0) {
+            return 0;
+        }
+    }
+    g3djni *c = calloc(1, sizeof *c);
+    if (c == NULL) {
+        m3gjni_throw_oom(env, where);
+        return 0;
+    }
+    m3g_status s = m3g_graphics3d_create((m3g_backend)backend, &c->g);
+    if (s != M3G_OK) {
+        free(c);
+        if (s == M3G_INVALID_OPERATION && backend != M3G_BACKEND_DEFAULT &&
+            !m3g_backend_is_built((m3g_backend)backend)) {
+            m3gjni_check(env, s, where, "the %s backend is not built into this library",
+                         backend_name(backend));
+        } else if (s == M3G_INVALID_OPERATION) {
+            m3gjni_check(env, s, where,
+                         "the %s rendering backend failed to start: no driver, display, "
+                         "config or context (choose one with -Dorg.openm3g.backend=osmesa|egl)",
+                         backend_name(backend));
+        } else {
+            m3gjni_check(env, s, where, "backend %s", backend_name(backend));
+        }
+        return 0;
+    }
+    return (jlong)(intptr_t)c;
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dGetProperties)(JNIEnv *env, jclass cls, jintArray out)
+{
+    (void)cls;
+    m3g_graphics3d_properties p;
+    m3g_graphics3d_get_properties(&p);
+    jint v[G3DJNI_PROPERTY_COUNT] = {
+        p.support_antialiasing,  p.support_true_color,
+        p.support_dithering,     p.support_mipmapping,
+        p.support_perspective_correction, p.support_local_camera_lighting,
+        p.max_lights,            p.max_viewport_width,
+        p.max_viewport_height,   p.max_viewport_dimension,
+        p.max_texture_dimension, p.max_sprite_crop_dimension,
+        p.max_transforms_per_vertex, p.num_texture_units,
+    };
+    if (out == NULL || (*env)->GetArrayLength(env, out) < G3DJNI_PROPERTY_COUNT) {
+        m3gjni_throw_internal(env, "Graphics3D.getProperties", "property array too short");
+        return;
+    }
+    (*env)->SetIntArrayRegion(env, out, 0, G3DJNI_PROPERTY_COUNT, v);
+}
+
+/* ---- targets ------------------------------------------------------------------ */
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dBindImage)(JNIEnv *env, jclass cls, jlong h,
+                                                      jobject jimage, jboolean depth, jint hints)
+{
+    (void)cls;
+    const char *where = "Graphics3D.bindTarget";
+    g3djni *c = ctx_of(env, h, where);
+    if (c == NULL) {
+        return;
+    }
+    m3g_image2d *img = m3gjni_image2d(env, jimage, where);
+    if (failed(env)) {
+        return;
+    }
+    m3g_status s = m3g_graphics3d_bind_image(c->g, img, depth ? 1 : 0, hints);
+    switch (s) {
+    case M3G_OK:
+        return;
+    case M3G_NULL_POINTER:
+        m3gjni_check(env, s, where, "target is null");
+        return;
+    case M3G_INVALID_OPERATION:
+        m3gjni_check(env, s, where, "a target is already bound");
+        return;
+    case M3G_INVALID_VALUE:
+        if ((hints & ~G3DJNI_HINT_BITS) != 0) {
+            m3gjni_check(env, s, where,
+                         "hints 0x%x: only ANTIALIAS, DITHER, TRUE_COLOR and OVERWRITE",
+                         (unsigned)hints);
+        } else if (!m3g_image2d_is_mutable(img)) {
+            m3gjni_check(env, s, where, "the Image2D is immutable");
+        } else if (m3g_image2d_get_format(img) != M3G_RGB &&
+                   m3g_image2d_get_format(img) != M3G_RGBA) {
+            m3gjni_check(env, s, where, "the Image2D format %d is not RGB (99) or RGBA (100)",
+                         m3g_image2d_get_format(img));
+        } else {
+            m3gjni_check(env, s, where, "a %dx%d Image2D: larger than the maximum viewport %d",
+                         m3g_image2d_get_width(img), m3g_image2d_get_height(img),
+                         M3G_MAX_VIEWPORT_DIMENSION);
+        }
+        return;
+    default:
+        m3gjni_check(env, s, where, NULL);
+        return;
+    }
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dBindPixels)(JNIEnv *env, jclass cls, jlong h,
+                                                       jintArray array, jint offset, jint stride,
+                                                       jint width, jint height, jboolean depth,
+                                                       jint hints)
+{
+    (void)cls;
+    const char *where = "Graphics3D.bindTarget";
+    g3djni *c = ctx_of(env, h, where);
+    if (c == NULL) {
+        return;
+    }
+    if (array == NULL) {
+        m3gjni_throw_npe(env, where, "the platform image has no pixel array");
+        return;
+    }
+    /* The array must hold the image: the adapter's description is checked
+     * here, as the core only sees the native copy. */
+    jlong len = (*env)->GetArrayLength(env, array);
+    if (width < 1 || height < 1 || stride < width || offset < 0 ||
+        (jlong)offset + (jlong)(height - 1) * stride + width > len) {
+        m3gjni_check(env, M3G_INVALID_VALUE, where,
+                     "a pixel array of %lld ints cannot hold a %dx%d image at offset %d, "
+                     "stride %d",
+                     (long long)len, (int)width, (int)height, (int)offset, (int)stride);
+        return;
+    }
+    size_t n = (size_t)width * (size_t)height;
+    if (n > SIZE_MAX / sizeof(uint32_t)) {
+        m3gjni_throw_oom(env, where);
+        return;
+    }
+    uint32_t *buf = malloc(n * sizeof(uint32_t));
+    if (buf == NULL) {
+        m3gjni_throw_oom(env, where);
+        return;
+    }
+    for (jint r = 0; r < height; r++) {
+        (*env)->GetIntArrayRegion(env, array, offset + r * stride, width,
+                                  (jint *)(buf + (size_t)r * (size_t)width));
+        if (failed(env)) {
+            free(buf);
+            return;
+        }
+    }
+    m3g_status s = m3g_graphics3d_bind_pixels(c->g, buf, width, height, width, 0, 0, width,
+                                              height, depth ? 1 : 0, hints);
+    if (s != M3G_OK) {
+        free(buf);
+        if (s == M3G_INVALID_OPERATION) {
+            m3gjni_check(env, s, where, "a target is already bound");
+        } else if (s == M3G_INVALID_VALUE && (hints & ~G3DJNI_HINT_BITS) != 0) {
+            m3gjni_check(env, s, where,
+                         "hints 0x%x: only ANTIALIAS, DITHER, TRUE_COLOR and OVERWRITE",
+                         (unsigned)hints);
+        } else if (s == M3G_INVALID_VALUE) {
+            m3gjni_check(env, s, where, "a %dx%d image: larger than the maximum viewport %d",
+                         (int)width, (int)height, M3G_MAX_VIEWPORT_DIMENSION);
+        } else {
+            m3gjni_check(env, s, where, NULL);
+        }
+        return;
+    }
+    jintArray ref = (jintArray)(*env)->NewGlobalRef(env, array);
+    if (ref == NULL) {
+        m3g_graphics3d_release_target(c->g); /* writes into buf, which is dropped */
+        free(buf);
+        m3gjni_throw_oom(env, where);
+        return;
+    }
+    c->pixels = buf;
+    c->array = ref;
+    c->offset = offset;
+    c->stride = stride;
+    c->width = width;
+    c->height = height;
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dReleaseTarget)(JNIEnv *env, jclass cls, jlong h)
+{
+    (void)cls;
+    const char *where = "Graphics3D.releaseTarget";
+    g3djni *c = ctx_of(env, h, where);
+    if (c == NULL) {
+        return;
+    }
+    m3g_status s = m3g_graphics3d_release_target(c->g);
+    if (c->pixels != NULL) {
+        /* The core writes the whole clip rectangle, here the whole image. */
+        for (jint r = 0; r < c->height && !failed(env); r++) {
+            (*env)->SetIntArrayRegion(env, c->array, c->offset + r * c->stride, c->width,
+                                      (const jint *)(c->pixels + (size_t)r * (size_t)c->width));
+        }
+        drop_pixels(env, c);
+    }
+    m3gjni_check(env, s, where, NULL);
+}
+
+JNIEXPORT jobject JNICALL M3GJNI_FN(graphics3dGetTargetImage)(JNIEnv *env, jclass cls, jlong h)
+{
+    (void)cls;
+    g3djni *c = ctx_of(env, h, "Graphics3D.getTarget");
+    if (c == NULL) {
+        return NULL;
+    }
+    return m3gjni_peer(env, M3G_OBJECT(m3g_graphics3d_get_target_image(c->g)));
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dRefuseTarget)(JNIEnv *env, jclass cls, jlong h)
+{
+    (void)cls;
+    const char *where = "Graphics3D.bindTarget";
+    g3djni *c = ctx_of(env, h, where);
+    if (c == NULL) {
+        return;
+    }
+    if (m3g_graphics3d_has_target(c->g)) {
+        m3gjni_check(env, M3G_INVALID_OPERATION, where, "a target is already bound");
+    } else {
+        m3gjni_check(env, M3G_INVALID_VALUE, where,
+                     "the target is neither a mutable RGB/RGBA Image2D nor a platform image "
+                     "this platform can draw into (a BufferedImage of TYPE_INT_ARGB or "
+                     "TYPE_INT_RGB)");
+    }
+}
+
+JNIEXPORT jboolean JNICALL M3GJNI_FN(graphics3dIsDepthBufferEnabled)(JNIEnv *env, jclass cls,
+                                                                     jlong h)
+{
+    (void)cls;
+    g3djni *c = ctx_of(env, h, "Graphics3D.isDepthBufferEnabled");
+    return c != NULL && m3g_graphics3d_is_depth_buffer_enabled(c->g) ? JNI_TRUE : JNI_FALSE;
+}
+
+JNIEXPORT jint JNICALL M3GJNI_FN(graphics3dGetHints)(JNIEnv *env, jclass cls, jlong h)
+{
+    (void)cls;
+    g3djni *c = ctx_of(env, h, "Graphics3D.getHints");
+    return c == NULL ? 0 : m3g_graphics3d_get_hints(c->g);
+}
+
+/* ---- viewport and depth range ------------------------------------------------------ */
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dSetViewport)(JNIEnv *env, jclass cls, jlong h, jint x,
+                                                        jint y, jint width, jint height)
+{
+    (void)cls;
+    const char *where = "Graphics3D.setViewport";
+    g3djni *c = ctx_of(env, h, where);
+    if (c != NULL) {
+        m3gjni_check(env, m3g_graphics3d_set_viewport(c->g, x, y, width, height), where,
+                     "width %d and height %d must be in 1 .. %d", (int)width, (int)height,
+                     M3G_MAX_VIEWPORT_DIMENSION);
+    }
+}
+
+JNIEXPORT jint JNICALL M3GJNI_FN(graphics3dGetViewport)(JNIEnv *env, jclass cls, jlong h,
+                                                        jint which)
+{
+    (void)cls;
+    g3djni *c = ctx_of(env, h, "Graphics3D.getViewport");
+    if (c == NULL) {
+        return 0;
+    }
+    switch (which) {
+    case 0:
+        return m3g_graphics3d_get_viewport_x(c->g);
+    case 1:
+        return m3g_graphics3d_get_viewport_y(c->g);
+    case 2:
+        return m3g_graphics3d_get_viewport_width(c->g);
+    default:
+        return m3g_graphics3d_get_viewport_height(c->g);
+    }
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dSetDepthRange)(JNIEnv *env, jclass cls, jlong h,
+                                                          jfloat n, jfloat f)
+{
+    (void)cls;
+    const char *where = "Graphics3D.setDepthRange";
+    g3djni *c = ctx_of(env, h, where);
+    if (c != NULL) {
+        m3gjni_check(env, m3g_graphics3d_set_depth_range(c->g, n, f), where,
+                     "near %g and far %g must be in [0, 1]", (double)n, (double)f);
+    }
+}
+
+JNIEXPORT jfloat JNICALL M3GJNI_FN(graphics3dGetDepthRange)(JNIEnv *env, jclass cls, jlong h,
+                                                            jboolean far_value)
+{
+    (void)cls;
+    g3djni *c = ctx_of(env, h, "Graphics3D.getDepthRange");
+    if (c == NULL) {
+        return 0.0f;
+    }
+    return far_value ? m3g_graphics3d_get_depth_range_far(c->g)
+                     : m3g_graphics3d_get_depth_range_near(c->g);
+}
+
+/* ---- camera and lights ---------------------------------------------------------------- */
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dSetCamera)(JNIEnv *env, jclass cls, jlong h,
+                                                      jobject jcamera, jfloatArray m)
+{
+    (void)cls;
+    const char *where = "Graphics3D.setCamera";
+    g3djni *c = ctx_of(env, h, where);
+    m3g_camera *cam = c == NULL ? NULL : m3gjni_camera(env, jcamera, where);
+    m3g_transform t;
+    const m3g_transform *tp = matrix_in(env, m, &t);
+    if (failed(env)) {
+        return;
+    }
+    m3g_status s = m3g_graphics3d_set_camera(c->g, cam, tp);
+    m3gjni_check(env, s, where, s == M3G_ARITHMETIC ? "the transform is not invertible" : NULL);
+}
+
+JNIEXPORT jobject JNICALL M3GJNI_FN(graphics3dGetCamera)(JNIEnv *env, jclass cls, jlong h,
+                                                         jfloatArray m)
+{
+    (void)cls;
+    g3djni *c = ctx_of(env, h, "Graphics3D.getCamera");
+    m3g_transform t;
+    /* Start from the caller's matrix: it is left as it was if the core has
+     * nothing to write (no camera). */
+    const m3g_transform *tp = c == NULL ? NULL : matrix_in(env, m, &t);
+    if (failed(env)) {
+        return NULL;
+    }
+    m3g_camera *cam = m3g_graphics3d_get_camera(c->g, tp == NULL ? NULL : &t);
+    if (tp != NULL && !m3gjni_store_matrix(env, m, &t)) {
+        return NULL;
+    }
+    return m3gjni_peer(env, M3G_OBJECT(cam));
+}
+
+JNIEXPORT jint JNICALL M3GJNI_FN(graphics3dAddLight)(JNIEnv *env, jclass cls, jlong h,
+                                                     jobject jlight, jfloatArray m)
+{
+    (void)cls;
+    const char *where = "Graphics3D.addLight";
+    g3djni *c = ctx_of(env, h, where);
+    m3g_light *light = c == NULL ? NULL : m3gjni_light(env, jlight, where);
+    m3g_transform t;
+    const m3g_transform *tp = matrix_in(env, m, &t);
+    if (failed(env)) {
+        return -1;
+    }
+    int index = -1;
+    m3g_status s = m3g_graphics3d_add_light(c->g, light, tp, &index);
+    if (!m3gjni_check(env, s, where, s == M3G_NULL_POINTER ? "light is null" : NULL)) {
+        return -1;
+    }
+    return index;
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dSetLight)(JNIEnv *env, jclass cls, jlong h,
+                                                     jint index, jobject jlight, jfloatArray m)
+{
+    (void)cls;
+    const char *where = "Graphics3D.setLight";
+    g3djni *c = ctx_of(env, h, where);
+    m3g_light *light = c == NULL ? NULL : m3gjni_light(env, jlight, where);
+    m3g_transform t;
+    const m3g_transform *tp = matrix_in(env, m, &t);
+    if (failed(env)) {
+        return;
+    }
+    m3g_status s = m3g_graphics3d_set_light(c->g, index, light, tp);
+    m3gjni_check(env, s, where, "index %d, %d lights", (int)index,
+                 m3g_graphics3d_get_light_count(c->g));
+}
+
+JNIEXPORT jobject JNICALL M3GJNI_FN(graphics3dGetLight)(JNIEnv *env, jclass cls, jlong h,
+                                                        jint index, jfloatArray m)
+{
+    (void)cls;
+    const char *where = "Graphics3D.getLight";
+    g3djni *c = ctx_of(env, h, where);
+    m3g_transform t;
+    const m3g_transform *tp = c == NULL ? NULL : matrix_in(env, m, &t);
+    if (failed(env)) {
+        return NULL;
+    }
+    m3g_light *light = NULL;
+    m3g_status s = m3g_graphics3d_get_light(c->g, index, &light, tp == NULL ? NULL : &t);
+    if (!m3gjni_check(env, s, where, "index %d, %d lights", (int)index,
+                      m3g_graphics3d_get_light_count(c->g))) {
+        return NULL;
+    }
+    if (tp != NULL && !m3gjni_store_matrix(env, m, &t)) {
+        return NULL;
+    }
+    return m3gjni_peer(env, M3G_OBJECT(light));
+}
+
+JNIEXPORT jint JNICALL M3GJNI_FN(graphics3dGetLightCount)(JNIEnv *env, jclass cls, jlong h)
+{
+    (void)cls;
+    g3djni *c = ctx_of(env, h, "Graphics3D.getLightCount");
+    return c == NULL ? 0 : m3g_graphics3d_get_light_count(c->g);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dResetLights)(JNIEnv *env, jclass cls, jlong h)
+{
+    (void)cls;
+    g3djni *c = ctx_of(env, h, "Graphics3D.resetLights");
+    if (c != NULL) {
+        m3g_graphics3d_reset_lights(c->g);
+    }
+}
+
+/* ---- drawing ----------------------------------------------------------------------------- */
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dClear)(JNIEnv *env, jclass cls, jlong h,
+                                                  jobject jbackground)
+{
+    (void)cls;
+    const char *where = "Graphics3D.clear";
+    g3djni *c = ctx_of(env, h, where);
+    m3g_background *b = c == NULL ? NULL : m3gjni_background(env, jbackground, where);
+    if (failed(env)) {
+        return;
+    }
+    m3g_status s = m3g_graphics3d_clear(c->g, b);
+    m3gjni_check(env, s, where,
+                 s == M3G_INVALID_OPERATION
+                     ? (m3g_graphics3d_has_target(c->g)
+                            ? "the background image format does not match the target"
+                            : "no target is bound")
+                     : NULL);
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dRenderWorld)(JNIEnv *env, jclass cls, jlong h,
+                                                        jobject jworld)
+{
+    (void)cls;
+    const char *where = "Graphics3D.render";
+    g3djni *c = ctx_of(env, h, where);
+    m3g_world *w = c == NULL ? NULL : m3gjni_world(env, jworld, where);
+    if (failed(env)) {
+        return;
+    }
+    m3g_status s = m3g_graphics3d_render_world(c->g, w);
+    if (s == M3G_NULL_POINTER) {
+        m3gjni_check(env, s, where, "world is null");
+    } else if (s == M3G_INVALID_OPERATION) {
+        m3gjni_check(env, s, where,
+                     m3g_graphics3d_has_target(c->g)
+                         ? "no active camera in the World, a background image of the wrong "
+                           "format, or vertex data that cannot be drawn"
+                         : "no target is bound");
+    } else {
+        m3gjni_check(env, s, where, NULL);
+    }
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dRenderNode)(JNIEnv *env, jclass cls, jlong h,
+                                                       jobject jnode, jfloatArray m)
+{
+    (void)cls;
+    const char *where = "Graphics3D.render";
+    g3djni *c = ctx_of(env, h, where);
+    m3g_node *node = c == NULL ? NULL : m3gjni_node(env, jnode, where);
+    m3g_transform t;
+    const m3g_transform *tp = matrix_in(env, m, &t);
+    if (failed(env)) {
+        return;
+    }
+    m3g_status s = m3g_graphics3d_render_node(c->g, node, tp);
+    if (s == M3G_NULL_POINTER) {
+        m3gjni_check(env, s, where, "node is null");
+    } else if (s == M3G_INVALID_VALUE) {
+        m3gjni_check(env, s, where, "the node must be a Mesh, Sprite3D or Group");
+    } else if (s == M3G_INVALID_OPERATION) {
+        m3gjni_check(env, s, where,
+                     m3g_graphics3d_has_target(c->g)
+                         ? "no camera set, or vertex data that cannot be drawn"
+                         : "no target is bound");
+    } else {
+        m3gjni_check(env, s, where, NULL);
+    }
+}
+
+JNIEXPORT void JNICALL M3GJNI_FN(graphics3dRenderVertices)(JNIEnv *env, jclass cls, jlong h,
+                                                           jobject jvb, jobject jib,
+                                                           jobject jappearance, jfloatArray m,
+                                                           jint scope)
+{
+    (void)cls;
+    const char *where = "Graphics3D.render";
+    g3djni *c = ctx_of(env, h, where);
+    m3g_vertex_buffer *vb = c == NULL ? NULL : m3gjni_vertex_buffer(env, jvb, where);
+    m3g_index_buffer *ib = m3gjni_index_buffer(env, jib, where);
+    m3g_appearance *app = m3gjni_appearance(env, jappearance, where);
+    m3g_transform t;
+    const m3g_transform *tp = matrix_in(env, m, &t);
+    if (failed(env)) {
+        return;
+    }
+    m3g_status s = m3g_graphics3d_render_vertices(c->g, vb, ib, app, tp, scope);
+    if (s == M3G_NULL_POINTER) {
+        m3gjni_check(env, s, where, "%s is null",
+                     vb == NULL ? "vertices" : ib == NULL ? "triangles" : "appearance");
+    } else if (s == M3G_INVALID_OPERATION) {
+        m3gjni_check(env, s, where,
+                     m3g_graphics3d_has_target(c->g)
+                         ? "no camera set, vertices without positions, or indices past the "
+                           "vertex buffer"
+                         : "no target is bound");
+    } else {
+        m3gjni_check(env, s, where, NULL);
+    }
+}
