@@ -315,9 +315,12 @@ const char *m3g_io_class_name(m3g_class_id id)
     return "?";
 }
 
-/* ObjectIndex of an earlier object of class `want` (0 = null when allowed). */
-static m3g_status rd_ref(file_ctx *fc, rd *r, const char *field, m3g_class_id want,
-                         int allow_null, m3g_object **out)
+/* ObjectIndex of an earlier object of class `want` (0 = null when allowed).
+ * `weak`: the referrer will not hold a counted reference (Node alignment),
+ * so the target stays a root unless something else references it; else it
+ * would be released at the end of the load and the reference cleared. */
+static m3g_status rd_ref_as(file_ctx *fc, rd *r, const char *field, m3g_class_id want,
+                            int allow_null, int weak, m3g_object **out)
 {
     uint32_t idx;
     entry *e;
@@ -338,9 +341,16 @@ static m3g_status rd_ref(file_ctx *fc, rd *r, const char *field, m3g_class_id wa
     if (!m3g_object_is_instance(e->obj, want))
         return fail(fc, field, "index %u is a %s, not a %s", idx,
                     m3g_io_class_name(m3g_object_get_class(e->obj)), m3g_io_class_name(want));
-    e->referenced = 1;
+    if (!weak)
+        e->referenced = 1;
     *out = e->obj;
     return M3G_OK;
+}
+
+static m3g_status rd_ref(file_ctx *fc, rd *r, const char *field, m3g_class_id want,
+                         int allow_null, m3g_object **out)
+{
+    return rd_ref_as(fc, r, field, want, allow_null, 0, out);
 }
 
 /* ---- Object3D, Transformable, Node data ------------------------------------- */
@@ -492,8 +502,8 @@ static m3g_status rd_node(file_ctx *fc, rd *r, node_data *d)
         goto fail;
     if (d->has_alignment &&
         (rd_u8(fc, r, "zTarget", &d->z_target) || rd_u8(fc, r, "yTarget", &d->y_target) ||
-         rd_ref(fc, r, "zReference", M3G_CLASS_NODE, 1, &d->z_ref) ||
-         rd_ref(fc, r, "yReference", M3G_CLASS_NODE, 1, &d->y_ref)))
+         rd_ref_as(fc, r, "zReference", M3G_CLASS_NODE, 1, 1, &d->z_ref) ||
+         rd_ref_as(fc, r, "yReference", M3G_CLASS_NODE, 1, 1, &d->y_ref)))
         goto fail;
     return M3G_OK;
 fail:

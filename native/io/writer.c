@@ -559,17 +559,19 @@ static int is_identity(const m3g_transform *t)
 
 /*
  * Float round trips that are not exact. The loader turns some values into
- * others (angle/axis -> quaternion, quaternion keys normalised again), and
- * those float steps can land one ulp off, even alternating between two
- * values forever. So that writing what was loaded gives the same bytes, the
- * writer iterates "what the loader would make of it, seen as the writer
- * sees it" until a value repeats, and writes the smallest value (by bits) of
- * that cycle: loading it gives another member of the same cycle, from
- * which the writer picks the same value again. (Near 180 degrees the
- * angle/axis drift takes a dozen or more steps, one ulp at a time, before
- * it settles: hence the 64 steps.)
+ * others with float arithmetic (angle/axis -> quaternion, quaternion keys
+ * normalised again), and the obvious inverse can land an ulp off; repeated
+ * load/write cycles then drift (near 180 degrees an axis component creeps
+ * one ulp per cycle with no end). So the writer searches, among the
+ * writable floats within a couple of ulps of the obvious inverse, for the
+ * values the loader turns back into exactly the stored ones, and writes the
+ * smallest of them (by bits). When the stored value has no exact preimage
+ * (it did not come from a file), it does the same for what the loader will
+ * make of the obvious inverse; that value has preimages, and loading the
+ * file written gives it exactly, so a second write gives the same bytes.
  */
-typedef void (*round_trip_fn)(float v[4]);
+typedef void (*inverse_fn)(const float q[4], float w[4]); /* the obvious inverse */
+typedef int (*forward_fn)(const float w[4], float q[4]);  /* what the loader does */
 
 static int bits_less(const float a[4], const float b[4])
 {
@@ -584,47 +586,112 @@ static int bits_less(const float a[4], const float b[4])
     return 0;
 }
 
-static void stable_value(float v[4], round_trip_fn step)
+/* f moved by k ulps in value order; 0 when the result cannot be written. */
+static int nudge(float f, int k, float *out)
 {
-    float hist[64][4], next[4];
-    int n = 1, i, j, best;
-    memcpy(hist[0], v, sizeof hist[0]);
-    for (;;) {
-        memcpy(next, hist[n - 1], sizeof next);
-        step(next);
-        for (j = 0; j < n; j++)
-            if (memcmp(hist[j], next, sizeof next) == 0)
-                break;
-        if (j < n) {
-            best = j;
-            for (i = j + 1; i < n; i++)
-                if (bits_less(hist[i], hist[best]))
-                    best = i;
-            memcpy(v, hist[best], sizeof hist[0]);
-            return;
-        }
-        if (n == 64) { /* no cycle found: the latest value is as good as any */
-            memcpy(v, next, sizeof next);
-            return;
-        }
-        memcpy(hist[n++], next, sizeof next);
+    uint32_t u, r;
+    int64_t o;
+    memcpy(&u, &f, 4);
+    o = (u & 0x80000000u) ? -(int64_t)(u & 0x7FFFFFFFu) : (int64_t)u;
+    o += k;
+    r = o < 0 ? (uint32_t)(-o) | 0x80000000u : (uint32_t)o;
+    if (!m3g_io_float_bits_ok(r))
+        return 0;
+    memcpy(out, &r, 4);
+    return 1;
+}
+
+/* Smallest w within k ulps of c (per component) with forward(w) == q. */
+static int search_preimage(const float q[4], const float c[4], int k, forward_fn forward,
+                           float out[4])
+{
+    int d[4], found = 0;
+    float w[4], got[4];
+    for (d[0] = -k; d[0] <= k; d[0]++)
+        for (d[1] = -k; d[1] <= k; d[1]++)
+            for (d[2] = -k; d[2] <= k; d[2]++)
+                for (d[3] = -k; d[3] <= k; d[3]++) {
+                    int i, ok = 1;
+                    for (i = 0; i < 4 && ok; i++)
+                        ok = nudge(c[i], d[i], &w[i]);
+                    if (!ok || !forward(w, got) || memcmp(got, q, sizeof got) != 0)
+                        continue;
+                    if (!found || bits_less(w, out)) {
+                        memcpy(out, w, sizeof w);
+                        found = 1;
+                    }
+                }
+    return found;
+}
+
+/* -0 and denormals as put_f32 writes them (+0); NaN and infinities are
+ * left for put_f32 to refuse. */
+static void writable(float v[4])
+{
+    int i;
+    for (i = 0; i < 4; i++) {
+        uint32_t u;
+        memcpy(&u, &v[i], 4);
+        if (!m3g_io_float_bits_ok(u) && ((u >> 23) & 0xFF) != 0xFF)
+            v[i] = 0.0f;
     }
 }
 
-/* angle/axis -> the loader's quaternion -> angle/axis */
-static void orientation_step(float v[4])
+static int preimage(const float q[4], inverse_fn inverse, forward_fn forward, float out[4])
+{
+    float c[4];
+    inverse(q, c);
+    return search_preimage(q, c, 1, forward, out) || search_preimage(q, c, 2, forward, out);
+}
+
+static void stable_value(const float q[4], inverse_fn inverse, forward_fn forward, float out[4])
+{
+    float c[4], q2[4];
+    if (preimage(q, inverse, forward, out))
+        return;
+    inverse(q, c);
+    writable(c); /* what the file will hold, so what the loader will see */
+    if (forward(c, q2) && preimage(q2, inverse, forward, out))
+        return;
+    memcpy(out, c, sizeof c); /* not expected; still a faithful value */
+}
+
+/* Orientation: the loader's setOrientation, and getOrientation as the inverse. */
+static int orientation_forward(const float w[4], float q[4])
 {
     m3g_transformable probe;
     memset(&probe, 0, sizeof probe);
-    if (m3g_transformable_set_orientation(&probe, v[0], v[1], v[2], v[3]) == M3G_OK)
-        m3g_transformable_get_orientation(&probe, v, 4);
+    if (m3g_transformable_set_orientation(&probe, w[0], w[1], w[2], w[3]) != M3G_OK)
+        return 0;
+    memcpy(q, probe.orientation, sizeof probe.orientation);
+    return 1;
+}
+
+static void orientation_inverse(const float q[4], float w[4])
+{
+    m3g_transformable probe;
+    memset(&probe, 0, sizeof probe);
+    memcpy(probe.orientation, q, sizeof probe.orientation);
+    m3g_transformable_get_orientation(&probe, w, 4);
+}
+
+/* Quaternion keys: the loader normalises them (setKeyframe); written as they are. */
+static int key_forward(const float w[4], float q[4])
+{
+    memcpy(q, w, 4 * sizeof *q);
+    m3g_quat_normalize(q);
+    return 1;
+}
+
+static void key_inverse(const float q[4], float w[4])
+{
+    memcpy(w, q, 4 * sizeof *w);
 }
 
 /* The orientation as the file keeps it (angle, axis). */
 static void file_orientation(const m3g_transformable *t, float out[4])
 {
-    m3g_transformable_get_orientation(t, out, 4);
-    stable_value(out, orientation_step);
+    stable_value(t->orientation, orientation_inverse, orientation_forward, out);
 }
 
 static void wr_transformable(writer *w, m3g_transformable *t)
@@ -1061,8 +1128,7 @@ static void wr_keyframe_sequence(writer *w, m3g_keyframe_sequence *ks)
             ks->component_count == 4) {
             /* the loader normalises quaternion keys again */
             float q[4];
-            memcpy(q, v, sizeof q);
-            stable_value(q, m3g_quat_normalize);
+            stable_value(v, key_inverse, key_forward, q);
             put_floats(w, "keyframe value", q, 4);
         } else {
             put_floats(w, "keyframe value", v, ks->component_count);
