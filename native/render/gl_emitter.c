@@ -668,8 +668,8 @@ static m3g_status draw_sprite(m3g_graphics3d *g, const m3g_render_view *view,
     float half_w, half_h; /* in eye units (scaled) or NDC (unscaled) */
     /* the crop rectangle, normalised, and its part inside the image */
     int cx = sp->crop[0], cy = sp->crop[1], cw = sp->crop[2], ch = sp->crop[3];
-    int x0 = cw >= 0 ? cx : cx + cw, x1 = cw >= 0 ? cx + cw : cx;
-    int y0 = ch >= 0 ? cy : cy + ch, y1 = ch >= 0 ? cy + ch : cy;
+    int x0 = cx, x1 = cx + (cw >= 0 ? cw : -cw); /* as picking: |size| from the corner */
+    int y0 = cy, y1 = cy + (ch >= 0 ? ch : -ch);
     int ix0 = x0 < 0 ? 0 : x0, ix1 = x1 > img->width ? img->width : x1;
     int iy0 = y0 < 0 ? 0 : y0, iy1 = y1 > img->height ? img->height : y1;
     float fx0, fx1, fy0, fy1; /* the visible part as fractions of the quad, left to right, top down */
