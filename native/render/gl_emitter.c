@@ -31,7 +31,7 @@ static void viewport_rect(const m3g_graphics3d *g, GLint r[4])
     r[3] = g->viewport[3];
 }
 
-static void set_viewport(m3g_graphics3d *g)
+void m3g_gl_set_viewport(m3g_graphics3d *g)
 {
     GLint r[4];
     viewport_rect(g, r);
@@ -47,7 +47,7 @@ void m3g_gl_begin_frame(m3g_graphics3d *g)
     const m3g_gl *gl = &g->gl;
     static const GLfloat zero[4] = {0, 0, 0, 1};
     gl->glEnable(GL_SCISSOR_TEST);
-    set_viewport(g);
+    m3g_gl_set_viewport(g);
     gl->glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     gl->glPixelStorei(GL_PACK_ALIGNMENT, 1);
     /* M3G has no global ambient light; GL's default is 0.2. */
@@ -251,12 +251,12 @@ m3g_status m3g_gl_clear(m3g_graphics3d *g, m3g_background *b)
     }
     gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl->glDepthMask(GL_TRUE);
-    set_viewport(g);
+    m3g_gl_set_viewport(g);
     if (mask)
         gl->glClear(mask);
     if (b && b->color_clear && b->image)
         st = draw_background_image(g, b);
-    set_viewport(g);
+    m3g_gl_set_viewport(g);
     return st;
 }
 

@@ -80,10 +80,24 @@ m3g_status m3g_graphics3d_create(m3g_backend backend, m3g_graphics3d **out)
     return M3G_OK;
 }
 
+/* The GL context is current only inside a call that draws: each one makes
+ * it current on the calling thread and releases it again, so a target bound
+ * on one thread may be drawn and released on another. */
+static m3g_status enter(m3g_graphics3d *g)
+{
+    m3g_status st = g->backend->begin(g->backend_state, g->clip_width, g->clip_height);
+    if (st == M3G_OK)
+        m3g_gl_set_viewport(g); /* it may have changed since the last call */
+    return st;
+}
+
+static void leave(m3g_graphics3d *g)
+{
+    g->backend->end(g->backend_state);
+}
+
 static void unbind(m3g_graphics3d *g)
 {
-    if (g->target_kind != M3G_TARGET_NONE)
-        g->backend->end(g->backend_state);
     m3g_object_unref((m3g_object *)g->target_image);
     g->target_image = NULL;
     g->target_pixels = NULL;
@@ -196,7 +210,7 @@ static m3g_status bind(m3g_graphics3d *g, int depth_buffer, int hints)
     if (st == M3G_OK && !(hints & M3G_OVERWRITE))
         st = reserve_bytes(&g->pixels, &g->pixels_size, bytes);
     if (st == M3G_OK)
-        st = g->backend->begin(g->backend_state, g->clip_width, g->clip_height);
+        st = enter(g);
     if (st != M3G_OK) {
         m3g_object_unref((m3g_object *)g->target_image);
         g->target_image = NULL;
@@ -206,6 +220,8 @@ static m3g_status bind(m3g_graphics3d *g, int depth_buffer, int hints)
     }
     g->depth_enabled = depth_buffer != 0;
     g->hints = hints;
+    g->depth_near = 0.0f;
+    g->depth_far = 1.0f;
     g->viewport[0] = g->clip_x;
     g->viewport[1] = g->clip_y;
     g->viewport[2] = g->clip_width;
@@ -218,12 +234,11 @@ static m3g_status bind(m3g_graphics3d *g, int depth_buffer, int hints)
     if (!(hints & M3G_OVERWRITE)) {
         target_to_rgba(g, g->pixels);
         st = m3g_gl_draw_pixels(g, g->pixels, 0, 0, g->clip_width, g->clip_height);
-        if (st != M3G_OK) {
-            unbind(g);
-            return st;
-        }
     }
-    return M3G_OK;
+    leave(g);
+    if (st != M3G_OK)
+        unbind(g);
+    return st;
 }
 
 m3g_status m3g_graphics3d_bind_image(m3g_graphics3d *g, m3g_image2d *image, int depth_buffer,
@@ -287,10 +302,14 @@ m3g_status m3g_graphics3d_release_target(m3g_graphics3d *g)
     m3g_status st;
     if (g->target_kind == M3G_TARGET_NONE)
         return M3G_OK;
-    st = m3g_gl_read_surface(g);
-    if (st == M3G_OK)
-        rgba_to_target(g);
-    m3g_gl_release_textures(g, 0);
+    st = enter(g);
+    if (st == M3G_OK) {
+        st = m3g_gl_read_surface(g);
+        if (st == M3G_OK)
+            rgba_to_target(g);
+        m3g_gl_release_textures(g, 0);
+        leave(g);
+    }
     unbind(g);
     return st;
 }
@@ -464,9 +483,15 @@ m3g_status m3g_graphics3d_clear(m3g_graphics3d *g, m3g_background *background)
 {
     if (background && !m3g_as_background((m3g_object *)background))
         return M3G_INVALID_VALUE;
+    m3g_status st;
     if (g->target_kind == M3G_TARGET_NONE || !background_fits(g, background))
         return M3G_INVALID_OPERATION;
-    return m3g_gl_clear(g, background);
+    st = enter(g);
+    if (st != M3G_OK)
+        return st;
+    st = m3g_gl_clear(g, background);
+    leave(g);
+    return st;
 }
 
 /* Projection and view of `camera` placed by camera -> world `to_world`. */
@@ -482,13 +507,18 @@ static m3g_status make_view(const m3g_camera *camera, const m3g_transform *to_wo
     return M3G_OK;
 }
 
-static m3g_status draw_queue(m3g_graphics3d *g, const m3g_render_view *view)
+/* Draws the queue, after clearing with `background` when `clear` is set. */
+static m3g_status draw_queue(m3g_graphics3d *g, const m3g_render_view *view, int clear,
+                             m3g_background *background)
 {
-    m3g_status st = M3G_OK;
+    m3g_status st = enter(g);
     int i;
+    if (st == M3G_OK && clear)
+        st = m3g_gl_clear(g, background);
     for (i = 0; st == M3G_OK && i < g->item_count; i++)
         st = m3g_gl_draw_item(g, view, &g->items[i]);
     g->item_count = 0;
+    leave(g);
     return st;
 }
 
@@ -519,15 +549,12 @@ m3g_status m3g_graphics3d_render_world(m3g_graphics3d *g, m3g_world *world)
     st = make_view(camera, &cam_to_world, &view);
     if (st != M3G_OK)
         return st;
-    st = m3g_gl_clear(g, bg);
-    if (st != M3G_OK)
-        return st;
     m3g_transform_set_identity(&identity); /* the World's own transform is ignored */
     st = m3g_render_gather(g, &world->group.node, &identity, view.camera_scope, 1);
     view.lights = g->world_lights;
     view.light_count = g->world_light_count;
     if (st == M3G_OK)
-        st = draw_queue(g, &view);
+        st = draw_queue(g, &view, 1, bg);
     g->item_count = 0;
     return st;
 }
@@ -563,7 +590,7 @@ m3g_status m3g_graphics3d_render_node(m3g_graphics3d *g, m3g_node *node,
         m3g_transform_set_identity(&t);
     st = m3g_render_gather(g, node, &t, view.camera_scope, 0);
     if (st == M3G_OK)
-        st = draw_queue(g, &view);
+        st = draw_queue(g, &view, 0, NULL);
     g->item_count = 0;
     return st;
 }
@@ -592,7 +619,11 @@ m3g_status m3g_graphics3d_render_vertices(m3g_graphics3d *g, m3g_vertex_buffer *
     else
         m3g_transform_set_identity(&t);
     st = m3g_vertex_buffer_get_vertices(vb, &g->immediate, M3G_MESH_ALL_VERTEX_DATA, &v);
+    if (st == M3G_OK)
+        st = enter(g);
     if (st != M3G_OK)
         return st;
-    return m3g_gl_draw_submesh(g, &view, &v, ib, appearance, &t, 1.0f, scope);
+    st = m3g_gl_draw_submesh(g, &view, &v, ib, appearance, &t, 1.0f, scope);
+    leave(g);
+    return st;
 }

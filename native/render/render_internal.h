@@ -187,6 +187,8 @@ m3g_status m3g_render_gather(m3g_graphics3d *g, m3g_node *root, const m3g_transf
 
 /* --- gl_emitter.c ---------------------------------------------------------------- */
 
+/* The viewport, its scissor box and the depth range into GL. */
+void m3g_gl_set_viewport(m3g_graphics3d *g);
 /* GL state for a fresh surface: viewport, scissor, depth range, defaults. */
 void m3g_gl_begin_frame(m3g_graphics3d *g);
 /* Draws RGBA pixels (rows top down) over the surface rectangle (x, y, w, h)

@@ -17,6 +17,7 @@
 #include "m3g_test_util.h"
 
 #include <string>
+#include <thread>
 
 using namespace m3gtest;
 
@@ -487,6 +488,47 @@ TEST_P(Graphics3DTest, ViewportMapsTheCameraViewTopDown) {
     for (int y = 0; y < H; y++)
         for (int x = 0; x < W; x++)
             ASSERT_EQ(px(x, y), (x < 8 && y < 8) ? 0xFFFFFFFFu : 0xFF0000FFu) << x << "," << y;
+}
+
+TEST_P(Graphics3DTest, ViewportChangeAppliesWithoutAClear) {
+    Ref<m3g_appearance> ap = plain_appearance();
+    Ref<m3g_mesh> m = quad_mesh(0xFFFFFFFFu, ap, 0.0f, 1.0f); /* fills the view */
+    Ref<m3g_camera> cam = test_camera();
+    m3g_transform cam_t = translation(0, 0, 5);
+    ASSERT_EQ(m3g_graphics3d_set_camera(g, cam, &cam_t), M3G_OK);
+    bind();
+    ASSERT_EQ(m3g_graphics3d_set_viewport(g, 8, 8, 8, 8), M3G_OK); /* bottom-right quarter */
+    ASSERT_EQ(m3g_graphics3d_render_node(g, nd(m.obj()), nullptr), M3G_OK);
+    release();
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++)
+            ASSERT_EQ(px(x, y), (x >= 8 && y >= 8) ? 0xFFFFFFFFu : 0x11223344u) << x << "," << y;
+}
+
+TEST_P(Graphics3DTest, BindDrawAndReleaseOnDifferentThreads) {
+    Ref<m3g_world> w = test_world(0xFF000080u);
+    Ref<m3g_appearance> ap = plain_appearance();
+    Ref<m3g_mesh> m = quad_mesh(0xFF20C040u, ap);
+    add(w, m.obj());
+    m3g_status bound = M3G_IO, drawn = M3G_IO, released = M3G_IO;
+    std::thread([&] {
+        bound = m3g_graphics3d_bind_pixels(g, pixels.data(), W, H, W, 0, 0, W, H, 1, 0);
+    }).join();
+    std::thread([&] { drawn = m3g_graphics3d_render_world(g, w); }).join();
+    std::thread([&] { released = m3g_graphics3d_release_target(g); }).join();
+    ASSERT_EQ(bound, M3G_OK);
+    ASSERT_EQ(drawn, M3G_OK);
+    ASSERT_EQ(released, M3G_OK);
+    EXPECT_EQ(px(8, 8), 0xFF20C040u);
+    EXPECT_EQ(px(1, 1), 0xFF000080u);
+}
+
+TEST_P(Graphics3DTest, BindResetsTheDepthRange) {
+    ASSERT_EQ(m3g_graphics3d_set_depth_range(g, 0.25f, 0.5f), M3G_OK);
+    bind();
+    EXPECT_EQ(m3g_graphics3d_get_depth_range_near(g), 0.0f);
+    EXPECT_EQ(m3g_graphics3d_get_depth_range_far(g), 1.0f);
+    release();
 }
 
 TEST_P(Graphics3DTest, DepthTestLayersAndNoDepthBuffer) {
