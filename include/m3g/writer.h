@@ -91,7 +91,9 @@ M3G_API void m3g_writer_options_init(m3g_writer_options *opts);
 /*
  * Writes the graph of `roots` (root_count of them; 0 writes a file with
  * only a header) as a .m3g file in memory. opts NULL: defaults. Objects
- * are only read (no reference is taken or kept).
+ * are only read (no reference is taken or kept); the callbacks must not
+ * change the graph while it is written. Roots that other written objects
+ * reference are written once, and are no roots when the file is loaded.
  * On M3G_OK, *out_data is a new block of *out_size bytes (allocated with
  * the library's allocator hooks), released with m3g_writer_free. On failure
  * *out_data is NULL, *out_size 0, nothing leaks, and `error` (if not NULL

@@ -1222,6 +1222,10 @@ static m3g_status make_section(writer *w, const wbuf *data, int zlib, wbuf *out)
         if (zr != Z_OK)
             return fail_status(w, zr == Z_MEM_ERROR ? M3G_NO_MEMORY : M3G_INVALID_VALUE);
         bound = deflateBound(&zs, (uLong)data->n);
+        if (bound > (uLong)UINT32_MAX - M3G_IO_SECTION_OVERHEAD) { /* zlib counts in uInt */
+            deflateEnd(&zs);
+            return fail_status(w, M3G_INVALID_VALUE);
+        }
         st = wbuf_reserve(out, 9 + (size_t)bound + 4);
         if (st) {
             deflateEnd(&zs);
