@@ -10,3 +10,9 @@ install(TARGETS m3g-info RUNTIME DESTINATION bin)
 add_executable(m3g-convert m3g_convert.c)
 target_link_libraries(m3g-convert PRIVATE m3g_static)
 install(TARGETS m3g-convert RUNTIME DESTINATION bin)
+
+# m3g-render: loads a .m3g file, animates its World to a time and renders
+# it to a PNG with Graphics3D (OSMesa by default, or EGL).
+add_executable(m3g-render m3g_render.c)
+target_link_libraries(m3g-render PRIVATE m3g_static)
+install(TARGETS m3g-render RUNTIME DESTINATION bin)

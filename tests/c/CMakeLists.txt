@@ -14,11 +14,12 @@ foreach(t ${M3G_C_TESTS})
   target_link_libraries(${t} PRIVATE m3g_static GTest::gtest_main)
   # Each test case runs in its own process (ctest), so a crash in one case
   # does not hide the others.
-  if(M3G_SANITIZE AND t STREQUAL "test_graphics3d")
-    # Mesa's OSMesa and EGL drivers leak per context (and are unloaded before
-    # LeakSanitizer reports, so no suppression can name them). Our own
-    # blocks are still checked: every test's counting allocator must be back
-    # to zero (m3g_test_util.h), and ASan's other checks stay on.
+  if(M3G_SANITIZE AND t MATCHES "^test_(graphics3d|render_files)$")
+    # The tests that render: Mesa's OSMesa and EGL drivers leak per context
+    # (and are unloaded before LeakSanitizer reports, so no suppression can
+    # name them). Our own blocks are still checked: every test's counting
+    # allocator must be back to zero (m3g_test_util.h), and ASan's other
+    # checks stay on.
     gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "c"
                          ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   else()
