@@ -1,5 +1,6 @@
 /* image2d_jni.c - natives of Image2D. */
 #include "m3g_jni_errors.h"
+#include <stdlib.h>
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
 
@@ -88,6 +89,53 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(image2dCreateFromPixels)(JNIEnv *env, jclass c
         m3gjni_check(env, s, where, "format %d, %dx%d: %s", (int)format, (int)width, (int)height,
                      size_reason(format, width, height));
     }
+    return s == M3G_OK ? m3gjni_to_handle(img) : 0;
+}
+
+/* Image2D(int, Object) for a platform image the desktop adapter read as ARGB
+ * ints: argb[offset + y * stride + x]. The rows are copied out one by one
+ * (no pointer into the Java array is kept). */
+JNIEXPORT jlong JNICALL M3GJNI_FN(image2dCreateFromArgb)(JNIEnv *env, jclass cls, jint format,
+                                                         jint width, jint height, jintArray argb,
+                                                         jint offset, jint stride, jboolean opaque)
+{
+    (void)cls;
+    const char *where = "Image2D.<init>";
+    m3g_image2d *img = NULL;
+    m3g_status s;
+    jsize len;
+    uint32_t *buf;
+    jint y;
+    if (!argb) {
+        m3gjni_check(env, M3G_NULL_POINTER, where, "image is null");
+        return 0;
+    }
+    len = (*env)->GetArrayLength(env, argb);
+    /* the adapter's geometry must fit the array it came with */
+    if (width < 1 || height < 1 || offset < 0 || stride < width ||
+        (int64_t)offset + (int64_t)(height - 1) * stride + width > (int64_t)len) {
+        m3gjni_check(env, M3G_INVALID_VALUE, where, "image %dx%d does not fit its pixel array",
+                     (int)width, (int)height);
+        return 0;
+    }
+    buf = malloc((size_t)width * (size_t)height * sizeof(uint32_t));
+    if (!buf) {
+        m3gjni_check(env, M3G_NO_MEMORY, where, "no memory for %dx%d pixels", (int)width,
+                     (int)height);
+        return 0;
+    }
+    for (y = 0; y < height; y++)
+        (*env)->GetIntArrayRegion(env, argb, offset + y * stride, width,
+                                  (jint *)(buf + (size_t)y * (size_t)width));
+    if (opaque) {
+        size_t i;
+        for (i = 0; i < (size_t)width * (size_t)height; i++)
+            buf[i] |= 0xFF000000u;
+    }
+    s = m3g_image2d_create_from_argb(format, width, height, buf, width * height, &img);
+    free(buf);
+    m3gjni_check(env, s, where, "format %d, %dx%d: %s", (int)format, (int)width, (int)height,
+                 size_reason(format, width, height));
     return s == M3G_OK ? m3gjni_to_handle(img) : 0;
 }
 

@@ -8,7 +8,9 @@ import static org.junit.Assert.assertSame;
 import static org.junit.Assert.assertTrue;
 
 import javax.microedition.m3g.AnimationTrack;
+import java.awt.image.BufferedImage;
 import javax.microedition.m3g.Background;
+import javax.microedition.m3g.Graphics3D;
 import javax.microedition.m3g.Image2D;
 import javax.microedition.m3g.KeyframeSequence;
 import org.junit.Test;
@@ -85,10 +87,71 @@ public class Image2DTest {
     }
 
     @Test
-    public void platformImagesAreNotSupported() {
+    public void platformImageErrors() {
         expect(NullPointerException.class, () -> new Image2D(Image2D.RGB, (Object) null));
         expect(IllegalArgumentException.class, () -> new Image2D(Image2D.RGB, new Object()));
         expect(IllegalArgumentException.class, () -> new Image2D(Image2D.RGB, "image.png"));
+        expect(IllegalArgumentException.class,
+               () -> new Image2D(Image2D.RGB, new BufferedImage(2, 2, BufferedImage.TYPE_BYTE_GRAY)));
+        BufferedImage ok = new BufferedImage(2, 2, BufferedImage.TYPE_INT_ARGB);
+        expect(IllegalArgumentException.class, () -> new Image2D(12345, ok)); // bad format
+    }
+
+    /** Clears a 2x2 ARGB BufferedImage with a Background showing img (1:1, no scaling). */
+    private static int[] shown(Image2D img) {
+        BufferedImage target = new BufferedImage(2, 2, BufferedImage.TYPE_INT_ARGB);
+        Background bg = new Background();
+        bg.setImage(img);
+        Graphics3D g = Graphics3D.getInstance();
+        g.bindTarget(target, true, Graphics3D.OVERWRITE);
+        try {
+            g.clear(bg);
+        } finally {
+            g.releaseTarget();
+        }
+        return target.getRGB(0, 0, 2, 2, null, 0, 2);
+    }
+
+    @Test
+    public void platformImageFromABufferedImage() {
+        int[] argb = {0x80FF0000, 0xFF00FF00, 0xFF0000FF, 0x40FFFFFF};
+        BufferedImage src = new BufferedImage(2, 2, BufferedImage.TYPE_INT_ARGB);
+        src.setRGB(0, 0, 2, 2, argb, 0, 2);
+        Image2D img = new Image2D(Image2D.RGBA, src);
+        assertEquals(Image2D.RGBA, img.getFormat());
+        assertEquals(2, img.getWidth());
+        assertEquals(2, img.getHeight());
+        assertFalse(img.isMutable());
+        // the pixels, seen through a Background drawn 1:1 into an ARGB target
+        int[] got = shown(img);
+        for (int i = 0; i < 4; i++) {
+            assertEquals("pixel " + i, argb[i], got[i]);
+        }
+        // a sub-image: its own origin and the parent's stride
+        BufferedImage big = new BufferedImage(4, 3, BufferedImage.TYPE_INT_ARGB);
+        big.setRGB(1, 1, 2, 2, argb, 0, 2);
+        got = shown(new Image2D(Image2D.RGBA, big.getSubimage(1, 1, 2, 2)));
+        for (int i = 0; i < 4; i++) {
+            assertEquals("sub-image pixel " + i, argb[i], got[i]);
+        }
+        // RGB drops alpha: every pixel comes out opaque
+        got = shown(new Image2D(Image2D.RGB, src));
+        assertEquals(0xFFFF0000, got[0]);
+        assertEquals(0xFFFFFFFF, got[3]);
+    }
+
+    @Test
+    public void platformImageWithoutAlphaIsOpaque() {
+        BufferedImage src = new BufferedImage(2, 2, BufferedImage.TYPE_INT_RGB);
+        src.setRGB(0, 0, 2, 2, new int[] {0x123456, 0x654321, 0, 0xFFFFFF}, 0, 2);
+        int[] got = shown(new Image2D(Image2D.RGBA, src));
+        assertEquals(0xFF123456, got[0]);
+        assertEquals(0xFF654321, got[1]);
+        assertEquals(0xFF000000, got[2]);
+        assertEquals(0xFFFFFFFF, got[3]);
+        Image2D lum = new Image2D(Image2D.LUMINANCE, src);
+        assertEquals(Image2D.LUMINANCE, lum.getFormat());
+        assertEquals(2, lum.getWidth());
     }
 
     @Test

@@ -7,12 +7,15 @@ package javax.microedition.m3g;
  * Pixels are rows from top to bottom, each row left to right, the bytes of a
  * pixel in format order (A; L; L A; R G B; R G B A).
  *
- * The platform-image constructor {@link #Image2D(int, Object)} accepts no
- * image class on this platform: the package is limited to CLDC 1.1, which has
- * no image type, so any non-null object gives IllegalArgumentException (null
- * gives NullPointerException). Decode images into bytes and use the byte[]
- * constructors; a VM that has its own Image class converts it through the C
- * call m3g_image2d_create_from_argb.
+ * The platform-image constructor {@link #Image2D(int, Object)} takes what the
+ * host's adapter can read as 32-bit ARGB pixels: on a desktop JVM, a
+ * java.awt.image.BufferedImage of TYPE_INT_ARGB or TYPE_INT_RGB (through
+ * org.openm3g.desktop.TargetAdapter, found by name: this package is limited to
+ * CLDC 1.1, which has no image type). Any other object gives
+ * IllegalArgumentException, null NullPointerException. The image is immutable
+ * and converted per format (ALPHA from A, LUMINANCE from the BT.601 weights of
+ * R, G, B, ...; see m3g_image2d_create_from_argb). A VM with its own Image
+ * class converts it through that C call.
  */
 public class Image2D extends Object3D {
 
@@ -42,13 +45,24 @@ public class Image2D extends Object3D {
         super(handle, created);
     }
 
-    /** Always throws: see the class comment. */
+    /** See the class comment. */
     private static long fromPlatformImage(int format, Object image) {
         if (image == null) {
             throw new NullPointerException("Image2D.<init>: image is null");
         }
-        throw new IllegalArgumentException(
-            "Image2D.<init>: no platform image type is supported; use the byte[] constructors");
+        Object[] px = Platform.pixelTarget(image);
+        if (px == null) {
+            // StringBuffer: CLDC 1.1 has no StringBuilder (which + compiles to)
+            StringBuffer msg = new StringBuffer("Image2D.<init>: unsupported image class ");
+            msg.append(image.getClass().getName());
+            msg.append(" (a BufferedImage of TYPE_INT_ARGB or TYPE_INT_RGB on a desktop JVM)");
+            throw new IllegalArgumentException(msg.toString());
+        }
+        return Native.image2dCreateFromArgb(format, ((Integer) px[3]).intValue(),
+                                            ((Integer) px[4]).intValue(), (int[]) px[0],
+                                            ((Integer) px[1]).intValue(),
+                                            ((Integer) px[2]).intValue(),
+                                            !((Boolean) px[5]).booleanValue());
     }
 
     public int getFormat() {

@@ -231,6 +231,11 @@ final class Native {
     static synchronized native long image2dCreate(int format, int width, int height);
     static synchronized native long image2dCreateFromPixels(int format, int width, int height,
                                                             byte[] pixels);
+    /** An immutable image from argb[offset + y * stride + x] (width x height);
+     *  opaque: the top byte is not alpha (read as 0xFF). */
+    static synchronized native long image2dCreateFromArgb(int format, int width, int height,
+                                                          int[] argb, int offset, int stride,
+                                                          boolean opaque);
     static synchronized native long image2dCreateFromPalette(int format, int width, int height,
                                                              byte[] palette, byte[] indices);
     static synchronized native void image2dSet(Image2D i, int x, int y, int width, int height,

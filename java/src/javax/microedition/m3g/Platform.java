@@ -31,9 +31,10 @@ final class Platform {
 
     /**
      * The 32-bit ARGB pixels of a platform image, as
-     * {int[] argb, Integer offset, Integer stride, Integer width, Integer height}
-     * (pixel (x, y) at argb[offset + y * stride + x], row 0 at the top), or null
-     * when target is no image the platform can render into.
+     * {int[] argb, Integer offset, Integer stride, Integer width, Integer height,
+     * Boolean hasAlpha} (pixel (x, y) at argb[offset + y * stride + x], row 0 at
+     * the top; hasAlpha false: the top byte is not alpha), or null when target is
+     * no image the platform can render into or read (Image2D(int, Object)).
      *
      * The adapter is a class of the desktop package, found by name. The public
      * package may only name CLDC 1.1 classes, so the adapter is seen as a
@@ -68,7 +69,7 @@ final class Platform {
             return null;
         }
         Object[] desc = (Object[]) d;
-        if (desc.length != 5 || !(desc[0] instanceof int[])) {
+        if (desc.length != 6 || !(desc[0] instanceof int[]) || !(desc[5] instanceof Boolean)) {
             return null;
         }
         for (int i = 1; i < 5; i++) {

@@ -14,9 +14,10 @@ import java.util.Hashtable;
  * javax.microedition.m3g finds this class by name and, as it may only name
  * CLDC 1.1 classes, sees it as a read-only Hashtable: {@link #get(Object)}
  * maps an image to its pixels as
- * {int[] argb, Integer offset, Integer stride, Integer width, Integer height},
- * pixel (x, y) at argb[offset + y * stride + x], row 0 at the top; null for
- * anything it cannot render into.
+ * {int[] argb, Integer offset, Integer stride, Integer width, Integer height,
+ * Boolean hasAlpha}, pixel (x, y) at argb[offset + y * stride + x], row 0 at
+ * the top (hasAlpha false: the top byte is not alpha, read it as opaque);
+ * null for anything it cannot render into.
  *
  * Accepted: TYPE_INT_ARGB and TYPE_INT_RGB images (sub-images too), whose
  * DataBufferInt holds exactly 0xAARRGGBB (0x00RRGGBB) values; the array is
@@ -55,7 +56,8 @@ public final class TargetAdapter extends Hashtable<Object, Object> {
                                         r.getMinY() - r.getSampleModelTranslateY());
         return new Object[] {((DataBufferInt) db).getData(), Integer.valueOf(offset),
                              Integer.valueOf(stride), Integer.valueOf(img.getWidth()),
-                             Integer.valueOf(img.getHeight())};
+                             Integer.valueOf(img.getHeight()),
+                             Boolean.valueOf(type == BufferedImage.TYPE_INT_ARGB)};
     }
 
     @Override
