@@ -18,6 +18,13 @@ target_link_libraries(bench_load PRIVATE m3g_static)
 target_compile_definitions(bench_load PRIVATE
   M3G_BENCH_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data/m3g")
 
+# Graphics3D frame cost on each backend that starts (OSMesa, EGL), over the
+# same real files, and the per-draw overhead on N unlit quads.
+add_executable(bench_render bench_render.c)
+target_link_libraries(bench_render PRIVATE m3g_static)
+target_compile_definitions(bench_render PRIVATE
+  M3G_BENCH_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data/m3g")
+
 # Java: AnimateBench.jar next to the executables, against m3g.jar.
 if(TARGET m3g_jar)
   find_package(Java 1.8 COMPONENTS Development)

@@ -1,9 +1,11 @@
 #!/bin/sh
 # bench/run.sh - Release build in build-bench/ (or $M3G_BENCH_BUILD_DIR), then
-# every benchmark: bench_animate, bench_sequence, bench_deform, bench_load and, when the jar is built,
-# the Java AnimateBench. Arguments go to every benchmark (e.g. --quick,
-# --cell-ms=100, --runs=7). Prints figures only; never fails on speed.
-# About 1 minute on a 2-core machine (build included; 3 x ~16 s of figures).
+# every benchmark: bench_animate, bench_sequence, bench_deform, bench_load,
+# bench_render and, when the jar is built, the Java AnimateBench. Arguments
+# go to every benchmark (e.g. --quick, --cell-ms=100, --runs=7). Prints
+# figures only; never fails on speed.
+# About 1.5 minutes on a 2-core machine (build included; 3 x ~16 s of figures, ~30 s of
+# bench_render).
 set -eu
 
 root=$(cd "$(dirname "$0")/.." && pwd)
@@ -29,7 +31,7 @@ if ! cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DM3G_BUILD_TESTS=O
 fi
 
 echo "== build"
-cmake --build "$build" -j "$jobs" --target bench_animate bench_sequence bench_deform bench_load >"$log.build.log" 2>&1 || {
+cmake --build "$build" -j "$jobs" --target bench_animate bench_sequence bench_deform bench_load bench_render >"$log.build.log" 2>&1 || {
     tail -40 "$log.build.log"; exit 1; }
 java_ok=0
 if cmake --build "$build" -j "$jobs" --target m3g_bench_java >>"$log.build.log" 2>&1; then
@@ -49,6 +51,8 @@ echo
 "$build/bench/bench_deform" "$@" || status=1
 echo
 "$build/bench/bench_load" "$@" || status=1
+echo
+"$build/bench/bench_render" "$@" || status=1
 
 if [ "$java_ok" = 1 ] && [ -f "$build/bench/AnimateBench.jar" ] && [ -f "$build/m3g.jar" ]; then
     echo
