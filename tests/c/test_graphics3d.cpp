@@ -164,6 +164,11 @@ protected:
         release();
     }
 
+public:
+    void render_public(m3g_world *w) { render(w); }
+    uint32_t px_public(int x, int y) const { return px(x, y); }
+
+protected:
     m3g_graphics3d *g = nullptr;
     std::vector<uint32_t> pixels;
 };
@@ -607,6 +612,129 @@ TEST_P(Graphics3DTest, ScopeAndRenderingEnable) {
     m3g_node_set_rendering_enable(nd(grp.obj()), 0); /* inherited by the mesh */
     render(w);
     EXPECT_EQ(px(8, 8), 0xFF000000u);
+}
+
+/* One quad over a background, drawn with `ap`; returns the centre pixel. */
+uint32_t centre_over(Graphics3DTest *t, uint32_t bg, uint32_t quad, m3g_appearance *ap) {
+    Ref<m3g_world> w = test_world(bg);
+    Ref<m3g_mesh> m = quad_mesh(quad, ap);
+    add(w, m.obj());
+    t->render_public(w);
+    return t->px_public(8, 8);
+}
+
+Ref<m3g_appearance> blended(int mode, float threshold = 0.0f) {
+    Ref<m3g_appearance> ap = plain_appearance();
+    Ref<m3g_compositing_mode> cm;
+    EXPECT_EQ(m3g_compositing_mode_create(cm.out()), M3G_OK);
+    EXPECT_EQ(m3g_compositing_mode_set_blending(cm, mode), M3G_OK);
+    EXPECT_EQ(m3g_compositing_mode_set_alpha_threshold(cm, threshold), M3G_OK);
+    EXPECT_EQ(m3g_appearance_set_compositing_mode(ap, cm), M3G_OK);
+    return ap;
+}
+
+TEST_P(Graphics3DTest, BlendingModesAndAlphaThreshold) {
+    /* ALPHA_ADD: src a + dst: red 255 * 128/255 = 128 over blue 255 */
+    EXPECT_TRUE(near_argb(centre_over(this, 0xFF0000FFu, 0x80FF0000u,
+                                      blended(M3G_ALPHA_ADD)) | 0xFF000000u,
+                          0xFF8000FFu, 1));
+    /* MODULATE: src * dst: 0x808080 * 0xFF8000 = 0x804000 */
+    EXPECT_TRUE(near_argb(centre_over(this, 0xFFFF8000u, 0xFF808080u,
+                                      blended(M3G_MODULATE)) | 0xFF000000u,
+                          0xFF804000u, 1));
+    /* MODULATE_X2: 2 src dst: 2 * 0x40 / 255 * 0xFF -> 0x80 per channel of 0xFFFFFF */
+    EXPECT_TRUE(near_argb(centre_over(this, 0xFFFFFFFFu, 0xFF404040u,
+                                      blended(M3G_MODULATE_X2)) | 0xFF000000u,
+                          0xFF808080u, 1));
+    /* REPLACE with an alpha threshold: alpha 0x40 = 0.25 < 0.5 is dropped,
+     * 0xC0 = 0.75 passes */
+    EXPECT_EQ(centre_over(this, 0xFF000000u, 0x40FFFFFFu, blended(M3G_REPLACE, 0.5f)),
+              0xFF000000u);
+    EXPECT_EQ(centre_over(this, 0xFF000000u, 0xC0FFFFFFu, blended(M3G_REPLACE, 0.5f)),
+              0xC0FFFFFFu);
+}
+
+TEST_P(Graphics3DTest, ColorWriteOffStillWritesDepth) {
+    Ref<m3g_world> w = test_world(0xFF000000u);
+    Ref<m3g_appearance> invisible = plain_appearance();
+    Ref<m3g_compositing_mode> cm;
+    ASSERT_EQ(m3g_compositing_mode_create(cm.out()), M3G_OK);
+    m3g_compositing_mode_set_color_write_enable(cm, 0);
+    m3g_compositing_mode_set_alpha_write_enable(cm, 0);
+    ASSERT_EQ(m3g_appearance_set_compositing_mode(invisible, cm), M3G_OK);
+    Ref<m3g_appearance> plain = plain_appearance();
+    /* the invisible quad is nearer (z = 1) and drawn first (layer order ties:
+     * traversal order), the red one behind it fails the depth test */
+    Ref<m3g_mesh> near_m = quad_mesh(0xFFFFFFFFu, invisible, 1.0f);
+    Ref<m3g_mesh> far_m = quad_mesh(0xFFFF0000u, plain, -1.0f);
+    add(w, near_m.obj());
+    add(w, far_m.obj());
+    render(w);
+    EXPECT_EQ(px(8, 8), 0xFF000000u);
+}
+
+TEST_P(Graphics3DTest, CullingAndWinding) {
+    auto with_mode = [](int culling, int winding) {
+        Ref<m3g_appearance> ap = plain_appearance();
+        Ref<m3g_polygon_mode> pm;
+        EXPECT_EQ(m3g_polygon_mode_create(pm.out()), M3G_OK);
+        EXPECT_EQ(m3g_polygon_mode_set_culling(pm, culling), M3G_OK);
+        EXPECT_EQ(m3g_polygon_mode_set_winding(pm, winding), M3G_OK);
+        EXPECT_EQ(m3g_appearance_set_polygon_mode(ap, pm), M3G_OK);
+        return ap;
+    };
+    /* the quad is counter-clockwise seen from the camera (+Z) */
+    EXPECT_EQ(centre_over(this, 0xFF000000u, 0xFFFFFFFFu, with_mode(M3G_CULL_BACK, M3G_WINDING_CCW)),
+              0xFFFFFFFFu);
+    EXPECT_EQ(centre_over(this, 0xFF000000u, 0xFFFFFFFFu, with_mode(M3G_CULL_FRONT, M3G_WINDING_CCW)),
+              0xFF000000u);
+    EXPECT_EQ(centre_over(this, 0xFF000000u, 0xFFFFFFFFu, with_mode(M3G_CULL_BACK, M3G_WINDING_CW)),
+              0xFF000000u); /* now it is a back face */
+    EXPECT_EQ(centre_over(this, 0xFF000000u, 0xFFFFFFFFu, with_mode(M3G_CULL_NONE, M3G_WINDING_CW)),
+              0xFFFFFFFFu);
+}
+
+TEST_P(Graphics3DTest, LinearFogHalfway) {
+    Ref<m3g_appearance> ap = plain_appearance();
+    Ref<m3g_fog> fog;
+    ASSERT_EQ(m3g_fog_create(fog.out()), M3G_OK);
+    ASSERT_EQ(m3g_fog_set_mode(fog, M3G_FOG_LINEAR), M3G_OK);
+    /* the quad is 5 units in front of the camera: f = (6 - 5) / (6 - 4) = 0.5,
+     * colour = 0.5 white + 0.5 fog (0x0000FF) = (128, 128, 255) */
+    m3g_fog_set_linear(fog, 4.0f, 6.0f);
+    m3g_fog_set_color(fog, 0x0000FFu);
+    ASSERT_EQ(m3g_appearance_set_fog(ap, fog), M3G_OK);
+    EXPECT_TRUE(near_argb(centre_over(this, 0xFF000000u, 0xFFFFFFFFu, ap), 0xFF8080FFu, 1));
+}
+
+TEST_P(Graphics3DTest, VertexColorsWithAlphaFactor) {
+    Ref<m3g_world> w = test_world(0xFF000000u);
+    Ref<m3g_appearance> ap = blended(M3G_COMPOSITING_MODE_ALPHA);
+    Ref<m3g_mesh> m = quad_mesh(0xFF00FF00u, ap); /* the default colour is not used */
+    Ref<m3g_vertex_array> colors;
+    ASSERT_EQ(m3g_vertex_array_create(4, 4, 1, colors.out()), M3G_OK);
+    /* RGBA bytes (unsigned): 0xFF 0x80 0x40 0xFF for every vertex */
+    const int8_t c[16] = {-1, -128, 64, -1, -1, -128, 64, -1, -1, -128, 64, -1, -1, -128, 64, -1};
+    ASSERT_EQ(m3g_vertex_array_set_bytes(colors, 0, 4, c, 16), M3G_OK);
+    ASSERT_EQ(m3g_vertex_buffer_set_colors(m3g_mesh_get_vertex_buffer(m), colors), M3G_OK);
+    add(w, m.obj());
+    render(w);
+    EXPECT_TRUE(near_argb(px(8, 8), 0xFFFF8040u, 1));
+    /* alpha factor 0.5 scales the vertex alpha: over black, half the colour */
+    ASSERT_EQ(m3g_node_set_alpha_factor(nd(m.obj()), 0.5f), M3G_OK);
+    render(w);
+    EXPECT_TRUE(near_argb(px(8, 8) | 0xFF000000u, 0xFF804020u, 1));
+}
+
+TEST_P(Graphics3DTest, EmissiveMaterialWithoutLights) {
+    Ref<m3g_appearance> ap = plain_appearance();
+    Ref<m3g_material> mat;
+    ASSERT_EQ(m3g_material_create(mat.out()), M3G_OK);
+    ASSERT_EQ(m3g_material_set_color(mat, M3G_EMISSIVE, 0x00336699u), M3G_OK);
+    ASSERT_EQ(m3g_appearance_set_material(ap, mat), M3G_OK);
+    /* no light: only emission (M3G has no global ambient light; the default
+     * diffuse alpha 1 is the fragment's alpha) */
+    EXPECT_TRUE(near_argb(centre_over(this, 0xFF000000u, 0xFFFFFFFFu, ap), 0xFF336699u, 1));
 }
 
 TEST_P(Graphics3DTest, DirectionalLightOnAMaterial) {
