@@ -10,8 +10,10 @@
  *    surfaceless platform when it has one, else EGL's default display): what
  *    devices use.
  * Both run the same fixed-function emitter (the OpenGL ES 1.1 subset that
- * desktop OpenGL shares), so the two draw the same pixels up to the
- * rasteriser's own rounding.
+ * desktop OpenGL shares). On Mesa both pass the same pixel tests; on real
+ * files most frames match to the pixel, but lit, specular surfaces can
+ * differ by a few percent of their pixels (Mesa's ES 1.1 and desktop
+ * lighting paths; not investigated further).
  *
  * Targets: an Image2D (mutable, RGB or RGBA), or a block of 32-bit ARGB
  * pixels owned by the caller (a Java Graphics/BufferedImage, a VM's

@@ -794,14 +794,10 @@ m3g_status m3g_gl_draw_item(m3g_graphics3d *g, const m3g_render_view *view,
                             const m3g_render_item *item)
 {
     m3g_mesh *m;
-    m3g_mesh_vertices v;
-    m3g_status st;
     if (item->submesh < 0)
         return draw_sprite(g, view, item);
     m = (m3g_mesh *)item->node;
-    st = m3g_mesh_get_vertices(m, M3G_MESH_ALL_VERTEX_DATA, &v);
-    if (st != M3G_OK)
-        return st;
-    return m3g_gl_draw_submesh(g, view, &v, m->submeshes[item->submesh], item->appearance,
-                               &item->model, item->alpha, item->node->scope);
+    return m3g_gl_draw_submesh(g, view, &g->frame_vertices[item->vertices],
+                               m->submeshes[item->submesh], item->appearance, &item->model,
+                               item->alpha, item->node->scope);
 }

@@ -117,6 +117,8 @@ void m3g_graphics3d_destroy(m3g_graphics3d *g)
     m3g_free_array(g->lights, (size_t)g->light_capacity, sizeof *g->lights);
     m3g_free_array(g->items, (size_t)g->item_capacity, sizeof *g->items);
     m3g_free_array(g->world_lights, (size_t)g->world_light_capacity, sizeof *g->world_lights);
+    m3g_free_array(g->frame_vertices, (size_t)g->frame_vertex_capacity,
+                   sizeof *g->frame_vertices);
     m3g_free_array(g->textures, (size_t)g->texture_capacity, sizeof *g->textures);
     m3g_vertex_cache_free(&g->immediate);
     m3g_free_array(g->colors, (size_t)g->colors_cap, sizeof(float));

@@ -96,6 +96,7 @@ typedef struct m3g_render_item {
     m3g_node *node;            /* borrowed: a Mesh or a Sprite3D */
     m3g_appearance *appearance; /* borrowed, never NULL */
     int submesh;
+    int vertices;              /* Mesh: its index in g->frame_vertices */
     float alpha;               /* the node's effective alpha factor, 0..1 */
     uint32_t sort_key;         /* layer, then blended after opaque */
     int order;                 /* traversal order: ties keep it */
@@ -150,6 +151,10 @@ struct m3g_graphics3d {
     /* per-frame scratch, kept between frames (no allocation once sized) */
     m3g_render_item *items;
     int item_count, item_capacity;
+    /* each Mesh's vertex data, computed (skinned, morphed) once per frame
+     * for all its submeshes; the arrays are the mesh's own */
+    m3g_mesh_vertices *frame_vertices;
+    int frame_vertex_count, frame_vertex_capacity;
     m3g_render_light *world_lights; /* borrowed lights of the World being drawn */
     int world_light_count, world_light_capacity;
     m3g_vertex_cache immediate; /* render_vertices' float arrays */
@@ -176,7 +181,8 @@ typedef struct m3g_render_view {
 /* --- render_queue.c ------------------------------------------------------------ */
 
 /*
- * Gathers the drawable nodes under `root` (itself included) into g->items,
+ * Gathers the drawable nodes under `root` (itself included) into g->items
+ * (each Mesh's vertex data once into g->frame_vertices),
  * with `to_world` as root's node -> world matrix, and sorts them. Nodes are
  * skipped when rendering is disabled on them or an ancestor below `root`, or
  * their scope misses camera_scope. Lights: when `lights` is set, the enabled

@@ -33,7 +33,7 @@ typedef struct gather {
 } gather;
 
 static m3g_status push_item(gather *st, m3g_node *n, m3g_appearance *ap, int submesh,
-                            uint32_t alpha, const m3g_transform *to_world)
+                            int vertices, uint32_t alpha, const m3g_transform *to_world)
 {
     m3g_graphics3d *g = st->g;
     m3g_render_item *it;
@@ -46,6 +46,7 @@ static m3g_status push_item(gather *st, m3g_node *n, m3g_appearance *ap, int sub
     it->node = n;
     it->appearance = ap;
     it->submesh = submesh;
+    it->vertices = vertices;
     it->alpha = (float)alpha / 65535.0f;
     blended = ap->compositing_mode && ap->compositing_mode->blending != M3G_REPLACE;
     it->sort_key = ((uint32_t)(ap->layer + 64) << 1) | (uint32_t)blended;
@@ -56,6 +57,22 @@ static m3g_status push_item(gather *st, m3g_node *n, m3g_appearance *ap, int sub
 }
 
 static m3g_status visit(gather *st, m3g_node *n, const m3g_transform *to_world, uint32_t parent_alpha);
+
+/* The mesh's vertex data for this frame, computed once (a SkinnedMesh is
+ * skinned once however many submeshes it has). Errors as
+ * m3g_mesh_get_vertices: an undrawable mesh fails the render before any
+ * drawing. */
+static m3g_status mesh_vertices(m3g_graphics3d *g, m3g_mesh *m, int *index)
+{
+    m3g_status s = m3g_render_reserve((void **)&g->frame_vertices, &g->frame_vertex_capacity,
+                                      g->frame_vertex_count, sizeof *g->frame_vertices);
+    if (s == M3G_OK)
+        s = m3g_mesh_get_vertices(m, M3G_MESH_ALL_VERTEX_DATA,
+                                  &g->frame_vertices[g->frame_vertex_count]);
+    if (s == M3G_OK)
+        *index = g->frame_vertex_count++;
+    return s;
+}
 
 static m3g_status visit_child(gather *st, m3g_node *child, const m3g_transform *to_world,
                               uint32_t alpha)
@@ -82,17 +99,23 @@ static m3g_status visit(gather *st, m3g_node *n, const m3g_transform *to_world, 
             s = visit_child(st, grp->children[i], to_world, alpha);
     } else if (m3g_object_is_instance(o, M3G_CLASS_MESH)) {
         m3g_mesh *m = (m3g_mesh *)n;
+        int v = -1;
         if (n->scope & st->camera_scope)
             for (i = 0; s == M3G_OK && i < m->submesh_count; i++)
-                if (m->appearances[i])
-                    s = push_item(st, n, (m3g_appearance *)m->appearances[i], i, alpha, to_world);
+                if (m->appearances[i]) {
+                    if (v < 0)
+                        s = mesh_vertices(st->g, m, &v);
+                    if (s == M3G_OK)
+                        s = push_item(st, n, (m3g_appearance *)m->appearances[i], i, v, alpha,
+                                      to_world);
+                }
         /* meshes and lights attached to bones are drawn with the skeleton */
         if (s == M3G_OK && m3g_object_is_instance(o, M3G_CLASS_SKINNED_MESH))
             s = visit_child(st, (m3g_node *)((m3g_skinned_mesh *)n)->skeleton, to_world, alpha);
     } else if (m3g_object_is_instance(o, M3G_CLASS_SPRITE3D)) {
         m3g_sprite3d *sp = (m3g_sprite3d *)n;
         if ((n->scope & st->camera_scope) && sp->appearance)
-            s = push_item(st, n, (m3g_appearance *)sp->appearance, -1, alpha, to_world);
+            s = push_item(st, n, (m3g_appearance *)sp->appearance, -1, -1, alpha, to_world);
     } else if (st->gather_lights && m3g_object_is_instance(o, M3G_CLASS_LIGHT)) {
         m3g_graphics3d *g = st->g;
         s = m3g_render_reserve((void **)&g->world_lights, &g->world_light_capacity,
@@ -123,6 +146,7 @@ m3g_status m3g_render_gather(m3g_graphics3d *g, m3g_node *root, const m3g_transf
     st.camera_scope = camera_scope;
     st.gather_lights = gather_lights;
     g->item_count = 0;
+    g->frame_vertex_count = 0;
     if (gather_lights)
         g->world_light_count = 0;
     s = visit(&st, root, to_world, 65535u);
