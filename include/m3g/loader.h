@@ -5,8 +5,11 @@
  * float and checksum is checked before use, counts are checked against the
  * bytes left before anything is allocated, and the allocations the file asks
  * for are capped by m3g_loader_options.allocation_limit. Any failure is one
- * M3G_IO (or M3G_NO_MEMORY when the allocator itself fails) with a message
- * saying what and where; on failure nothing is returned and nothing leaks.
+ * M3G_IO with a message saying what and where, or M3G_NO_MEMORY ("out of
+ * memory while ...") when the allocator itself fails (also inside zlib,
+ * libpng or the objects' create calls); a file that asks for more than the
+ * allocation limit is refused with M3G_IO. On failure nothing is returned
+ * and nothing leaks.
  */
 #ifndef M3G_LOADER_H
 #define M3G_LOADER_H
@@ -33,9 +36,10 @@ typedef struct m3g_loader_blob {
 /*
  * Resolves an external reference (object type 255): fills *out with the
  * bytes named by `uri` (a .m3g file or a PNG image) and returns M3G_OK, or
- * returns any other status (the load then fails with M3G_IO). Each distinct
- * URI is asked for at most once per load; a URI that refers back to a file
- * being loaded is a reference loop (M3G_IO).
+ * M3G_NO_MEMORY when it ran out of memory (the load then fails with
+ * M3G_NO_MEMORY), or any other status (the load then fails with M3G_IO).
+ * Each distinct URI is asked for at most once per load; a URI that refers
+ * back to a file being loaded is a reference loop (M3G_IO).
  */
 typedef m3g_status (*m3g_loader_resolve_fn)(void *ctx, const char *uri, m3g_loader_blob *out);
 
@@ -43,7 +47,8 @@ typedef m3g_status (*m3g_loader_resolve_fn)(void *ctx, const char *uri, m3g_load
  * Called once per object that has user parameters, after the whole load has
  * succeeded and before m3g_loader_load returns (parameter ids are distinct;
  * `data[i]` has `lengths[i]` bytes and is only valid during the call). A
- * status other than M3G_OK fails the load with that status. The JNI glue
+ * status other than M3G_OK fails the load: M3G_NO_MEMORY with M3G_NO_MEMORY,
+ * any other with M3G_IO. The JNI glue
  * uses it to build the Hashtable<Integer, byte[]> user objects.
  */
 typedef m3g_status (*m3g_loader_user_parameters_fn)(void *ctx, m3g_object *obj, int count,

@@ -49,7 +49,9 @@ int m3g_io_is_png(const uint8_t *data, size_t size);
  * Decodes a PNG into a new immutable Image2D (gray -> LUMINANCE, gray+alpha
  * -> LUMINANCE_ALPHA, RGB/palette -> RGB, with alpha or tRNS -> RGBA; 16-bit
  * channels are cut to 8). *budget is charged with the decoded size and the
- * decode fails (M3G_IO) when it would pass `limit`. Messages go to err.
+ * decode fails (M3G_IO) when it would pass `limit`; M3G_NO_MEMORY when an
+ * allocation (libpng's or the image's) fails, M3G_IO for any other failure.
+ * Messages go to err ("out of memory while ..." for M3G_NO_MEMORY).
  */
 m3g_status m3g_io_decode_png(const uint8_t *data, size_t size, size_t *budget, size_t limit,
                              m3g_image2d **out, char *err, size_t err_size);

@@ -10,6 +10,7 @@
  * refuses a value fails the load. Any failure unwinds everything.
  */
 #include "io_internal.h"
+#include "scene/geometry_internal.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -46,6 +47,9 @@ typedef struct shared_state {
     char *err;
     size_t err_size;
     int err_set;
+    /* Status of the first failure (set with its message): M3G_IO for a bad
+     * or refused file, M3G_NO_MEMORY when the allocator failed. */
+    m3g_status status;
 } shared_state;
 
 typedef struct entry {
@@ -75,7 +79,14 @@ typedef struct rd {
 const uint8_t m3g_io_file_identifier[12] = {0xAB, 0x4A, 0x53, 0x52, 0x31, 0x38,
                                             0x34, 0xBB, 0x0D, 0x0A, 0x1A, 0x0A};
 
-/* ---- errors ---------------------------------------------------------------- */
+/* ---- errors ----------------------------------------------------------------
+ *
+ * Every failure goes through failv, which keeps the first failure's message
+ * and status (sh->status). The readers only pass "failed" up (a nonzero
+ * status, mostly M3G_IO); m3g_loader_load returns the recorded status, so an
+ * allocator failure anywhere, also in a nested file, ends the load with
+ * M3G_NO_MEMORY and everything else with M3G_IO.
+ */
 
 static m3g_status failv(file_ctx *fc, m3g_status st, const char *field, const char *fmt,
                         va_list ap)
@@ -99,6 +110,8 @@ static m3g_status failv(file_ctx *fc, m3g_status st, const char *field, const ch
             snprintf(where + w, sizeof where - w, ", field %s", field);
         snprintf(sh->err, sh->err_size, "%s: %s", where, msg);
     }
+    if (!sh->err_set)
+        sh->status = st;
     sh->err_set = 1;
     return st;
 }
@@ -113,16 +126,33 @@ static m3g_status fail(file_ctx *fc, const char *field, const char *fmt, ...)
     return st;
 }
 
-static m3g_status fail_mem(file_ctx *fc)
+/* A failure with a given status (M3G_IO or M3G_NO_MEMORY). */
+static m3g_status fail_status(file_ctx *fc, m3g_status st, const char *field, const char *fmt,
+                              ...)
 {
-    return fail(fc, NULL, "out of memory");
+    va_list ap;
+    va_start(ap, fmt);
+    st = failv(fc, st, field, fmt, ap);
+    va_end(ap);
+    return st;
 }
 
-/* A setter refused a value from the file. */
+/* The allocator failed (not the file): M3G_NO_MEMORY, "out of memory while <what>". */
+static m3g_status fail_mem(file_ctx *fc, const char *field, const char *what)
+{
+    return fail_status(fc, M3G_NO_MEMORY, field, "out of memory while %s", what);
+}
+
+/* A create call or setter refused a value from the file, or ran out of memory. */
 static m3g_status refused(file_ctx *fc, m3g_status st, const char *field)
 {
-    if (st == M3G_NO_MEMORY)
-        return fail_mem(fc);
+    if (st == M3G_NO_MEMORY) {
+        const char *type = fc->type_name ? fc->type_name : "object";
+        if (field && strcmp(field, type) == 0) /* the create call itself */
+            field = NULL;
+        return fail_status(fc, M3G_NO_MEMORY, field, "out of memory while building the %s",
+                           type);
+    }
     return fail(fc, field, "value refused (%s)", m3g_status_string(st));
 }
 
@@ -386,7 +416,7 @@ static void obj3d_free(obj3d_data *d)
 {
     uint32_t i;
     m3g_free_array(d->tracks, d->track_count, sizeof *d->tracks);
-    if (d->data)
+    if (d->data && d->lengths) /* data[i] is only set once lengths exists */
         for (i = 0; i < d->param_count; i++)
             m3g_free(d->data[i], d->lengths[i] ? d->lengths[i] : 1);
     m3g_free_array(d->data, d->param_count, sizeof *d->data);
@@ -413,7 +443,7 @@ static m3g_status rd_object3d(file_ctx *fc, rd *r, obj3d_data *d)
             return M3G_IO;
         d->tracks = m3g_alloc_array(n, sizeof *d->tracks);
         if (!d->tracks)
-            return fail_mem(fc);
+            return fail_mem(fc, "animationTracks", "reading the animation tracks");
         d->track_count = n;
         for (i = 0; i < n; i++) {
             m3g_object *t;
@@ -434,7 +464,7 @@ static m3g_status rd_object3d(file_ctx *fc, rd *r, obj3d_data *d)
         d->data = m3g_alloc_array(n, sizeof *d->data);
         d->param_count = n;
         if (!d->ids || !d->lengths || !d->data) {
-            fail_mem(fc);
+            fail_mem(fc, "userParameterCount", "reading the user parameters");
             goto fail;
         }
         for (i = 0; i < n; i++) {
@@ -445,7 +475,7 @@ static m3g_status rd_object3d(file_ctx *fc, rd *r, obj3d_data *d)
                 goto fail;
             d->data[i] = m3g_alloc(len ? len : 1);
             if (!d->data[i]) {
-                fail_mem(fc);
+                fail_mem(fc, "parameterValue", "reading a user parameter");
                 goto fail;
             }
             d->lengths[i] = len;
@@ -454,7 +484,7 @@ static m3g_status rd_object3d(file_ctx *fc, rd *r, obj3d_data *d)
         }
         sorted = m3g_alloc_array(n, sizeof *sorted);
         if (!sorted) {
-            fail_mem(fc);
+            fail_mem(fc, "parameterID", "checking the user parameter ids");
             goto fail;
         }
         memcpy(sorted, d->ids, (size_t)n * sizeof *sorted);
@@ -528,7 +558,7 @@ static m3g_status apply_object3d(file_ctx *fc, m3g_object *obj, obj3d_data *d)
             int cap = sh->param_cap ? sh->param_cap * 2 : 16;
             param_set *np = m3g_alloc_array((size_t)cap, sizeof *np);
             if (!np)
-                return fail_mem(fc);
+                return fail_mem(fc, NULL, "keeping the user parameters");
             if (sh->params)
                 memcpy(np, sh->params, (size_t)sh->param_count * sizeof *np);
             m3g_free_array(sh->params, (size_t)sh->param_cap, sizeof *np);
@@ -1044,7 +1074,7 @@ static m3g_status rd_triangle_strip_array(file_ctx *fc, rd *r, m3g_object **out)
         TRY(charge(fc, "indices", (size_t)count * 4));
         indices = m3g_alloc_array(count ? count : 1, 4);
         if (!indices) {
-            fail_mem(fc);
+            fail_mem(fc, "indices", "reading the indices");
             goto fail;
         }
         for (i = 0; i < count; i++) {
@@ -1080,7 +1110,7 @@ static m3g_status rd_triangle_strip_array(file_ctx *fc, rd *r, m3g_object **out)
     TRY(charge(fc, "stripLengths", (size_t)nstrips * 4));
     strips = m3g_alloc_array(nstrips ? nstrips : 1, 4);
     if (!strips) {
-        fail_mem(fc);
+        fail_mem(fc, "stripLengths", "reading the strip lengths");
         goto fail;
     }
     for (i = 0; i < nstrips; i++) {
@@ -1179,12 +1209,27 @@ fail:
     return M3G_IO;
 }
 
+/* 1 when adding `bone` failed on the core's cap of 65535 distinct bones
+ * (m3g_skinned_mesh_add_transform says M3G_NO_MEMORY for it too): a refused
+ * file, not an allocator failure. */
+static int past_bone_cap(const m3g_skinned_mesh *sm, const m3g_object *bone)
+{
+    int i;
+    if (sm->bone_count < 65535)
+        return 0;
+    for (i = 0; i < sm->bone_count; i++)
+        if (M3G_OBJECT(sm->bones[i].node) == bone)
+            return 0;
+    return 1;
+}
+
 /* Mesh, SkinnedMesh (16), MorphingMesh (15). */
 static m3g_status rd_mesh(file_ctx *fc, rd *r, m3g_object **out, int type)
 {
     node_data d;
     m3g_object *vb;
     uint32_t n = 0, i, nt = 0;
+    m3g_status st;
     m3g_index_buffer **ibs = NULL;
     m3g_appearance **aps = NULL;
     m3g_vertex_buffer **targets = NULL;
@@ -1203,7 +1248,7 @@ static m3g_status rd_mesh(file_ctx *fc, rd *r, m3g_object **out, int type)
     ibs = m3g_alloc_array(n, sizeof *ibs);
     aps = m3g_alloc_array(n, sizeof *aps);
     if (!ibs || !aps) {
-        fail_mem(fc);
+        fail_mem(fc, "submeshCount", "reading the submeshes");
         goto fail;
     }
     for (i = 0; i < n; i++) {
@@ -1240,9 +1285,13 @@ static m3g_status rd_mesh(file_ctx *fc, rd *r, m3g_object **out, int type)
                 fail(fc, "firstVertex/vertexCount", "out of range");
                 goto fail;
             }
-            SET(m3g_skinned_mesh_add_transform(sm, (m3g_node *)bone, weight, (int)first,
-                                               (int)count),
-                "transformReferences");
+            st = m3g_skinned_mesh_add_transform(sm, (m3g_node *)bone, weight, (int)first,
+                                                (int)count);
+            if (st == M3G_NO_MEMORY && past_bone_cap(sm, bone)) {
+                fail(fc, "transformReferences", "more than 65535 distinct bones");
+                goto fail;
+            }
+            SET(st, "transformReferences");
         }
     } else {
         m3g_morphing_mesh *mm = NULL;
@@ -1252,7 +1301,7 @@ static m3g_status rd_mesh(file_ctx *fc, rd *r, m3g_object **out, int type)
         targets = m3g_alloc_array(nt ? nt : 1, sizeof *targets);
         weights = m3g_alloc_array(nt ? nt : 1, sizeof *weights);
         if (!targets || !weights) {
-            fail_mem(fc);
+            fail_mem(fc, "morphTargetCount", "reading the morph targets");
             goto fail;
         }
         for (i = 0; i < nt; i++) {
@@ -1397,7 +1446,7 @@ static m3g_status rd_keyframe_sequence(file_ctx *fc, rd *r, m3g_object **out)
     scale = m3g_alloc_array(comps, sizeof(float));
     value = m3g_alloc_array(comps, sizeof(float));
     if (!bias || !scale || !value) {
-        fail_mem(fc);
+        fail_mem(fc, "keyframes", "reading the keyframes");
         goto fail;
     }
     if (enc) {
@@ -1478,7 +1527,7 @@ static m3g_status rd_vertex_array(file_ctx *fc, rd *r, m3g_object **out)
     TRY(charge(fc, "vertices", n * size));
     vals = m3g_alloc(n * size);
     if (!vals) {
-        fail_mem(fc);
+        fail_mem(fc, "vertices", "reading the vertices");
         goto fail;
     }
     /* delta: a running value per component (ambiguity 2), wrapping */
@@ -1603,6 +1652,9 @@ static m3g_status rd_external(file_ctx *fc, rd *r, m3g_object **out)
         return fail(fc, "URI", "external reference \"%s\" and no resolver", uri);
     memset(&blob, 0, sizeof blob);
     st = sh->opts->resolve(sh->opts->resolve_ctx, uri, &blob);
+    if (st == M3G_NO_MEMORY)
+        return fail_status(fc, M3G_NO_MEMORY, "URI",
+                           "out of memory while resolving external reference \"%s\"", uri);
     if (st != M3G_OK || (!blob.data && blob.size)) {
         if (st == M3G_OK && blob.release)
             blob.release(blob.release_ctx, blob.data, blob.size);
@@ -1613,7 +1665,8 @@ static m3g_status rd_external(file_ctx *fc, rd *r, m3g_object **out)
     if (!key) {
         if (blob.release)
             blob.release(blob.release_ctx, blob.data, blob.size);
-        return fail_mem(fc);
+        return fail_status(fc, M3G_NO_MEMORY, "URI",
+                           "out of memory while resolving external reference \"%s\"", uri);
     }
     memcpy(key, uri, len);
     sh->stack[sh->stack_count++] = key;
@@ -1629,7 +1682,7 @@ static m3g_status rd_external(file_ctx *fc, rd *r, m3g_object **out)
         int cap = sh->cache_cap ? sh->cache_cap * 2 : 8;
         cache_entry *nc = m3g_alloc_array((size_t)cap, sizeof *nc);
         if (!nc) {
-            st = fail_mem(fc);
+            st = fail_mem(fc, "URI", "caching an external reference");
         } else {
             if (sh->cache)
                 memcpy(nc, sh->cache, (size_t)sh->cache_count * sizeof *nc);
@@ -1698,7 +1751,7 @@ static m3g_status add_entry(file_ctx *fc, m3g_object *obj)
         if (!ne) {
             if (obj)
                 m3g_object_unref(obj);
-            return fail_mem(fc);
+            return fail_mem(fc, NULL, "adding the object to the object table");
         }
         if (fc->objs)
             memcpy(ne, fc->objs, (size_t)fc->count * sizeof *ne);
@@ -1816,13 +1869,20 @@ static m3g_status inflate_section(file_ctx *fc, const uint8_t *src, size_t n, ui
     memset(&zs, 0, sizeof zs);
     zs.zalloc = m3g_io_zalloc;
     zs.zfree = m3g_io_zfree;
-    if (inflateInit(&zs) != Z_OK)
-        return fail(fc, "Objects", "zlib could not start (out of memory?)");
+    zr = inflateInit(&zs);
+    if (zr == Z_MEM_ERROR)
+        return fail_mem(fc, "Objects", "starting zlib");
+    if (zr != Z_OK)
+        return fail(fc, "Objects", "zlib could not start (%d)", zr);
     zs.next_in = (Bytef *)src;
     zs.avail_in = (uInt)n;
     zs.next_out = dst;
     zs.avail_out = (uInt)out_n;
     zr = inflate(&zs, Z_FINISH);
+    if (zr == Z_MEM_ERROR) {
+        inflateEnd(&zs);
+        return fail_mem(fc, "Objects", "decompressing the section");
+    }
     if (zr == Z_BUF_ERROR && zs.avail_out == 0) {
         inflateEnd(&zs);
         return fail(fc, "UncompressedLength",
@@ -1898,7 +1958,7 @@ static m3g_status load_m3g(file_ctx *fc, const uint8_t *data, size_t size)
                 return M3G_IO;
             buf = m3g_alloc(ulen);
             if (!buf)
-                return fail_mem(fc);
+                return fail_mem(fc, "UncompressedLength", "allocating the section buffer");
             st = inflate_section(fc, stored, stored_n, buf, ulen);
             if (st == M3G_OK)
                 st = rd_objects(fc, buf, ulen, size);
@@ -1940,12 +2000,18 @@ static m3g_status load_data(shared_state *sh, const uint8_t *data, size_t size, 
         char msg[200];
         msg[0] = 0;
         st = m3g_io_decode_png(data, size, &sh->used, sh->limit, &img, msg, sizeof msg);
-        if (st != M3G_OK)
-            return fail(&fc, NULL, "PNG image: %s", msg[0] ? msg : m3g_status_string(st));
+        if (st != M3G_OK) {
+            if (!msg[0])
+                snprintf(msg, sizeof msg, "%s",
+                         st == M3G_NO_MEMORY ? "out of memory while decoding"
+                                             : m3g_status_string(st));
+            return fail_status(&fc, st == M3G_NO_MEMORY ? M3G_NO_MEMORY : M3G_IO, NULL,
+                               "PNG image: %s", msg);
+        }
         out = m3g_alloc(sizeof *out);
         if (!out) {
             m3g_object_unref(M3G_OBJECT(img));
-            return fail_mem(&fc);
+            return fail_mem(&fc, NULL, "returning the PNG image");
         }
         out[0] = M3G_OBJECT(img);
         *roots = out;
@@ -1976,7 +2042,9 @@ static m3g_status load_data(shared_state *sh, const uint8_t *data, size_t size, 
     out = m3g_alloc_array(n ? (size_t)n : 1, sizeof *out);
     if (!out) {
         free_file(&fc);
-        return fail_mem(&fc);
+        fc.section = -1; /* the whole file, not its last object */
+        fc.object_index = 0;
+        return fail_mem(&fc, NULL, "returning the root objects");
     }
     n = 0;
     for (i = 0; i < fc.count; i++)
@@ -2055,12 +2123,19 @@ m3g_status m3g_loader_load(const uint8_t *data, size_t size, const m3g_loader_op
     sh.err = error;
     sh.err_size = error_size;
     st = load_data(&sh, data, size, NULL, 0, &out, &n);
+    if (st != M3G_OK)
+        st = sh.status != M3G_OK ? sh.status : M3G_IO; /* the first failure's */
     if (st == M3G_OK && opts && opts->user_parameters) {
         for (i = 0; i < sh.param_count && st == M3G_OK; i++) {
             param_set *p = &sh.params[i];
             st = opts->user_parameters(opts->user_parameters_ctx, p->obj, (int)p->count, p->ids,
                                        (const uint8_t *const *)p->data, p->lengths);
-            if (st != M3G_OK && error && error_size && !sh.err_set)
+            if (st == M3G_NO_MEMORY && error && error_size)
+                snprintf(error, error_size,
+                         "out of memory while passing on the user parameters of the object "
+                         "with user ID %d",
+                         m3g_object_get_user_id(p->obj));
+            else if (st != M3G_OK && error && error_size)
                 snprintf(error, error_size, "user parameters of object with user ID %d: %s",
                          m3g_object_get_user_id(p->obj), m3g_status_string(st));
         }

@@ -17,7 +17,23 @@ typedef struct png_src {
     size_t size, pos;
     char *err;
     size_t err_size;
+    /* set when an allocation failed: a decode that then fails ran out of
+     * memory (M3G_NO_MEMORY), whatever message libpng gave */
+    volatile int oom;
 } png_src;
+
+#define OOM_MESSAGE "out of memory while decoding the PNG image"
+
+/* The error libpng's failure ends with: M3G_NO_MEMORY (message replaced)
+ * after a failed allocation, else M3G_IO with libpng's message. */
+static m3g_status failure_status(png_src *s)
+{
+    if (!s->oom)
+        return M3G_IO;
+    if (s->err && s->err_size)
+        snprintf(s->err, s->err_size, "%s", OOM_MESSAGE);
+    return M3G_NO_MEMORY;
+}
 
 static void read_fn(png_structp png, png_bytep out, png_size_t n)
 {
@@ -45,10 +61,15 @@ static void warning_fn(png_structp png, png_const_charp msg)
 static png_voidp malloc_fn(png_structp png, png_alloc_size_t n)
 {
     size_t *b;
-    (void)png;
+    if (n > (png_alloc_size_t)(SIZE_MAX - 2 * sizeof(size_t)))
+        return NULL; /* cannot be asked for: libpng's own limits come first */
     b = m3g_alloc((size_t)n + 2 * sizeof(size_t));
-    if (!b)
+    if (!b) {
+        png_src *s = (png_src *)png_get_mem_ptr(png);
+        if (s)
+            s->oom = 1;
         return NULL;
+    }
     b[0] = (size_t)n;
     return b + 2;
 }
@@ -83,13 +104,21 @@ m3g_status m3g_io_decode_png(const uint8_t *data, size_t size, size_t *budget, s
     src.pos = 0;
     src.err = err;
     src.err_size = err_size;
-    png = png_create_read_struct_2(PNG_LIBPNG_VER_STRING, &src, error_fn, warning_fn, NULL,
+    src.oom = 0;
+    png = png_create_read_struct_2(PNG_LIBPNG_VER_STRING, &src, error_fn, warning_fn, &src,
                                    malloc_fn, free_fn);
-    if (!png)
+    if (!png) {
+        /* libpng only fails here when its allocation does (or on a version
+         * mismatch, which this build cannot have) */
+        if (err && err_size)
+            snprintf(err, err_size, "out of memory while starting libpng");
         return M3G_NO_MEMORY;
+    }
     info = png_create_info_struct(png);
     if (!info) {
         png_destroy_read_struct(&png, NULL, NULL);
+        if (err && err_size)
+            snprintf(err, err_size, "out of memory while starting libpng");
         return M3G_NO_MEMORY;
     }
     if (setjmp(png_jmpbuf(png))) {
@@ -100,7 +129,7 @@ m3g_status m3g_io_decode_png(const uint8_t *data, size_t size, size_t *budget, s
         if (charged)
             *budget -= pixel_size;
         png_destroy_read_struct(&png, &info, NULL);
-        return M3G_IO;
+        return failure_status(&src);
     }
     png_set_read_fn(png, &src, read_fn);
     png_set_user_limits(png, 4096, 4096);
@@ -135,8 +164,10 @@ m3g_status m3g_io_decode_png(const uint8_t *data, size_t size, size_t *budget, s
     pixels = m3g_alloc(pixel_size);
     row_count = h;
     rows = m3g_alloc_array(h, sizeof(png_bytep));
-    if (!pixels || !rows)
-        png_error(png, "out of memory");
+    if (!pixels || !rows) {
+        src.oom = 1;
+        png_error(png, OOM_MESSAGE);
+    }
     for (y = 0; y < (int)h; y++)
         rows[y] = pixels + (size_t)y * rowbytes;
     png_read_image(png, rows);
@@ -146,7 +177,9 @@ m3g_status m3g_io_decode_png(const uint8_t *data, size_t size, size_t *budget, s
     m3g_free(pixels, pixel_size);
     *budget -= pixel_size;
     png_destroy_read_struct(&png, &info, NULL);
-    if (st != M3G_OK && err && err_size)
+    if (st == M3G_NO_MEMORY && err && err_size)
+        snprintf(err, err_size, "out of memory while creating the Image2D");
+    else if (st != M3G_OK && err && err_size)
         snprintf(err, err_size, "Image2D refused the decoded image (%s)", m3g_status_string(st));
     return st == M3G_OK ? M3G_OK : (st == M3G_NO_MEMORY ? M3G_NO_MEMORY : M3G_IO);
 }

@@ -128,8 +128,12 @@ m3g_status m3g_loader_load_file(const char *path, const m3g_loader_options *opts
                                             : M3G_LOADER_DEFAULT_ALLOCATION_LIMIT,
                    &buf, &size);
     if (st != M3G_OK) {
-        if (error && error_size)
-            snprintf(error, error_size, "cannot read \"%s\"", path);
+        if (error && error_size && st == M3G_NO_MEMORY)
+            snprintf(error, error_size, "out of memory while reading \"%s\"", path);
+        else if (error && error_size)
+            snprintf(error, error_size,
+                     "cannot read \"%s\" (missing, unreadable or over the allocation limit)",
+                     path);
         return st == M3G_NO_MEMORY ? M3G_NO_MEMORY : M3G_IO;
     }
     plen = strlen(path);
@@ -139,6 +143,8 @@ m3g_status m3g_loader_load_file(const char *path, const m3g_loader_options *opts
     fr.user = opts;
     if (!fr.dir) {
         m3g_free(buf, size ? size : 1);
+        if (error && error_size)
+            snprintf(error, error_size, "out of memory while loading \"%s\"", path);
         return M3G_NO_MEMORY;
     }
     memcpy(fr.dir, path, fr.dir_size);

@@ -386,24 +386,6 @@ TEST_F(Loader, CorruptionBehindAValidChecksumFailsOrLoadsWithoutLeaking) {
     }
 }
 
-TEST_F(Loader, OutOfMemoryAtEveryAllocationFailsCleanly) {
-    std::vector<uint8_t> d = read_bytes("simple.m3g");
-    for (long n = 0; n < 2000; n++) {
-        fail_allocation_after(n);
-        Loaded l;
-        load(l, d);
-        bool failed = failed_allocations() > 0 && alloc_stats().fail_countdown == -1 && l.st != M3G_OK;
-        stop_failing_allocations();
-        if (l.st == M3G_OK) {
-            EXPECT_GT(n, 10); /* the sweep went through many allocations */
-            break;
-        }
-        (void)failed;
-        ASSERT_TRUE(l.st == M3G_NO_MEMORY || l.st == M3G_IO) << n;
-        ASSERT_EQ(l.roots, nullptr);
-    }
-}
-
 /* ---- hand-made files, one per check -------------------------------------- */
 
 TEST_F(Loader, MinimalHandMadeFileLoads) {
@@ -923,6 +905,293 @@ TEST_F(Loader, UserIdsOfRealFiles) {
         EXPECT_EQ(m3g_object_get_class(sm), M3G_CLASS_SKINNED_MESH);
         EXPECT_EQ(m3g_object_get_user_id(l.roots[0]), 0);
     }
+}
+
+TEST_F(Loader, SkinnedMeshPastTheBoneCapIsIO) {
+    /* 65536 distinct bones: the core refuses the last one with M3G_NO_MEMORY,
+     * but nothing failed to allocate, so the file is refused (M3G_IO). Takes
+     * a few seconds: the core looks bones up linearly. Indices: 2 positions,
+     * 3 vertex buffer, 4 strips, 5.. bones, then the skeleton and the mesh. */
+    const uint32_t bones = 65536;
+    const uint32_t first_bone = 5, skeleton = first_bone + bones;
+    std::vector<std::vector<uint8_t>> parts;
+    parts.push_back(vertex_array_obj(2, 3, 0, 1, {0, 0, 0}));
+    Bytes vb = obj3d();
+    vb.u8(255).u8(255).u8(255).u8(255).u32(2).f32(0).f32(0).f32(0).f32(1).u32(0).u32(0).u32(0);
+    parts.push_back(object(21, vb));
+    Bytes tsa = obj3d();
+    tsa.u8(0).u32(0).u32(1).u32(3);
+    parts.push_back(object(11, tsa));
+    std::vector<uint32_t> children;
+    for (uint32_t b = 0; b < bones; b++) {
+        parts.push_back(group_obj(0));
+        children.push_back(first_bone + b);
+    }
+    parts.push_back(group_obj(0, children));
+    Bytes sm = node_fields(obj3d());
+    sm.u32(3).u32(1).u32(4).u32(0).u32(skeleton).u32(bones);
+    for (uint32_t b = 0; b < bones; b++) sm.u32(first_bone + b).u32(0).u32(1).u32(1);
+    parts.push_back(object(16, sm));
+    std::vector<uint8_t> objs;
+    for (auto &p : parts) objs.insert(objs.end(), p.begin(), p.end());
+    const long failed_before = failed_allocations();
+    Loaded l;
+    load(l, make_file(objs));
+    EXPECT_EQ(l.st, M3G_IO) << l.err;
+    EXPECT_NE(std::string(l.err).find("65535 distinct bones"), std::string::npos) << l.err;
+    EXPECT_EQ(failed_allocations(), failed_before);
+}
+
+/* ---- out of memory --------------------------------------------------------- */
+
+/* Fails the first, second, ... allocation of run(l) (one failure per run)
+ * until a run gets through without a failed allocation, which must load.
+ * A run whose allocation failed and that then fails must fail with
+ * M3G_NO_MEMORY (never M3G_IO: the file is fine) and an "out of memory while"
+ * message, return no roots, and leave no block behind (a run that absorbs the
+ * failure, as libpng does for an ancillary chunk, may load). */
+template <class Run>
+void sweep_out_of_memory(const char *what, Run run, long min_allocations = 10) {
+    const long baseline = alloc_stats().live_blocks;
+    long failed_runs = 0;
+    for (long n = 0; n < 100000; n++) {
+        const long failed_before = failed_allocations();
+        bool hit;
+        {
+            Loaded l;
+            fail_allocation_after(n);
+            run(l);
+            stop_failing_allocations();
+            hit = failed_allocations() > failed_before;
+            if (!hit) {
+                ASSERT_EQ(l.st, M3G_OK) << what << ": " << l.err;
+                EXPECT_GE(n, min_allocations) << what << ": the sweep went through few allocations";
+                EXPECT_GT(failed_runs, 0) << what;
+            } else if (l.st != M3G_OK) {
+                failed_runs++;
+                ASSERT_EQ(l.st, M3G_NO_MEMORY)
+                    << what << ", allocation " << n << " failed: " << l.err;
+                ASSERT_NE(std::string(l.err).find("out of memory while"), std::string::npos)
+                    << what << ", allocation " << n << ": " << l.err;
+                ASSERT_EQ(l.roots, nullptr) << what << ", allocation " << n;
+                ASSERT_EQ(l.count, 0) << what << ", allocation " << n;
+            }
+        }
+        ASSERT_EQ(alloc_stats().live_blocks, baseline) << what << ", allocation " << n << " leaked";
+        if (!hit) return;
+    }
+    FAIL() << what << ": the sweep did not end";
+}
+
+/* In-memory resolver (allocates nothing through the m3g allocator). */
+struct MemResolver {
+    std::map<std::string, std::vector<uint8_t>> files;
+    static m3g_status resolve(void *ctx, const char *uri, m3g_loader_blob *out) {
+        MemResolver *m = static_cast<MemResolver *>(ctx);
+        auto it = m->files.find(uri);
+        if (it == m->files.end()) return M3G_IO;
+        out->data = it->second.data();
+        out->size = it->second.size();
+        return M3G_OK;
+    }
+};
+
+/* A user-parameter callback that keeps what it saw (no m3g allocations). */
+struct ParamCount {
+    int calls = 0;
+    static m3g_status cb(void *ctx, m3g_object *, int, const uint32_t *, const uint8_t *const *,
+                         const uint32_t *) {
+        static_cast<ParamCount *>(ctx)->calls++;
+        return M3G_OK;
+    }
+};
+
+/* A compressed file with many kinds of objects: user parameters, explicit
+ * strip indices, a morphing mesh, a keyframe sequence with a controller and
+ * a track, two references to one external file, and a PNG reference.
+ * Indices: 2 positions, 3 and 4 vertex buffers, 5 strips, 6 morphing mesh,
+ * 7 sequence, 8 controller, 9 track, 10 and 11 b.m3g, 12 tex.png, 13 group. */
+std::vector<uint8_t> kitchen_sink_file() {
+    auto vb = [](uint32_t positions) {
+        Bytes b = obj3d();
+        b.u8(255).u8(255).u8(255).u8(255).u32(positions).f32(0).f32(0).f32(0).f32(1);
+        b.u32(0).u32(0).u32(0);
+        return object(21, b);
+    };
+    Bytes params; /* user ID 5, no tracks, two parameters */
+    params.u32(5).u32(0).u32(2).u32(10).u32(3).u8('a').u8('b').u8('c').u32(11).u32(0);
+    Bytes tsa = params;
+    tsa.u8(129).u32(3).u8(0).u8(1).u8(2).u32(1).u32(3); /* explicit 8-bit indices */
+    Bytes mm = node_fields(obj3d(9));
+    mm.u32(3).u32(1).u32(5).u32(0); /* vertexBuffer 3, strip 5, no appearance */
+    mm.u32(1).u32(4).f32(0.25f);    /* one target (4), weight 0.25 */
+    Bytes ks = obj3d();
+    ks.u8(176).u8(192).u8(1).u32(100).u32(0).u32(1).u32(3).u32(2);
+    ks.f32(10).f32(10).f32(10).f32(255).f32(255).f32(255);
+    ks.u32(0).u8(0).u8(1).u8(2).u32(100).u8(100).u8(101).u8(102);
+    Bytes ac = obj3d();
+    ac.f32(2).f32(1).u32(0).u32(0).f32(0).u32(0);
+    Bytes tr = obj3d();
+    tr.u32(7).u32(8).u32(275); /* sequence 7, controller 8, TRANSLATION */
+    Bytes ref_b, ref_png;
+    ref_b.str("b.m3g");
+    ref_png.str("tex.png");
+    Bytes g; /* group 13: user ID 1, track 9, one parameter, children 6 (mesh), 10 (b.m3g) */
+    g.u32(1).u32(1).u32(9).u32(1).u32(20).u32(2).u8('x').u8('y');
+    g = node_fields(g);
+    g.u32(2).u32(6).u32(10);
+    return make_file(cat({vertex_array_obj(2, 3, 0, 3, {0, 0, 0, 1, 0, 0, 0, 1, 0}), vb(2),
+                          vb(2), object(11, tsa), object(15, mm), object(19, ks), object(1, ac),
+                          object(2, tr), object(255, ref_b), object(255, ref_b),
+                          object(255, ref_png), object(9, g)}),
+                     true);
+}
+
+TEST_F(Loader, KitchenSinkFileLoads) {
+    MemResolver mem;
+    mem.files["b.m3g"] = make_file(cat({group_obj(77)}), true);
+    mem.files["tex.png"] = read_bytes("monkey_texture.png");
+    ParamCount pc;
+    m3g_loader_options o;
+    m3g_loader_options_init(&o);
+    o.resolve = MemResolver::resolve;
+    o.resolve_ctx = &mem;
+    o.user_parameters = ParamCount::cb;
+    o.user_parameters_ctx = &pc;
+    Loaded l;
+    load(l, kitchen_sink_file(), &o);
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    EXPECT_EQ(pc.calls, 2);
+    /* roots: the group (13) and the PNG image (12) nobody references; 11 is
+     * the same object as 10, a child of 13 */
+    EXPECT_EQ(l.count, 2);
+}
+
+TEST_F(Loader, OutOfMemoryAtEveryAllocationIsNoMemory) {
+    for (const char *name : {"simple.m3g", "m3x_teapot.m3g" /* zlib */, "test.m3g",
+                             "kitune-miko.m3g", "robot_texture.png"}) {
+        std::vector<uint8_t> d = read_bytes(name);
+        sweep_out_of_memory(name, [&](Loaded &l) { load(l, d); });
+    }
+}
+
+TEST_F(Loader, OutOfMemoryInNestedFilesParametersAndZlibIsNoMemory) {
+    MemResolver mem;
+    mem.files["b.m3g"] = make_file(cat({group_obj(77)}), true);
+    mem.files["tex.png"] = read_bytes("monkey_texture.png");
+    ParamCount pc;
+    m3g_loader_options o;
+    m3g_loader_options_init(&o);
+    o.resolve = MemResolver::resolve;
+    o.resolve_ctx = &mem;
+    o.user_parameters = ParamCount::cb;
+    o.user_parameters_ctx = &pc;
+    std::vector<uint8_t> d = kitchen_sink_file();
+    sweep_out_of_memory("kitchen sink", [&](Loaded &l) { load(l, d, &o); });
+}
+
+TEST_F(Loader, OutOfMemoryInLoadFileIsNoMemory) {
+    /* the file resolver: robot.m3g references robot_texture.png beside it */
+    std::string path = data_dir() + "robot.m3g";
+    sweep_out_of_memory("robot.m3g from disk", [&](Loaded &l) {
+        l.st = m3g_loader_load_file(path.c_str(), nullptr, &l.roots, &l.count, l.err, sizeof l.err);
+    });
+}
+
+TEST_F(Loader, CallbacksOutOfMemoryIsNoMemory) {
+    Bytes ref;
+    ref.str("x.m3g");
+    struct Oom {
+        static m3g_status resolve(void *, const char *, m3g_loader_blob *) { return M3G_NO_MEMORY; }
+        static m3g_status params(void *, m3g_object *, int, const uint32_t *,
+                                 const uint8_t *const *, const uint32_t *) {
+            return M3G_NO_MEMORY;
+        }
+    };
+    m3g_loader_options o;
+    m3g_loader_options_init(&o);
+    o.resolve = Oom::resolve;
+    Loaded r;
+    load(r, make_file(object(255, ref)), &o);
+    EXPECT_EQ(r.st, M3G_NO_MEMORY);
+    EXPECT_NE(std::string(r.err).find("out of memory while resolving"), std::string::npos) << r.err;
+    EXPECT_EQ(r.roots, nullptr);
+
+    Bytes b;
+    b.u32(5).u32(0).u32(1).u32(10).u32(1).u8('a');
+    Bytes g = node_fields(b);
+    g.u32(0);
+    m3g_loader_options_init(&o);
+    o.user_parameters = Oom::params;
+    Loaded p;
+    load(p, make_file(object(9, g)), &o);
+    EXPECT_EQ(p.st, M3G_NO_MEMORY);
+    EXPECT_NE(std::string(p.err).find("out of memory while"), std::string::npos) << p.err;
+    EXPECT_EQ(p.roots, nullptr);
+}
+
+TEST_F(Loader, AllocationLimitRefusalIsIONotNoMemory) {
+    /* a file that asks for more than allocation_limit is refused (M3G_IO),
+     * not an allocator failure: nothing failed to allocate */
+    const long failed_before = failed_allocations();
+    m3g_loader_options o;
+    m3g_loader_options_init(&o);
+    o.allocation_limit = 64 * 1024;
+    auto expect_refused = [](const Loaded &l, const char *what) {
+        EXPECT_EQ(l.st, M3G_IO) << what << ": " << l.err;
+        EXPECT_NE(std::string(l.err).find("allocation limit"), std::string::npos)
+            << what << ": " << l.err;
+        EXPECT_EQ(std::string(l.err).find("out of memory"), std::string::npos)
+            << what << ": " << l.err;
+        EXPECT_EQ(l.roots, nullptr) << what;
+    };
+    {
+        /* a mutable 512x512 RGBA Image2D: 1 MiB of pixels */
+        Bytes img = obj3d();
+        img.u8(M3G_RGBA).u8(1).u32(512).u32(512);
+        Loaded l;
+        load(l, make_file(object(10, img)), &o);
+        expect_refused(l, "Image2D");
+    }
+    {
+        /* a compressed section that inflates past the limit */
+        std::vector<uint8_t> objs;
+        while (objs.size() <= o.allocation_limit) {
+            std::vector<uint8_t> g = group_obj(1);
+            objs.insert(objs.end(), g.begin(), g.end());
+        }
+        Loaded l;
+        load(l, make_file(objs, true), &o);
+        expect_refused(l, "compressed section");
+    }
+    {
+        /* a PNG that decodes past the limit, directly and referenced */
+        std::vector<uint8_t> png = read_bytes("robot_texture.png");
+        m3g_loader_options small = o;
+        small.allocation_limit = 1024;
+        Loaded l;
+        load(l, png, &small);
+        expect_refused(l, "PNG");
+        MemResolver mem;
+        mem.files["tex.png"] = png;
+        small.resolve = MemResolver::resolve;
+        small.resolve_ctx = &mem;
+        Bytes ref;
+        ref.str("tex.png");
+        Loaded r;
+        load(r, make_file(object(255, ref)), &small);
+        expect_refused(r, "referenced PNG");
+    }
+    {
+        /* a file on disk larger than the limit */
+        m3g_loader_options small = o;
+        small.allocation_limit = 1024;
+        Loaded l;
+        l.st = m3g_loader_load_file((data_dir() + "robot.m3g").c_str(), &small, &l.roots,
+                                    &l.count, l.err, sizeof l.err);
+        expect_refused(l, "load_file");
+    }
+    EXPECT_EQ(failed_allocations(), failed_before);
 }
 
 } // namespace
