@@ -42,6 +42,7 @@ configure_file(${CMAKE_CURRENT_SOURCE_DIR}/demo/MANIFEST.MF.in
                ${CMAKE_CURRENT_BINARY_DIR}/demo-MANIFEST.MF @ONLY)
 add_jar(m3g_demo
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/demo/AnimationDemo.java
+          ${CMAKE_CURRENT_SOURCE_DIR}/demo/RenderDemo.java
   INCLUDE_JARS m3g_classes
   MANIFEST ${CMAKE_CURRENT_BINARY_DIR}/demo-MANIFEST.MF
   OUTPUT_NAME m3g-demo
