@@ -91,6 +91,11 @@ target_include_directories(m3g_objects
 target_compile_definitions(m3g_objects PRIVATE CGLM_ALL_UNALIGNED M3G_SHARED_BUILD
                            ${M3G_RENDER_DEFINITIONS})
 
+if(M3G_FUZZ)
+  # Coverage feedback from the library itself, not only from the harness.
+  target_compile_options(m3g_objects PRIVATE -fsanitize=fuzzer-no-link)
+endif()
+
 add_library(m3g SHARED $<TARGET_OBJECTS:m3g_objects>)
 add_library(m3g_static STATIC $<TARGET_OBJECTS:m3g_objects>)
 set_target_properties(m3g_static PROPERTIES OUTPUT_NAME m3g)

@@ -1,6 +1,8 @@
 /* fuzz_loader.c - libFuzzer target: any input must load or fail with one
  * status, never crash, and leak nothing (a counting allocator checks). The
- * resolver serves the input itself for every URI (nested files, loops). */
+ * resolver serves the input itself for every URI (nested files, loops).
+ * What loads is animated, written back with the writer and loaded again:
+ * a file the writer produced must load (else abort: a writer or loader bug). */
 #include <m3g/m3g.h>
 
 #include <stdint.h>
@@ -57,10 +59,27 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     opts.resolve_ctx = &in;
     opts.allocation_limit = 16 * 1024 * 1024;
     if (m3g_loader_load(data, size, &opts, &roots, &count, err, sizeof err) == M3G_OK) {
+        uint8_t *out = NULL;
+        size_t out_size = 0;
         for (i = 0; i < count; i++) {
             int32_t validity;
             m3g_object_animate(roots[i], 0, &validity);
             m3g_object_animate(roots[i], 1000, &validity);
+        }
+        /* External references were inlined by the load, so the output is
+         * standalone. The writer may refuse what the format cannot hold
+         * (M3G_INVALID_VALUE); what it writes must load. */
+        if (m3g_writer_write(roots, count, NULL, &out, &out_size, err, sizeof err) == M3G_OK) {
+            m3g_object **again = NULL;
+            int again_count = 0;
+            m3g_loader_options plain;
+            m3g_loader_options_init(&plain);
+            plain.allocation_limit = 64 * 1024 * 1024;
+            if (m3g_loader_load(out, out_size, &plain, &again, &again_count, err, sizeof err) !=
+                M3G_OK)
+                abort(); /* the writer wrote a file the loader refuses */
+            m3g_loader_free_roots(again, again_count);
+            m3g_writer_free(out, out_size);
         }
         m3g_loader_free_roots(roots, count);
     }
