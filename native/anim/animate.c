@@ -28,17 +28,12 @@ m3g_status m3g_object_add_animation_track(m3g_object *obj, m3g_animation_track *
         obj->anim_scratch = s;
         obj->anim_scratch_size = count;
     }
-    if (obj->track_count == obj->track_capacity) {
-        int cap = obj->track_capacity ? obj->track_capacity * 2 : 4;
-        m3g_animation_track **a =
-            (m3g_animation_track **)m3g_alloc_array((size_t)cap, sizeof *a);
+    {
+        m3g_animation_track **a = (m3g_animation_track **)m3g_array_grow(
+            obj->tracks, &obj->track_capacity, obj->track_count, sizeof *a);
         if (!a)
             return M3G_NO_MEMORY;
-        if (obj->track_count)
-            memcpy(a, obj->tracks, (size_t)obj->track_count * sizeof *a);
-        m3g_free_array(obj->tracks, (size_t)obj->track_capacity, sizeof *a);
         obj->tracks = a;
-        obj->track_capacity = cap;
     }
     /* After every track of a lower or equal property: same-property tracks
      * stay adjacent and in insertion order. */

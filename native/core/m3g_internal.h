@@ -18,6 +18,17 @@ void m3g_free(void *block, size_t size);
 /* Zero-filled array of n elements of `elem` bytes, or NULL (also on overflow). */
 void *m3g_alloc_array(size_t n, size_t elem);
 void m3g_free_array(void *block, size_t n, size_t elem);
+/* Room for one more element in a growable array of `count` used elements and
+ * *capacity allocated (doubling, from 4): returns the array (the same one
+ * when it has room, else a copy in a new block, the old one released and
+ * *capacity updated), or NULL when out of memory (array and *capacity are
+ * then unchanged). Usage: a = m3g_array_grow(a, &cap, n, sizeof *a). */
+void *m3g_array_grow(void *array, int *capacity, int count, size_t elem);
+/* A scratch block of at least `need` bytes: `block` itself when *size is
+ * enough, else a new zeroed block (the old one released, *size updated; the
+ * contents are not kept), or NULL when out of memory (block and *size are
+ * then unchanged). */
+void *m3g_scratch_reserve(void *block, size_t *size, size_t need);
 
 /* --- class table -------------------------------------------------------- */
 

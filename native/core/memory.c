@@ -55,3 +55,33 @@ void m3g_free_array(void *block, size_t n, size_t elem)
 {
     m3g_free(block, n * elem);
 }
+
+void *m3g_array_grow(void *array, int *capacity, int count, size_t elem)
+{
+    void *a;
+    int cap;
+    if (count < *capacity && array)
+        return array;
+    cap = *capacity ? *capacity * 2 : 4;
+    a = m3g_alloc_array((size_t)cap, elem);
+    if (!a)
+        return NULL;
+    if (count)
+        memcpy(a, array, (size_t)count * elem);
+    m3g_free_array(array, (size_t)*capacity, elem);
+    *capacity = cap;
+    return a;
+}
+
+void *m3g_scratch_reserve(void *block, size_t *size, size_t need)
+{
+    void *p;
+    if (block && *size >= need)
+        return block;
+    p = m3g_alloc(need ? need : 1);
+    if (!p)
+        return NULL;
+    m3g_free(block, *size);
+    *size = need ? need : 1;
+    return p;
+}

@@ -193,13 +193,11 @@ static m3g_status draw_background_image(m3g_graphics3d *g, const m3g_background 
     if (x1 <= x0 || y1 <= y0 || b->crop_width <= 0 || b->crop_height <= 0)
         return M3G_OK;
     need = (size_t)(x1 - x0) * (size_t)(y1 - y0) * 4;
-    if (g->pixels_size < need) {
-        uint8_t *p = (uint8_t *)m3g_alloc(need);
+    {
+        uint8_t *p = (uint8_t *)m3g_scratch_reserve(g->pixels, &g->pixels_size, need);
         if (!p)
             return M3G_NO_MEMORY;
-        m3g_free(g->pixels, g->pixels_size);
         g->pixels = p;
-        g->pixels_size = need;
     }
     bg[0] = (uint8_t)(b->color >> 16);
     bg[1] = (uint8_t)(b->color >> 8);
@@ -285,10 +283,11 @@ static m3g_status texture_for(m3g_graphics3d *g, m3g_image2d *img, GLuint *name)
         if (g->textures[i].image == img)
             slot = &g->textures[i];
     if (!slot) {
-        m3g_status st = m3g_render_reserve((void **)&g->textures, &g->texture_capacity,
-                                           g->texture_count, sizeof *g->textures);
-        if (st != M3G_OK)
-            return st;
+        m3g_texture_slot *slots = (m3g_texture_slot *)m3g_array_grow(
+            g->textures, &g->texture_capacity, g->texture_count, sizeof *slots);
+        if (!slots)
+            return M3G_NO_MEMORY;
+        g->textures = slots;
         slot = &g->textures[g->texture_count];
         gl->glGenTextures(1, &slot->name);
         if (!slot->name)

@@ -134,21 +134,6 @@ m3g_backend m3g_graphics3d_get_backend(const m3g_graphics3d *g)
 
 /* --- targets ------------------------------------------------------------------- */
 
-/* Makes `*buf` hold at least `size` bytes (contents not kept). */
-static m3g_status reserve_bytes(uint8_t **buf, size_t *have, size_t size)
-{
-    uint8_t *p;
-    if (*have >= size)
-        return M3G_OK;
-    p = (uint8_t *)m3g_alloc(size);
-    if (!p)
-        return M3G_NO_MEMORY;
-    m3g_free(*buf, *have);
-    *buf = p;
-    *have = size;
-    return M3G_OK;
-}
-
 /* The target's pixels inside the clip rectangle as RGBA rows, top down. */
 static void target_to_rgba(const m3g_graphics3d *g, uint8_t *out)
 {
@@ -208,11 +193,16 @@ static void rgba_to_target(m3g_graphics3d *g)
 static m3g_status bind(m3g_graphics3d *g, int depth_buffer, int hints)
 {
     size_t bytes = (size_t)g->clip_width * (size_t)g->clip_height * 4;
-    m3g_status st = reserve_bytes(&g->readback, &g->readback_size, bytes);
-    if (st == M3G_OK && !(hints & M3G_OVERWRITE))
-        st = reserve_bytes(&g->pixels, &g->pixels_size, bytes);
-    if (st == M3G_OK)
-        st = enter(g);
+    m3g_status st = M3G_OK;
+    uint8_t *p = (uint8_t *)m3g_scratch_reserve(g->readback, &g->readback_size, bytes);
+    if (p)
+        g->readback = p;
+    if (p && !(hints & M3G_OVERWRITE)) {
+        p = (uint8_t *)m3g_scratch_reserve(g->pixels, &g->pixels_size, bytes);
+        if (p)
+            g->pixels = p;
+    }
+    st = p ? enter(g) : M3G_NO_MEMORY;
     if (st != M3G_OK) {
         m3g_object_unref((m3g_object *)g->target_image);
         g->target_image = NULL;
@@ -413,15 +403,16 @@ static void set_light_slot(m3g_render_light *slot, m3g_light *light, const m3g_t
 m3g_status m3g_graphics3d_add_light(m3g_graphics3d *g, m3g_light *light,
                                     const m3g_transform *transform, int *index)
 {
-    m3g_status st;
+    m3g_render_light *lights;
     if (!light)
         return M3G_NULL_POINTER;
     if (!m3g_as_light((m3g_object *)light))
         return M3G_INVALID_VALUE;
-    st = m3g_render_reserve((void **)&g->lights, &g->light_capacity, g->light_count,
-                            sizeof *g->lights);
-    if (st != M3G_OK)
-        return st;
+    lights = (m3g_render_light *)m3g_array_grow(g->lights, &g->light_capacity, g->light_count,
+                                                sizeof *lights);
+    if (!lights)
+        return M3G_NO_MEMORY;
+    g->lights = lights;
     g->lights[g->light_count].light = NULL;
     set_light_slot(&g->lights[g->light_count], light, transform);
     if (index)

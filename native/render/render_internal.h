@@ -109,8 +109,6 @@ typedef struct m3g_render_light {
     m3g_transform transform;
 } m3g_render_light;
 
-/* Growable array of `elem`-byte elements: makes room for one more. */
-m3g_status m3g_render_reserve(void **array, int *capacity, int count, size_t elem);
 
 /* --- context ----------------------------------------------------------------- */
 

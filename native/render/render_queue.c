@@ -7,25 +7,6 @@
 #include "render_internal.h"
 #include <stdlib.h>
 
-m3g_status m3g_render_reserve(void **array, int *capacity, int count, size_t elem)
-{
-    void *p;
-    int cap;
-    if (count < *capacity)
-        return M3G_OK;
-    cap = *capacity ? *capacity * 2 : 16;
-    p = m3g_alloc_array((size_t)cap, elem);
-    if (!p)
-        return M3G_NO_MEMORY;
-    if (*array) {
-        memcpy(p, *array, (size_t)count * elem);
-        m3g_free_array(*array, (size_t)*capacity, elem);
-    }
-    *array = p;
-    *capacity = cap;
-    return M3G_OK;
-}
-
 typedef struct gather {
     m3g_graphics3d *g;
     int32_t camera_scope;
@@ -38,10 +19,11 @@ static m3g_status push_item(gather *st, m3g_node *n, m3g_appearance *ap, int sub
     m3g_graphics3d *g = st->g;
     m3g_render_item *it;
     int blended;
-    m3g_status s = m3g_render_reserve((void **)&g->items, &g->item_capacity, g->item_count,
-                                      sizeof *g->items);
-    if (s != M3G_OK)
-        return s;
+    m3g_render_item *items = (m3g_render_item *)m3g_array_grow(g->items, &g->item_capacity,
+                                                               g->item_count, sizeof *items);
+    if (!items)
+        return M3G_NO_MEMORY;
+    g->items = items;
     it = &g->items[g->item_count];
     it->node = n;
     it->appearance = ap;
@@ -64,11 +46,13 @@ static m3g_status visit(gather *st, m3g_node *n, const m3g_transform *to_world, 
  * drawing. */
 static m3g_status mesh_vertices(m3g_graphics3d *g, m3g_mesh *m, int *index)
 {
-    m3g_status s = m3g_render_reserve((void **)&g->frame_vertices, &g->frame_vertex_capacity,
-                                      g->frame_vertex_count, sizeof *g->frame_vertices);
-    if (s == M3G_OK)
-        s = m3g_mesh_get_vertices(m, M3G_MESH_ALL_VERTEX_DATA,
-                                  &g->frame_vertices[g->frame_vertex_count]);
+    m3g_mesh_vertices *v = (m3g_mesh_vertices *)m3g_array_grow(
+        g->frame_vertices, &g->frame_vertex_capacity, g->frame_vertex_count, sizeof *v);
+    m3g_status s;
+    if (!v)
+        return M3G_NO_MEMORY;
+    g->frame_vertices = v;
+    s = m3g_mesh_get_vertices(m, M3G_MESH_ALL_VERTEX_DATA, &v[g->frame_vertex_count]);
     if (s == M3G_OK)
         *index = g->frame_vertex_count++;
     return s;
@@ -118,13 +102,14 @@ static m3g_status visit(gather *st, m3g_node *n, const m3g_transform *to_world, 
             s = push_item(st, n, (m3g_appearance *)sp->appearance, -1, -1, alpha, to_world);
     } else if (st->gather_lights && m3g_object_is_instance(o, M3G_CLASS_LIGHT)) {
         m3g_graphics3d *g = st->g;
-        s = m3g_render_reserve((void **)&g->world_lights, &g->world_light_capacity,
-                               g->world_light_count, sizeof *g->world_lights);
-        if (s == M3G_OK) {
-            g->world_lights[g->world_light_count].light = (m3g_light *)n;
-            g->world_lights[g->world_light_count].transform = *to_world;
-            g->world_light_count++;
-        }
+        m3g_render_light *l = (m3g_render_light *)m3g_array_grow(
+            g->world_lights, &g->world_light_capacity, g->world_light_count, sizeof *l);
+        if (!l)
+            return M3G_NO_MEMORY;
+        g->world_lights = l;
+        l[g->world_light_count].light = (m3g_light *)n;
+        l[g->world_light_count].transform = *to_world;
+        g->world_light_count++;
     }
     return s;
 }

@@ -58,17 +58,11 @@ int m3g_group_references(m3g_object *obj, m3g_object **refs)
 
 static m3g_status append_child(m3g_group *g, m3g_node *child)
 {
-    if (g->child_count == g->child_capacity) {
-        int cap = g->child_capacity ? g->child_capacity * 2 : 4;
-        m3g_node **a = (m3g_node **)m3g_alloc_array((size_t)cap, sizeof *a);
-        if (!a)
-            return M3G_NO_MEMORY;
-        if (g->child_count)
-            memcpy(a, g->children, (size_t)g->child_count * sizeof *a);
-        m3g_free_array(g->children, (size_t)g->child_capacity, sizeof *a);
-        g->children = a;
-        g->child_capacity = cap;
-    }
+    m3g_node **a = (m3g_node **)m3g_array_grow(g->children, &g->child_capacity, g->child_count,
+                                               sizeof *a);
+    if (!a)
+        return M3G_NO_MEMORY;
+    g->children = a;
     g->children[g->child_count++] = (m3g_node *)m3g_object_ref((m3g_object *)child);
     child->parent = &g->node;
     m3g_object_touch(&g->node.transformable.base);

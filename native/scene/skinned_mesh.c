@@ -334,16 +334,12 @@ m3g_status m3g_skinned_mesh_add_transform(m3g_skinned_mesh *sm, m3g_node *bone, 
         st = m3g_node_get_transform_to(self, bone, &at_rest, &found);
         if (st != M3G_OK)
             return st;
-        if (sm->bone_count == sm->bone_capacity) {
-            int cap = sm->bone_capacity ? 2 * sm->bone_capacity : 4;
-            m3g_bone *a = (m3g_bone *)m3g_alloc_array((size_t)cap, sizeof *a);
+        {
+            m3g_bone *a = (m3g_bone *)m3g_array_grow(sm->bones, &sm->bone_capacity,
+                                                     sm->bone_count, sizeof *a);
             if (!a)
                 return M3G_NO_MEMORY;
-            if (sm->bone_count)
-                memcpy(a, sm->bones, (size_t)sm->bone_count * sizeof *a);
-            m3g_free_array(sm->bones, (size_t)sm->bone_capacity, sizeof *a);
             sm->bones = a;
-            sm->bone_capacity = cap;
         }
         if (last > sm->weighted_capacity) {
             st = grow_vertex_data(sm, grown_capacity(sm, last));
