@@ -227,15 +227,13 @@ m3g_status m3g_mesh_set_appearance(m3g_mesh *m, int index, m3g_appearance *ap)
 
 m3g_status m3g_vertex_cache_reserve(float **buf, int *cap, int floats)
 {
-    float *p;
-    if (*cap >= floats && *buf)
-        return M3G_OK;
-    p = (float *)m3g_alloc_array((size_t)(floats > 0 ? floats : 1), sizeof(float));
+    size_t size = (size_t)*cap * sizeof(float);
+    float *p = (float *)m3g_scratch_reserve(*buf, &size,
+                                            (size_t)(floats > 0 ? floats : 1) * sizeof(float));
     if (!p)
         return M3G_NO_MEMORY;
-    m3g_free_array(*buf, (size_t)*cap, sizeof(float));
     *buf = p;
-    *cap = floats > 0 ? floats : 1;
+    *cap = (int)(size / sizeof(float));
     return M3G_OK;
 }
 
