@@ -176,7 +176,8 @@ static m3g_status do_vertices(frame_ctx *c)
     return st;
 }
 
-/* The same once per distinct mesh: what a per-frame cache would leave. */
+/* The same once per distinct mesh: what the render queue does (one
+ * m3g_mesh_get_vertices per mesh per frame, whatever its submesh count). */
 static m3g_status do_vertices_per_mesh(frame_ctx *c)
 {
     m3g_mesh_vertices v;
@@ -580,9 +581,9 @@ int main(int argc, char **argv)
            " may defer rasterisation,\n"
            "              so release also waits for what render queued before reading back\n"
            "animate       m3g_object_animate alone\n"
-           "vertices      m3g_mesh_get_vertices for every submesh drawn, as the emitter calls"
-           " it (conversion, skinning:\n"
-           "              the core's CPU share of render); vtx/mesh = once per distinct mesh\n"
+           "vertices      m3g_mesh_get_vertices once per submesh drawn (conversion, skinning);"
+           " vtx/mesh = once per\n"
+           "              distinct mesh, what the renderer does (the core's CPU share of render)\n"
            "bind+rel      bind_pixels + release_target with nothing drawn (pixel transfer, w*h)\n"
            "clear         (bind + clear + release) - bind+rel, with the World's Background\n"
            "check frame   the frame at t=%d ms: pixels unlike the corner one, and pixels"
