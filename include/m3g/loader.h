@@ -38,8 +38,24 @@ typedef struct m3g_loader_blob {
  * bytes named by `uri` (a .m3g file or a PNG image) and returns M3G_OK, or
  * M3G_NO_MEMORY when it ran out of memory (the load then fails with
  * M3G_NO_MEMORY), or any other status (the load then fails with M3G_IO).
- * Each distinct URI is asked for at most once per load; a URI that refers
- * back to a file being loaded is a reference loop (M3G_IO).
+ *
+ * `uri` is not the string in the file: the loader joins that string to the
+ * folder of the file that holds it and normalises the result, so `uri` is
+ * always relative to the top file's folder. A reference "b.png" in a file
+ * that was itself loaded through "sub/a.m3g" arrives as "sub/b.png"; "."
+ * segments are dropped and "x/.." pairs folded ("sub/../c.png" is "c.png").
+ * The loader itself refuses (M3G_IO, the message naming the URI, the
+ * resolver not asked) a reference that is empty, absolute ("/x"), holds a
+ * scheme or drive letter (any ':'), a backslash or an empty segment ("a//b",
+ * "a/"), names a folder ("sub/.."), or whose ".." climbs above the top
+ * file's folder ("../x.png" in the top file, "../../x.png" in "sub/a.m3g").
+ * So `uri` is a non-empty '/'-separated path of plain segments, never "."
+ * or "..".
+ *
+ * Each distinct normalised URI is asked for at most once per load: "a.png",
+ * "./a.png" and "sub/../a.png" share one load (the same objects come back
+ * for all of them). A URI that normalises to a file being loaded is a
+ * reference loop (M3G_IO).
  */
 typedef m3g_status (*m3g_loader_resolve_fn)(void *ctx, const char *uri, m3g_loader_blob *out);
 
@@ -90,11 +106,13 @@ M3G_API m3g_status m3g_loader_load(const uint8_t *data, size_t size,
                                    int *root_count, char *error, size_t error_size);
 
 /*
- * Loads a file from disk. External references are resolved relative to the
- * folder of `path` (every reference, also from nested files, is relative to
- * that one folder): absolute URIs, "file:" or other schemes, and ".."
- * segments are refused; each file is read at most once; loops fail. When
- * opts->resolve is set it is used instead of the file resolver.
+ * Loads a file from disk. External references are resolved inside the
+ * folder of `path`: each reference is relative to the file that holds it
+ * (see m3g_loader_resolve_fn for the joining and normalising), and may not
+ * leave the folder of `path`; absolute URIs, "file:" or other schemes and
+ * escaping ".." segments are refused; each file is read at most once; loops
+ * (also back to `path` itself) fail. When opts->resolve is set it is used
+ * instead of the file resolver (with the same normalised URIs).
  */
 M3G_API m3g_status m3g_loader_load_file(const char *path, const m3g_loader_options *opts,
                                         m3g_object ***roots, int *root_count, char *error,

@@ -40,6 +40,17 @@ static inline int m3g_io_float_bits_ok(uint32_t u)
 void *m3g_io_zalloc(void *opaque, unsigned items, unsigned size);
 void m3g_io_zfree(void *opaque, void *p);
 
+/* ---- loading ---------------------------------------------------------- */
+
+/*
+ * m3g_loader_load, told the top file's own name (a file name without '/',
+ * e.g. "a.m3g"; NULL or "" when unnamed): a reference that normalises to it
+ * is a reference loop at once (m3g_loader_load_file passes the base name).
+ */
+m3g_status m3g_io_load_named(const uint8_t *data, size_t size, const m3g_loader_options *opts,
+                             const char *top_name, m3g_object ***roots, int *root_count,
+                             char *error, size_t error_size);
+
 /* ---- PNG ---------------------------------------------------------------- */
 
 /* 1 when data starts with the 8-byte PNG signature. */

@@ -28,8 +28,9 @@ typedef struct param_set {
 } param_set;
 
 typedef struct cache_entry {
-    char *uri;
-    size_t uri_size;
+    char *uri; /* normalised (see normalise_uri), NUL-terminated */
+    size_t uri_size; /* strlen(uri) */
+    size_t uri_cap; /* bytes allocated for uri */
     m3g_object *obj; /* one reference */
 } cache_entry;
 
@@ -40,7 +41,8 @@ typedef struct shared_state {
     int max_depth;
     cache_entry *cache;
     int cache_count, cache_cap;
-    const char *stack[64]; /* URIs being loaded (borrowed) */
+    const char *stack[64]; /* normalised URIs being loaded (borrowed); [0] may be
+                            * the top file's own name (m3g_io_load_named) */
     int stack_count;
     param_set *params;
     int param_count, param_cap;
@@ -1624,12 +1626,70 @@ fail:
 static m3g_status load_data(shared_state *sh, const uint8_t *data, size_t size, const char *uri,
                             int depth, m3g_object ***roots, int *root_count);
 
+/*
+ * External reference URIs (loader.h): `ref` is joined to the folder part of
+ * `base` (the normalised URI of the referencing file; NULL for the top file,
+ * whose folder is the root "") and normalised: "." segments are dropped and
+ * "x/.." pairs folded. out has room for strlen(base) + ref_len + 1 bytes
+ * (the result is never longer). Returns 0 on success, 1 when ref is not a
+ * relative path (empty, absolute, a scheme or drive letter, a backslash or
+ * an empty segment), 2 when a ".." climbs above the top file's folder, 3
+ * when the result names a folder (ends in "." or "..", or is empty).
+ */
+static int normalise_uri(const char *base, const char *ref, size_t ref_len, char *out)
+{
+    size_t o = 0, i = 0;
+    const char *slash;
+    if (ref_len == 0 || ref[0] == '/' || memchr(ref, ':', ref_len) || memchr(ref, '\\', ref_len))
+        return 1;
+    if (ref[ref_len - 1] == '/')
+        return 1;
+    for (i = 0; i + 1 < ref_len; i++)
+        if (ref[i] == '/' && ref[i + 1] == '/')
+            return 1;
+    if (base && (slash = strrchr(base, '/')) != NULL) {
+        o = (size_t)(slash - base) + 1; /* "sub/" */
+        memcpy(out, base, o);
+    }
+    i = 0;
+    while (i < ref_len) {
+        const char *seg = ref + i;
+        const char *e = memchr(seg, '/', ref_len - i);
+        size_t n = e ? (size_t)(e - seg) : ref_len - i;
+        int last = e == NULL;
+        i += n + (last ? 0 : 1);
+        if (n == 1 && seg[0] == '.') {
+            if (last)
+                return 3;
+            continue;
+        }
+        if (n == 2 && seg[0] == '.' && seg[1] == '.') {
+            if (o == 0)
+                return 2;
+            o--; /* out ends in '/': drop the last segment */
+            while (o > 0 && out[o - 1] != '/')
+                o--;
+            if (last)
+                return 3;
+            continue;
+        }
+        memcpy(out + o, seg, n);
+        o += n;
+        if (!last)
+            out[o++] = '/';
+    }
+    if (o == 0 || out[o - 1] == '/')
+        return 3;
+    out[o] = 0;
+    return 0;
+}
+
 static m3g_status rd_external(file_ctx *fc, rd *r, m3g_object **out)
 {
     shared_state *sh = fc->sh;
     const char *uri = NULL;
-    size_t len = 0;
-    int i;
+    size_t len = 0, cap, klen;
+    int i, bad;
     m3g_loader_blob blob;
     m3g_status st;
     m3g_object **roots = NULL;
@@ -1637,38 +1697,61 @@ static m3g_status rd_external(file_ctx *fc, rd *r, m3g_object **out)
     char *key;
     if (rd_string(fc, r, "URI", &uri, &len))
         return M3G_IO;
+    cap = (fc->uri ? strlen(fc->uri) : 0) + len + 1;
+    key = m3g_alloc(cap);
+    if (!key)
+        return fail_status(fc, M3G_NO_MEMORY, "URI",
+                           "out of memory while resolving external reference \"%s\"", uri);
+    bad = normalise_uri(fc->uri, uri, len, key);
+    if (bad) {
+        m3g_free(key, cap);
+        if (bad == 2)
+            return fail(fc, "URI",
+                        "external reference \"%s\" climbs above the top file's folder", uri);
+        if (bad == 3)
+            return fail(fc, "URI", "external reference \"%s\" names a folder, not a file", uri);
+        return fail(fc, "URI",
+                    "external reference \"%s\" is not a relative path (absolute, a scheme or "
+                    "drive letter, a backslash or an empty segment)",
+                    uri);
+    }
+    klen = strlen(key);
     for (i = 0; i < sh->cache_count; i++)
-        if (sh->cache[i].uri_size == len && memcmp(sh->cache[i].uri, uri, len) == 0) {
+        if (sh->cache[i].uri_size == klen && memcmp(sh->cache[i].uri, key, klen) == 0) {
+            m3g_free(key, cap);
             *out = m3g_object_ref(sh->cache[i].obj);
             return M3G_OK;
         }
     for (i = 0; i < sh->stack_count; i++)
-        if (strlen(sh->stack[i]) == len && memcmp(sh->stack[i], uri, len) == 0)
+        if (strcmp(sh->stack[i], key) == 0) {
+            m3g_free(key, cap);
             return fail(fc, "URI", "reference loop through \"%s\"", sh->stack[i]);
+        }
     if (fc->depth + 1 > sh->max_depth ||
-        sh->stack_count >= (int)(sizeof sh->stack / sizeof sh->stack[0]))
+        sh->stack_count >= (int)(sizeof sh->stack / sizeof sh->stack[0])) {
+        m3g_free(key, cap);
         return fail(fc, "URI", "external references nested deeper than %d", sh->max_depth);
-    if (!sh->opts || !sh->opts->resolve)
+    }
+    if (!sh->opts || !sh->opts->resolve) {
+        m3g_free(key, cap);
         return fail(fc, "URI", "external reference \"%s\" and no resolver", uri);
+    }
     memset(&blob, 0, sizeof blob);
-    st = sh->opts->resolve(sh->opts->resolve_ctx, uri, &blob);
-    if (st == M3G_NO_MEMORY)
-        return fail_status(fc, M3G_NO_MEMORY, "URI",
-                           "out of memory while resolving external reference \"%s\"", uri);
+    st = sh->opts->resolve(sh->opts->resolve_ctx, key, &blob);
+    if (st == M3G_NO_MEMORY) {
+        fail_status(fc, M3G_NO_MEMORY, "URI",
+                    "out of memory while resolving external reference \"%s\"", key);
+        m3g_free(key, cap);
+        return M3G_NO_MEMORY;
+    }
     if (st != M3G_OK || (!blob.data && blob.size)) {
         if (st == M3G_OK && blob.release)
             blob.release(blob.release_ctx, blob.data, blob.size);
-        return fail(fc, "URI", "external reference \"%s\" could not be resolved (%s)", uri,
-                    m3g_status_string(st == M3G_OK ? M3G_NULL_POINTER : st));
+        fail(fc, "URI", "external reference \"%s\" could not be resolved (%s)", key,
+             m3g_status_string(st == M3G_OK ? M3G_NULL_POINTER : st));
+        m3g_free(key, cap);
+        return M3G_IO;
     }
-    key = m3g_alloc(len + 1);
-    if (!key) {
-        if (blob.release)
-            blob.release(blob.release_ctx, blob.data, blob.size);
-        return fail_status(fc, M3G_NO_MEMORY, "URI",
-                           "out of memory while resolving external reference \"%s\"", uri);
-    }
-    memcpy(key, uri, len);
     sh->stack[sh->stack_count++] = key;
     st = load_data(sh, blob.data, blob.size, key, fc->depth + 1, &roots, &nroots);
     sh->stack_count--;
@@ -1679,8 +1762,8 @@ static m3g_status rd_external(file_ctx *fc, rd *r, m3g_object **out)
         st = M3G_IO;
     }
     if (st == M3G_OK && sh->cache_count == sh->cache_cap) {
-        int cap = sh->cache_cap ? sh->cache_cap * 2 : 8;
-        cache_entry *nc = m3g_alloc_array((size_t)cap, sizeof *nc);
+        int ncap = sh->cache_cap ? sh->cache_cap * 2 : 8;
+        cache_entry *nc = m3g_alloc_array((size_t)ncap, sizeof *nc);
         if (!nc) {
             st = fail_mem(fc, "URI", "caching an external reference");
         } else {
@@ -1688,18 +1771,19 @@ static m3g_status rd_external(file_ctx *fc, rd *r, m3g_object **out)
                 memcpy(nc, sh->cache, (size_t)sh->cache_count * sizeof *nc);
             m3g_free_array(sh->cache, (size_t)sh->cache_cap, sizeof *nc);
             sh->cache = nc;
-            sh->cache_cap = cap;
+            sh->cache_cap = ncap;
         }
     }
     if (st != M3G_OK) {
         m3g_loader_free_roots(roots, nroots);
-        m3g_free(key, len + 1);
         if (!sh->err_set)
-            fail(fc, "URI", "external reference \"%s\" failed", uri);
+            fail(fc, "URI", "external reference \"%s\" failed", key);
+        m3g_free(key, cap);
         return M3G_IO;
     }
     sh->cache[sh->cache_count].uri = key;
-    sh->cache[sh->cache_count].uri_size = len;
+    sh->cache[sh->cache_count].uri_size = klen;
+    sh->cache[sh->cache_count].uri_cap = cap;
     sh->cache[sh->cache_count].obj = m3g_object_ref(roots[0]);
     sh->cache_count++;
     *out = m3g_object_ref(roots[0]);
@@ -2083,7 +2167,7 @@ static void free_shared(shared_state *sh)
     int i;
     uint32_t k;
     for (i = 0; i < sh->cache_count; i++) {
-        m3g_free(sh->cache[i].uri, sh->cache[i].uri_size + 1);
+        m3g_free(sh->cache[i].uri, sh->cache[i].uri_cap);
         m3g_object_unref(sh->cache[i].obj);
     }
     m3g_free_array(sh->cache, (size_t)sh->cache_cap, sizeof *sh->cache);
@@ -2102,6 +2186,13 @@ static void free_shared(shared_state *sh)
 m3g_status m3g_loader_load(const uint8_t *data, size_t size, const m3g_loader_options *opts,
                            m3g_object ***roots, int *root_count, char *error,
                            size_t error_size)
+{
+    return m3g_io_load_named(data, size, opts, NULL, roots, root_count, error, error_size);
+}
+
+m3g_status m3g_io_load_named(const uint8_t *data, size_t size, const m3g_loader_options *opts,
+                             const char *top_name, m3g_object ***roots, int *root_count,
+                             char *error, size_t error_size)
 {
     shared_state sh;
     m3g_status st;
@@ -2122,6 +2213,8 @@ m3g_status m3g_loader_load(const uint8_t *data, size_t size, const m3g_loader_op
     sh.max_depth = opts && opts->max_depth > 0 ? opts->max_depth : M3G_LOADER_DEFAULT_MAX_DEPTH;
     sh.err = error;
     sh.err_size = error_size;
+    if (top_name && top_name[0] && !strchr(top_name, '/'))
+        sh.stack[sh.stack_count++] = top_name; /* a reference back to it is a loop */
     st = load_data(&sh, data, size, NULL, 0, &out, &n);
     if (st != M3G_OK)
         st = sh.status != M3G_OK ? sh.status : M3G_IO; /* the first failure's */

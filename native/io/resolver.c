@@ -1,7 +1,10 @@
 /*
  * resolver.c - m3g_loader_load_file: reads a file and resolves external
- * references relative to its folder (no absolute paths, no schemes, no "..";
- * the loader itself asks for each URI once and refuses loops).
+ * references inside its folder. The loader hands over URIs already joined to
+ * the referencing file's folder and normalised relative to the top file's
+ * folder (no absolute paths, schemes, backslashes, empty, "." or ".."
+ * segments: uri_is_safe checks it again), asks for each once and refuses
+ * loops.
  */
 #include "io_internal.h"
 
@@ -62,9 +65,9 @@ static int uri_is_safe(const char *uri)
     while (*p) {
         const char *e = strchr(p, '/');
         size_t len = e ? (size_t)(e - p) : strlen(p);
-        if (len == 2 && p[0] == '.' && p[1] == '.')
+        if ((len == 2 && p[0] == '.' && p[1] == '.') || (len == 1 && p[0] == '.'))
             return 0;
-        if (len == 0 && e) /* "//" */
+        if (len == 0) /* "//" or a trailing '/' */
             return 0;
         p += len;
         if (*p == '/')
@@ -153,7 +156,8 @@ m3g_status m3g_loader_load_file(const char *path, const m3g_loader_options *opts
         o.resolve = resolve_file;
         o.resolve_ctx = &fr;
     }
-    st = m3g_loader_load(buf, size, &o, roots, root_count, error, error_size);
+    st = m3g_io_load_named(buf, size, &o, path + fr.dir_size, roots, root_count, error,
+                           error_size);
     m3g_free(fr.dir, fr.dir_size + 1);
     m3g_free(buf, size ? size : 1);
     return st;

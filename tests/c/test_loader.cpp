@@ -14,6 +14,8 @@ extern "C" {
 }
 
 #include <cstdio>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <fstream>
 #include <map>
 #include <set>
@@ -658,8 +660,9 @@ TEST_F(Loader, FileResolverRefusesEscapes) {
         fclose(f);
     };
     write("inner.m3g", make_file(group_obj(5)));
-    for (const char *uri : {"inner.m3g", "/etc/passwd", "../inner.m3g", "a/../inner.m3g",
-                            "file:inner.m3g", "loop.m3g"}) {
+    for (const char *uri : {"inner.m3g", "a/../inner.m3g", "./inner.m3g", "/etc/passwd",
+                            "../inner.m3g", "file:inner.m3g", "C:inner.m3g", "a\\inner.m3g",
+                            "a//inner.m3g", "", "loop.m3g", "outer.m3g", "./outer.m3g"}) {
         Bytes r;
         r.str(uri);
         write("outer.m3g", make_file(object(255, r)));
@@ -669,15 +672,238 @@ TEST_F(Loader, FileResolverRefusesEscapes) {
         Loaded l;
         l.st = m3g_loader_load_file((d + "/outer.m3g").c_str(), nullptr, &l.roots, &l.count, l.err,
                                     sizeof l.err);
-        if (std::string(uri) == "inner.m3g") {
-            ASSERT_EQ(l.st, M3G_OK) << l.err;
+        std::string u = uri;
+        if (u == "inner.m3g" || u == "a/../inner.m3g" || u == "./inner.m3g") {
+            ASSERT_EQ(l.st, M3G_OK) << uri << ": " << l.err;
             EXPECT_EQ(m3g_object_get_user_id(l.roots[0]), 5);
         } else {
             EXPECT_EQ(l.st, M3G_IO) << uri;
+            if (u == "outer.m3g" || u == "./outer.m3g") { /* back to the top file itself */
+                EXPECT_NE(std::string(l.err).find("reference loop"), std::string::npos) << l.err;
+            }
         }
     }
     for (const char *n : {"inner.m3g", "outer.m3g", "loop.m3g"}) remove((d + "/" + n).c_str());
     rmdir(dir);
+}
+
+/* ---- external references relative to the referencing file ---------------- */
+
+/* A temporary folder tree, removed (files, then folders) at the end. */
+struct TempTree {
+    std::string root;
+    std::vector<std::string> files, dirs;
+    TempTree() {
+        char d[] = "/tmp/m3g_loader_treeXXXXXX";
+        EXPECT_NE(mkdtemp(d), nullptr);
+        root = d;
+    }
+    void mkdir(const std::string &rel) {
+        EXPECT_EQ(::mkdir((root + "/" + rel).c_str(), 0700), 0) << rel;
+        dirs.insert(dirs.begin(), rel);
+    }
+    void write(const std::string &rel, const std::vector<uint8_t> &bytes) {
+        FILE *f = fopen((root + "/" + rel).c_str(), "wb");
+        ASSERT_NE(f, nullptr) << rel;
+        fwrite(bytes.data(), 1, bytes.size(), f);
+        fclose(f);
+        files.push_back(rel);
+    }
+    void load(Loaded &l, const std::string &rel, const m3g_loader_options *o = nullptr) {
+        l.st = m3g_loader_load_file((root + "/" + rel).c_str(), o, &l.roots, &l.count, l.err,
+                                    sizeof l.err);
+    }
+    ~TempTree() {
+        for (auto &f : files) remove((root + "/" + f).c_str());
+        for (auto &d : dirs) rmdir((root + "/" + d).c_str());
+        rmdir(root.c_str());
+    }
+};
+
+std::vector<uint8_t> ext_obj(const char *uri) {
+    Bytes b;
+    b.str(uri);
+    return object(255, b);
+}
+
+/* Texture2D of image index `image` (identity, modulate, repeat, nearest). */
+std::vector<uint8_t> texture_obj(uint32_t image, uint32_t user_id = 0) {
+    Bytes b = obj3d(user_id);
+    b.u8(0).u8(0).u32(image).u8(0).u8(0).u8(0).u8(M3G_FUNC_MODULATE);
+    b.u8(M3G_WRAP_REPEAT).u8(M3G_WRAP_REPEAT).u8(M3G_FILTER_BASE_LEVEL).u8(M3G_FILTER_NEAREST);
+    return object(17, b);
+}
+
+m3g_image2d *texture_image(m3g_object *o) {
+    EXPECT_EQ(m3g_object_get_class(o), M3G_CLASS_TEXTURE2D);
+    return m3g_texture2d_get_image(m3g_as_texture2d(o));
+}
+
+/* In-memory resolver that counts what it is asked for. */
+struct CountingResolver {
+    std::map<std::string, std::vector<uint8_t>> files;
+    std::map<std::string, int> asked;
+    static m3g_status resolve(void *ctx, const char *uri, m3g_loader_blob *out) {
+        CountingResolver *m = static_cast<CountingResolver *>(ctx);
+        m->asked[uri]++;
+        auto it = m->files.find(uri);
+        if (it == m->files.end()) return M3G_IO;
+        out->data = it->second.data();
+        out->size = it->second.size();
+        return M3G_OK;
+    }
+    m3g_loader_options opts() {
+        m3g_loader_options o;
+        m3g_loader_options_init(&o);
+        o.resolve = resolve;
+        o.resolve_ctx = this;
+        return o;
+    }
+};
+
+TEST_F(Loader, NestedFileResolvesBesideItself) {
+    TempTree t;
+    t.mkdir("sub");
+    /* sub/a.m3g: a texture of "b.png", which sits in sub/ only */
+    t.write("sub/b.png", read_bytes("monkey_texture.png"));
+    t.write("sub/a.m3g", make_file(cat({ext_obj("b.png"), texture_obj(2, 7)})));
+    t.write("top.m3g", make_file(cat({ext_obj("sub/a.m3g")})));
+    Loaded l;
+    t.load(l, "top.m3g");
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    ASSERT_EQ(l.count, 1);
+    EXPECT_EQ(m3g_object_get_user_id(l.roots[0]), 7);
+    EXPECT_NE(texture_image(l.roots[0]), nullptr);
+
+    /* the same through a custom resolver: it is asked for "sub/b.png" */
+    CountingResolver mem;
+    mem.files["sub/a.m3g"] = make_file(cat({ext_obj("b.png"), texture_obj(2, 7)}));
+    mem.files["sub/b.png"] = read_bytes("monkey_texture.png");
+    m3g_loader_options o = mem.opts();
+    Loaded m;
+    load(m, make_file(cat({ext_obj("sub/a.m3g")})), &o);
+    ASSERT_EQ(m.st, M3G_OK) << m.err;
+    EXPECT_EQ(mem.asked, (std::map<std::string, int>{{"sub/a.m3g", 1}, {"sub/b.png", 1}}));
+}
+
+TEST_F(Loader, SpellingsOfOneUriShareOneLoad) {
+    /* "x.png", "./x.png", "sub/../x.png" and, from sub/a.m3g, "../x.png" and
+     * "./../x.png": one request, one Image2D */
+    CountingResolver mem;
+    mem.files["x.png"] = read_bytes("monkey_texture.png");
+    mem.files["sub/a.m3g"] = make_file(cat({ext_obj("../x.png"), ext_obj("./.././x.png"),
+                                            texture_obj(2, 20), texture_obj(3, 21)}));
+    /* 2..4 the spellings, 5 sub/a.m3g (its first root: texture 20), 6..8 textures */
+    std::vector<uint8_t> top =
+        make_file(cat({ext_obj("x.png"), ext_obj("./x.png"), ext_obj("sub/../x.png"),
+                       ext_obj("sub/a.m3g"), texture_obj(2, 10), texture_obj(3, 11),
+                       texture_obj(4, 12)}));
+    m3g_loader_options o = mem.opts();
+    Loaded l;
+    load(l, top, &o);
+    ASSERT_EQ(l.st, M3G_OK) << l.err;
+    EXPECT_EQ(mem.asked, (std::map<std::string, int>{{"x.png", 1}, {"sub/a.m3g", 1}}));
+    ASSERT_EQ(l.count, 4); /* texture 20 (from sub/a.m3g) and the three textures */
+    m3g_image2d *img = texture_image(l.roots[0]);
+    ASSERT_NE(img, nullptr);
+    for (int i = 0; i < l.count; i++) EXPECT_EQ(texture_image(l.roots[i]), img) << i;
+
+    /* the file resolver reads x.png once too (same tree on disk) */
+    TempTree t;
+    t.mkdir("sub");
+    t.write("x.png", mem.files["x.png"]);
+    t.write("sub/a.m3g", mem.files["sub/a.m3g"]);
+    t.write("top.m3g", top);
+    Loaded d;
+    t.load(d, "top.m3g");
+    ASSERT_EQ(d.st, M3G_OK) << d.err;
+    ASSERT_EQ(d.count, 4);
+    for (int i = 0; i < d.count; i++)
+        EXPECT_EQ(texture_image(d.roots[i]), texture_image(d.roots[0])) << i;
+}
+
+TEST_F(Loader, DotDotMayNotLeaveTheTopFolder) {
+    TempTree t;
+    t.mkdir("sub");
+    t.mkdir("sub/deep");
+    t.write("x.png", read_bytes("monkey_texture.png"));
+    struct Case {
+        const char *file, *uri;
+        bool ok;
+    } cases[] = {
+        {"sub/a.m3g", "../x.png", true},        /* sub/.. is the top folder */
+        {"sub/a.m3g", "deep/../../x.png", true},
+        {"sub/deep/a.m3g", "../../x.png", true},
+        {"top.m3g", "sub/../x.png", true},
+        {"sub/a.m3g", "../../x.png", false},    /* above the top folder */
+        {"sub/deep/a.m3g", "../../../x.png", false},
+        {"top.m3g", "../x.png", false},
+        {"top.m3g", "sub/../../x.png", false},
+        {"sub/a.m3g", "..", false},             /* folders, not files */
+        {"sub/a.m3g", ".", false},
+        {"sub/a.m3g", "/x.png", false},
+        {"sub/a.m3g", "http://h/x.png", false},
+        {"sub/a.m3g", "deep\\..\\x.png", false},
+        {"sub/a.m3g", "deep//x.png", false},
+    };
+    for (const Case &c : cases) {
+        SCOPED_TRACE(std::string(c.file) + " -> " + c.uri);
+        t.write(c.file, make_file(cat({ext_obj(c.uri)})));
+        std::string f = c.file;
+        if (f != "top.m3g") t.write("top.m3g", make_file(cat({ext_obj(c.file)})));
+        Loaded l;
+        t.load(l, "top.m3g");
+        if (c.ok) {
+            ASSERT_EQ(l.st, M3G_OK) << l.err;
+            ASSERT_EQ(l.count, 1);
+            EXPECT_EQ(m3g_object_get_class(l.roots[0]), M3G_CLASS_IMAGE2D);
+        } else {
+            EXPECT_EQ(l.st, M3G_IO);
+            EXPECT_NE(std::string(l.err).find(std::string("\"") + c.uri + "\""), std::string::npos)
+                << l.err;
+        }
+    }
+    /* the same refusal for a custom resolver, which is never asked */
+    CountingResolver mem;
+    mem.files["sub/a.m3g"] = make_file(cat({ext_obj("../../x.png")}));
+    mem.files["x.png"] = read_bytes("monkey_texture.png");
+    m3g_loader_options o = mem.opts();
+    Loaded m;
+    load(m, make_file(cat({ext_obj("sub/a.m3g")})), &o);
+    EXPECT_EQ(m.st, M3G_IO);
+    EXPECT_NE(std::string(m.err).find("climbs above the top file's folder"), std::string::npos)
+        << m.err;
+    EXPECT_EQ(mem.asked, (std::map<std::string, int>{{"sub/a.m3g", 1}}));
+}
+
+TEST_F(Loader, LoopsThroughNormalisedNamesAreRefused) {
+    /* a.m3g -> sub/b.m3g -> ../a.m3g (= a.m3g) -> sub/b.m3g: a loop */
+    CountingResolver mem;
+    mem.files["a.m3g"] = make_file(cat({ext_obj("sub/b.m3g")}));
+    mem.files["sub/b.m3g"] = make_file(cat({ext_obj("../a.m3g")}));
+    m3g_loader_options o = mem.opts();
+    Loaded l;
+    load(l, mem.files["a.m3g"], &o);
+    EXPECT_EQ(l.st, M3G_IO);
+    EXPECT_NE(std::string(l.err).find("reference loop"), std::string::npos) << l.err;
+    /* a file that references itself by another spelling */
+    mem.files["sub/c.m3g"] = make_file(cat({ext_obj("../sub/./c.m3g")}));
+    Loaded self;
+    load(self, make_file(cat({ext_obj("sub/c.m3g")})), &o);
+    EXPECT_EQ(self.st, M3G_IO);
+    EXPECT_NE(std::string(self.err).find("reference loop through \"sub/c.m3g\""),
+              std::string::npos)
+        << self.err;
+    /* from disk, the loop back to the top file is seen at once */
+    TempTree t;
+    t.mkdir("sub");
+    t.write("a.m3g", mem.files["a.m3g"]);
+    t.write("sub/b.m3g", mem.files["sub/b.m3g"]);
+    Loaded d;
+    t.load(d, "a.m3g");
+    EXPECT_EQ(d.st, M3G_IO);
+    EXPECT_NE(std::string(d.err).find("reference loop through \"a.m3g\""), std::string::npos)
+        << d.err;
 }
 
 TEST_F(Loader, NullArguments) {
