@@ -21,7 +21,9 @@ add_jar(m3g_java_tests
   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR})
 get_target_property(_tests_jar m3g_java_tests JAR_FILE)
 
-set(_cp "${_m3g_jar}:${_tests_jar}:${JUNIT4_JAR}:${HAMCREST_JAR}")
+# resources/ is on the classpath too: LoaderTest loads /m3gtest/res/*.m3g as
+# resources (Loader.load(String) falls back to Class.getResourceAsStream).
+set(_cp "${_m3g_jar}:${_tests_jar}:${CMAKE_CURRENT_SOURCE_DIR}/resources:${JUNIT4_JAR}:${HAMCREST_JAR}")
 foreach(src IN LISTS M3G_JAVA_TEST_SOURCES)
   get_filename_component(cls ${src} NAME_WE)
   if(cls MATCHES "Test$")

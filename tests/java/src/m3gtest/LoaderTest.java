@@ -13,9 +13,12 @@ import java.io.FileInputStream;
 import java.io.IOException;
 import java.util.Hashtable;
 import java.util.zip.Adler32;
+import javax.microedition.m3g.Appearance;
 import javax.microedition.m3g.Group;
+import javax.microedition.m3g.Image2D;
 import javax.microedition.m3g.Loader;
 import javax.microedition.m3g.Object3D;
+import javax.microedition.m3g.Texture2D;
 import javax.microedition.m3g.VertexArray;
 import org.junit.Test;
 
@@ -196,5 +199,60 @@ public class LoaderTest {
         assertEquals(6, g.getUserID());
         assertSame(g.getChild(0), g.getChild(0));
         assertSame(g, g.getChild(0).getParent());
+    }
+
+    /*
+     * Resources in tests/java/resources/m3gtest/res (on the test classpath):
+     * scene.m3g references tex.png and sub/inner.m3g (a Texture2D of
+     * "../tex.png", the same resource) and holds an Appearance of that
+     * texture; missing.m3g references nothere.png; escape.m3g references
+     * "../LoaderTest.class", outside its folder.
+     */
+
+    @Test
+    public void resourceReferencesResolveAsResourcesBesideTheFile() throws IOException {
+        Object3D[] roots = Loader.load("/m3gtest/res/scene.m3g");
+        assertEquals(2, roots.length);
+        Image2D img = (Image2D) roots[0];
+        assertEquals(4, img.getWidth());
+        assertEquals(4, img.getHeight());
+        Appearance ap = (Appearance) roots[1];
+        assertEquals(1, ap.getUserID());
+        Texture2D tex = ap.getTexture(0);
+        assertEquals(2, tex.getUserID());
+        /* "tex.png" and sub/inner.m3g's "../tex.png" are one resource, read once */
+        assertSame(img, tex.getImage());
+        /* the nested file loaded on its own is the top file: its "../tex.png"
+         * would leave the top folder (res/sub/), which is refused */
+        try {
+            Loader.load("/m3gtest/res/sub/inner.m3g");
+            fail("a reference above the top resource's folder loaded");
+        } catch (IOException e) {
+            assertTrue(e.getMessage(), e.getMessage().indexOf("climbs above") >= 0);
+        }
+    }
+
+    @Test
+    public void missingOrEscapingResourceReferenceIsAnIOException() {
+        try {
+            Loader.load("/m3gtest/res/missing.m3g");
+            fail("missing reference loaded");
+        } catch (IOException e) {
+            assertTrue(e.getMessage(), e.getMessage().indexOf("nothere.png") >= 0);
+        }
+        try {
+            Loader.load("/m3gtest/res/escape.m3g");
+            fail("a reference above the resource's folder loaded");
+        } catch (IOException e) {
+            assertTrue(e.getMessage(), e.getMessage().indexOf("../LoaderTest.class") >= 0);
+        }
+        /* from bytes there is no folder and no resolver */
+        try {
+            Loader.load(read(new File(new File(System.getProperty("m3g.api")).getParentFile(),
+                                      "m3gtest/res/scene.m3g")), 0);
+            fail("bytes with external references loaded");
+        } catch (IOException e) {
+            // expected
+        }
     }
 }

@@ -16,8 +16,11 @@ public class Loader {
     /**
      * Loads the file named {@code name}: a path on the file system (external
      * references resolve beside it), or else a resource of the application
-     * (Class.getResourceAsStream), whose external references cannot be
-     * resolved.
+     * (Class.getResourceAsStream). A resource's external references are read
+     * as resources too, relative to the folder of the file that holds them:
+     * "/res/x.m3g" referencing "tex.png" reads "/res/tex.png" (the native
+     * loader joins and normalises each URI and refuses any that leaves the
+     * top resource's folder; see include/m3g/loader.h).
      */
     public static Object3D[] load(String name) throws IOException {
         if (name == null) {
@@ -39,7 +42,7 @@ public class Loader {
         } finally {
             in.close();
         }
-        return Native.loaderLoadBytes(data, 0);
+        return Native.loaderLoadBytes(data, 0, name.substring(0, name.lastIndexOf('/') + 1));
     }
 
     /** Loads from {@code data[offset..]}. */
@@ -53,7 +56,26 @@ public class Loader {
                 .append(" is outside the ").append(data.length).append(" bytes of data")
                 .toString());
         }
-        return Native.loaderLoadBytes(data, offset);
+        return Native.loaderLoadBytes(data, offset, null);
+    }
+
+    /**
+     * Called back by the native loader (native/jni/loader_jni.c) for each
+     * external reference of a resource load: the bytes of the resource
+     * {@code path} (the resource's folder joined to the normalised URI), or
+     * null when there is none (that reference then fails the load). An
+     * exception is caught by the native side and fails the load with its text.
+     */
+    static byte[] readResource(String path) throws IOException {
+        InputStream in = Loader.class.getResourceAsStream(path);
+        if (in == null) {
+            return null;
+        }
+        try {
+            return readAll(in);
+        } finally {
+            in.close();
+        }
     }
 
     private static byte[] readAll(InputStream in) throws IOException {

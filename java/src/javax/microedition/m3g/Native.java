@@ -422,8 +422,13 @@ final class Native {
     // (end of nodes section)
 
     // ---- Loader (native/jni/loader_jni.c) ----
-    /** The root objects of data[offset..]; user parameters become Hashtable user objects. */
-    static synchronized native Object3D[] loaderLoadBytes(byte[] data, int offset)
+    /**
+     * The root objects of data[offset..]; user parameters become Hashtable user objects.
+     * resourceFolder null: external references fail; otherwise each is read by
+     * Loader.readResource(resourceFolder + the loader's normalised URI).
+     */
+    static synchronized native Object3D[] loaderLoadBytes(byte[] data, int offset,
+                                                          String resourceFolder)
             throws java.io.IOException;
     /** The root objects of the file at name; external references resolve beside it. */
     static synchronized native Object3D[] loaderLoadFile(String name) throws java.io.IOException;
