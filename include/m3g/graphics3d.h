@@ -196,7 +196,10 @@ M3G_API void m3g_graphics3d_reset_lights(m3g_graphics3d *g);
 M3G_API m3g_status m3g_graphics3d_clear(m3g_graphics3d *g, m3g_background *background);
 /*
  * Retained mode: the World with its active camera, background and the
- * enabled lights inside it (spec semantics 7.3). Errors: M3G_NULL_POINTER
+ * enabled lights inside it (spec semantics 7.3). Afterwards the context's
+ * camera is the active camera and its lights are the World's, each with its
+ * world transform (what get_camera / get_light report; the immediate-mode
+ * lights set before are replaced). Errors: M3G_NULL_POINTER
  * (world NULL); M3G_INVALID_OPERATION (no target; no active camera or one
  * outside the World; a background image of the wrong format; a mesh whose
  * vertex data cannot be drawn, see m3g_mesh_get_vertices); M3G_NO_MEMORY.

@@ -515,6 +515,23 @@ static m3g_status draw_queue(m3g_graphics3d *g, const m3g_render_view *view, int
     return st;
 }
 
+/* After render(World) the context reports the World's camera and lights
+ * with their world transforms (spec semantics 7.3, as the spec lead's core:
+ * its light list is the one immediate mode uses). */
+static m3g_status report_world_view(m3g_graphics3d *g, m3g_camera *camera,
+                                    const m3g_transform *cam_to_world)
+{
+    m3g_status st = m3g_graphics3d_set_camera(g, camera, cam_to_world);
+    int i;
+    if (st != M3G_OK)
+        return st;
+    m3g_graphics3d_reset_lights(g);
+    for (i = 0; st == M3G_OK && i < g->world_light_count; i++)
+        st = m3g_graphics3d_add_light(g, g->world_lights[i].light,
+                                      &g->world_lights[i].transform, NULL);
+    return st;
+}
+
 m3g_status m3g_graphics3d_render_world(m3g_graphics3d *g, m3g_world *world)
 {
     m3g_camera *camera;
@@ -549,6 +566,8 @@ m3g_status m3g_graphics3d_render_world(m3g_graphics3d *g, m3g_world *world)
     if (st == M3G_OK)
         st = draw_queue(g, &view, 1, bg);
     g->item_count = 0;
+    if (st == M3G_OK)
+        st = report_world_view(g, camera, &cam_to_world);
     return st;
 }
 

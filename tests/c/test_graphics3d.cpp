@@ -737,6 +737,32 @@ TEST_P(Graphics3DTest, EmissiveMaterialWithoutLights) {
     EXPECT_TRUE(near_argb(centre_over(this, 0xFF000000u, 0xFFFFFFFFu, ap), 0xFF336699u, 1));
 }
 
+TEST_P(Graphics3DTest, RenderWorldReportsItsCameraAndLightsInWorldSpace) {
+    Ref<m3g_camera> cam;
+    Ref<m3g_world> w = test_world(0xFF000000u, &cam); /* camera at z = 5 */
+    Ref<m3g_group> grp = make_group();
+    add(w, grp.obj());
+    m3g_transformable_set_translation(tf(grp.obj()), 1, 2, 3);
+    Ref<m3g_light> light, other;
+    ASSERT_EQ(m3g_light_create(light.out()), M3G_OK);
+    ASSERT_EQ(m3g_light_create(other.out()), M3G_OK);
+    ASSERT_EQ(m3g_group_add_child(grp, nd(light.obj())), M3G_OK);
+    m3g_transformable_set_translation(tf(light.obj()), 0, 0, 1);
+    ASSERT_EQ(m3g_graphics3d_add_light(g, other, nullptr, nullptr), M3G_OK); /* replaced */
+    render(w);
+    m3g_transform t;
+    EXPECT_EQ(m3g_graphics3d_get_camera(g, &t), cam.get());
+    EXPECT_EQ(t.m[14], 5.0f);
+    ASSERT_EQ(m3g_graphics3d_get_light_count(g), 1);
+    m3g_light *l = nullptr;
+    ASSERT_EQ(m3g_graphics3d_get_light(g, 0, &l, &t), M3G_OK);
+    EXPECT_EQ(l, light.get());
+    /* group (1, 2, 3) then light (0, 0, 1): world (1, 2, 4) */
+    EXPECT_EQ(t.m[12], 1.0f);
+    EXPECT_EQ(t.m[13], 2.0f);
+    EXPECT_EQ(t.m[14], 4.0f);
+}
+
 TEST_P(Graphics3DTest, DirectionalLightOnAMaterial) {
     Ref<m3g_world> w = test_world(0xFF000000u);
     Ref<m3g_appearance> ap = plain_appearance();
