@@ -815,7 +815,7 @@ fail:
 static m3g_status rd_compositing_mode(file_ctx *fc, rd *r, m3g_object **out)
 {
     obj3d_data o;
-    int dt, dw, cw, aw;
+    int dt = 0, dw = 0, cw = 0, aw = 0; /* set by rd_bool; 0 quiets -Wmaybe-uninitialized */
     uint8_t blending, threshold;
     float factor, units;
     m3g_compositing_mode *cm = NULL;
@@ -889,7 +889,7 @@ static m3g_status rd_polygon_mode(file_ctx *fc, rd *r, m3g_object **out)
 {
     obj3d_data o;
     uint8_t culling, shading, winding;
-    int two, local, persp;
+    int two = 0, local = 0, persp = 0;
     m3g_polygon_mode *pm = NULL;
     if (rd_object3d(fc, r, &o))
         return M3G_IO;
@@ -973,7 +973,7 @@ static m3g_status rd_image2d(file_ctx *fc, rd *r, m3g_object **out)
 {
     obj3d_data o;
     uint8_t format;
-    int is_mutable;
+    int is_mutable = 0;
     uint32_t w, h, plen = 0, pxlen = 0;
     const uint8_t *palette = NULL, *pixels = NULL;
     m3g_image2d *img = NULL;
@@ -1375,7 +1375,7 @@ static m3g_status rd_sprite3d(file_ctx *fc, rd *r, m3g_object **out)
 {
     node_data d;
     m3g_object *img, *ap;
-    int scaled;
+    int scaled = 0;
     int32_t c[4];
     m3g_sprite3d *s = NULL;
     if (rd_node(fc, r, &d))

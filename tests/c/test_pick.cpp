@@ -16,7 +16,6 @@ namespace {
 
 class PickTest : public M3GTest {};
 
-m3g_node *nd(m3g_group *g) { return m3g_as_node(M3G_OBJECT(g)); }
 template <class T> m3g_node *nd(const Ref<T> &r) { return m3g_as_node(r.obj()); }
 m3g_transformable *tf(m3g_object *o) { return m3g_as_transformable(o); }
 
@@ -51,8 +50,12 @@ Ref<m3g_appearance> appearance(int culling = 0, int winding = 0) {
     if (culling || winding) {
         Ref<m3g_polygon_mode> pm;
         EXPECT_EQ(m3g_polygon_mode_create(pm.out()), M3G_OK);
-        if (culling) EXPECT_EQ(m3g_polygon_mode_set_culling(pm, culling), M3G_OK);
-        if (winding) EXPECT_EQ(m3g_polygon_mode_set_winding(pm, winding), M3G_OK);
+        if (culling) {
+            EXPECT_EQ(m3g_polygon_mode_set_culling(pm, culling), M3G_OK);
+        }
+        if (winding) {
+            EXPECT_EQ(m3g_polygon_mode_set_winding(pm, winding), M3G_OK);
+        }
         EXPECT_EQ(m3g_appearance_set_polygon_mode(a, pm), M3G_OK);
     }
     return a;
