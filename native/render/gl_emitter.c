@@ -71,6 +71,17 @@ static int pot(int n)
     return p;
 }
 
+/* Unit 1 off, unit 0 active: the 2D copies and sprites use one texture. */
+static void single_texture_unit(const m3g_gl *gl)
+{
+    gl->glActiveTexture(GL_TEXTURE1);
+    gl->glDisable(GL_TEXTURE_2D);
+    gl->glClientActiveTexture(GL_TEXTURE1);
+    gl->glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+    gl->glActiveTexture(GL_TEXTURE0);
+    gl->glClientActiveTexture(GL_TEXTURE0);
+}
+
 /* Loads an orthographic projection mapping surface pixels (y down) to clip
  * space, identity modelview, and neutral state for a 2D copy. */
 static void begin_2d(m3g_graphics3d *g)
@@ -99,12 +110,7 @@ static void begin_2d(m3g_graphics3d *g)
     gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl->glDisableClientState(GL_NORMAL_ARRAY);
     gl->glDisableClientState(GL_COLOR_ARRAY);
-    gl->glActiveTexture(GL_TEXTURE1);
-    gl->glDisable(GL_TEXTURE_2D);
-    gl->glClientActiveTexture(GL_TEXTURE1);
-    gl->glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-    gl->glActiveTexture(GL_TEXTURE0);
-    gl->glClientActiveTexture(GL_TEXTURE0);
+    single_texture_unit(gl);
     gl->glMatrixMode(GL_TEXTURE);
     gl->glLoadIdentity();
     gl->glMatrixMode(GL_MODELVIEW);
@@ -753,12 +759,7 @@ static m3g_status draw_sprite(m3g_graphics3d *g, const m3g_render_view *view,
     gl->glLoadIdentity();
     gl->glMatrixMode(GL_MODELVIEW);
     gl->glLoadIdentity();
-    gl->glActiveTexture(GL_TEXTURE1);
-    gl->glDisable(GL_TEXTURE_2D);
-    gl->glClientActiveTexture(GL_TEXTURE1);
-    gl->glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-    gl->glActiveTexture(GL_TEXTURE0);
-    gl->glClientActiveTexture(GL_TEXTURE0);
+    single_texture_unit(gl);
     st = texture_for(g, (m3g_image2d *)img, &name);
     if (st != M3G_OK)
         return st;

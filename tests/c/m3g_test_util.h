@@ -18,6 +18,9 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
+#include <iterator>
+#include <string>
 #include <initializer_list>
 #include <vector>
 
@@ -287,6 +290,23 @@ inline std::vector<float> apply(const m3g_transform &t, float x, float y, float 
     std::vector<float> v = {x, y, z, w};
     EXPECT_EQ(m3g_transform_transform(&t, v.data(), 4), M3G_OK);
     return v;
+}
+
+/* ---- test data ---------------------------------------------------------------- */
+
+/* tests/data/m3g/ (the real files, see its NOTICE.md), with a trailing '/'. */
+inline std::string data_dir() {
+    std::string f = __FILE__;
+    size_t s = f.find_last_of('/');
+    return f.substr(0, s) + "/../data/m3g/";
+}
+
+/* The bytes of tests/data/m3g/<name> (a failed check when it cannot be read). */
+inline std::vector<uint8_t> read_bytes(const std::string &name) {
+    std::ifstream in(data_dir() + name, std::ios::binary);
+    EXPECT_TRUE(in.good()) << name;
+    return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)),
+                                std::istreambuf_iterator<char>());
 }
 
 const double kPi = 3.14159265358979323846;

@@ -14,7 +14,7 @@
  * the environment variable M3G_REQUIRE_BACKENDS names it ("osmesa,egl", set
  * by scripts/test.sh): then a missing backend fails.
  */
-#include "m3g_test_util.h"
+#include "m3g_geometry_test_util.h"
 
 #include <string>
 #include <thread>
@@ -35,14 +35,6 @@ bool required(m3g_backend b) {
 m3g_node *nd(m3g_object *o) { return m3g_as_node(o); }
 m3g_transformable *tf(m3g_object *o) { return m3g_as_transformable(o); }
 
-Ref<m3g_vertex_array> shorts(int comps, std::initializer_list<int16_t> v) {
-    std::vector<int16_t> vals(v);
-    Ref<m3g_vertex_array> va;
-    int n = (int)vals.size() / comps;
-    EXPECT_EQ(m3g_vertex_array_create(n, comps, 2, va.out()), M3G_OK);
-    EXPECT_EQ(m3g_vertex_array_set_shorts(va, 0, n, vals.data(), (int)vals.size()), M3G_OK);
-    return va;
-}
 
 /* The quad (-h,-h) (h,-h) (-h,h) (h,h) at depth z, one strip, counter-
  * clockwise seen from +Z; texture coordinates (0,1) (1,1) (0,0) (1,0): t = 0

@@ -8,7 +8,7 @@
  * one strip 0 1 2 3: triangles (0,1,2) and (1,3,2), counter-clockwise seen
  * from +Z (front face towards +Z).
  */
-#include "m3g_test_util.h"
+#include "m3g_geometry_test_util.h"
 
 using namespace m3gtest;
 
@@ -19,14 +19,6 @@ class PickTest : public M3GTest {};
 template <class T> m3g_node *nd(const Ref<T> &r) { return m3g_as_node(r.obj()); }
 m3g_transformable *tf(m3g_object *o) { return m3g_as_transformable(o); }
 
-Ref<m3g_vertex_array> shorts(int comps, std::initializer_list<int16_t> v) {
-    std::vector<int16_t> vals(v);
-    Ref<m3g_vertex_array> va;
-    int n = (int)vals.size() / comps;
-    EXPECT_EQ(m3g_vertex_array_create(n, comps, 2, va.out()), M3G_OK);
-    EXPECT_EQ(m3g_vertex_array_set_shorts(va, 0, n, vals.data(), (int)vals.size()), M3G_OK);
-    return va;
-}
 
 Ref<m3g_vertex_buffer> quad_vb(float z = 0.0f) {
     Ref<m3g_vertex_buffer> vb;

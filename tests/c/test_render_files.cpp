@@ -18,11 +18,6 @@ namespace {
 
 const int S = 64;
 
-std::string data_dir() {
-    std::string f = __FILE__;
-    size_t s = f.find_last_of('/');
-    return f.substr(0, s) + "/../data/m3g/";
-}
 
 const char *backend_name(m3g_backend b) { return b == M3G_BACKEND_OSMESA ? "osmesa" : "egl"; }
 

@@ -27,17 +27,7 @@ using namespace m3gtest;
 
 namespace {
 
-std::string data_dir() {
-    std::string f = __FILE__;
-    size_t s = f.find_last_of('/');
-    return f.substr(0, s) + "/../data/m3g/";
-}
 
-std::vector<uint8_t> read_bytes(const std::string &name) {
-    std::ifstream in(data_dir() + name, std::ios::binary);
-    EXPECT_TRUE(in.good()) << name;
-    return std::vector<uint8_t>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
 
 struct Loaded {
     m3g_object **roots = nullptr;
