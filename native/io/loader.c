@@ -556,17 +556,10 @@ static m3g_status apply_object3d(file_ctx *fc, m3g_object *obj, obj3d_data *d)
     }
     if (d->param_count) {
         param_set *p;
-        if (sh->param_count == sh->param_cap) {
-            int cap = sh->param_cap ? sh->param_cap * 2 : 16;
-            param_set *np = m3g_alloc_array((size_t)cap, sizeof *np);
-            if (!np)
-                return fail_mem(fc, NULL, "keeping the user parameters");
-            if (sh->params)
-                memcpy(np, sh->params, (size_t)sh->param_count * sizeof *np);
-            m3g_free_array(sh->params, (size_t)sh->param_cap, sizeof *np);
-            sh->params = np;
-            sh->param_cap = cap;
-        }
+        param_set *np = m3g_array_grow(sh->params, &sh->param_cap, sh->param_count, sizeof *np);
+        if (!np)
+            return fail_mem(fc, NULL, "keeping the user parameters");
+        sh->params = np;
         p = &sh->params[sh->param_count++];
         p->obj = m3g_object_ref(obj);
         p->count = d->param_count;
@@ -1761,18 +1754,12 @@ static m3g_status rd_external(file_ctx *fc, rd *r, m3g_object **out)
         fail(fc, "URI", "\"%s\" holds no object", key);
         st = M3G_IO;
     }
-    if (st == M3G_OK && sh->cache_count == sh->cache_cap) {
-        int ncap = sh->cache_cap ? sh->cache_cap * 2 : 8;
-        cache_entry *nc = m3g_alloc_array((size_t)ncap, sizeof *nc);
-        if (!nc) {
+    if (st == M3G_OK) {
+        cache_entry *nc = m3g_array_grow(sh->cache, &sh->cache_cap, sh->cache_count, sizeof *nc);
+        if (!nc)
             st = fail_mem(fc, "URI", "caching an external reference");
-        } else {
-            if (sh->cache)
-                memcpy(nc, sh->cache, (size_t)sh->cache_count * sizeof *nc);
-            m3g_free_array(sh->cache, (size_t)sh->cache_cap, sizeof *nc);
+        else
             sh->cache = nc;
-            sh->cache_cap = ncap;
-        }
     }
     if (st != M3G_OK) {
         m3g_loader_free_roots(roots, nroots);
@@ -1829,20 +1816,13 @@ static const char *type_name(uint8_t type)
 
 static m3g_status add_entry(file_ctx *fc, m3g_object *obj)
 {
-    if (fc->count == fc->cap) {
-        int cap = fc->cap ? fc->cap * 2 : 32;
-        entry *ne = m3g_alloc_array((size_t)cap, sizeof *ne);
-        if (!ne) {
-            if (obj)
-                m3g_object_unref(obj);
-            return fail_mem(fc, NULL, "adding the object to the object table");
-        }
-        if (fc->objs)
-            memcpy(ne, fc->objs, (size_t)fc->count * sizeof *ne);
-        m3g_free_array(fc->objs, (size_t)fc->cap, sizeof *ne);
-        fc->objs = ne;
-        fc->cap = cap;
+    entry *ne = m3g_array_grow(fc->objs, &fc->cap, fc->count, sizeof *ne);
+    if (!ne) {
+        if (obj)
+            m3g_object_unref(obj);
+        return fail_mem(fc, NULL, "adding the object to the object table");
     }
+    fc->objs = ne;
     fc->objs[fc->count].obj = obj;
     fc->objs[fc->count].referenced = 0;
     fc->objs[fc->count].external = 0;
