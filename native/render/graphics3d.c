@@ -193,7 +193,7 @@ static void rgba_to_target(m3g_graphics3d *g)
 static m3g_status bind(m3g_graphics3d *g, int depth_buffer, int hints)
 {
     size_t bytes = (size_t)g->clip_width * (size_t)g->clip_height * 4;
-    m3g_status st = M3G_OK;
+    m3g_status st;
     uint8_t *p = (uint8_t *)m3g_scratch_reserve(g->readback, &g->readback_size, bytes);
     if (p)
         g->readback = p;
@@ -204,10 +204,7 @@ static m3g_status bind(m3g_graphics3d *g, int depth_buffer, int hints)
     }
     st = p ? enter(g) : M3G_NO_MEMORY;
     if (st != M3G_OK) {
-        m3g_object_unref((m3g_object *)g->target_image);
-        g->target_image = NULL;
-        g->target_pixels = NULL;
-        g->target_kind = M3G_TARGET_NONE;
+        unbind(g);
         return st;
     }
     g->depth_enabled = depth_buffer != 0;
