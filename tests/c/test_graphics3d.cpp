@@ -718,6 +718,52 @@ TEST_P(Graphics3DTest, VertexColorsWithAlphaFactor) {
     EXPECT_TRUE(near_argb(px(8, 8) | 0xFF000000u, 0xFF804020u, 1));
 }
 
+/* A white-diffuse material quad lit by `light` placed 2 units above its
+ * centre (z = 2, shining down its -Z). Lighting is per vertex (fixed
+ * function, as M3G's): each corner (+-0.5, +-0.5, 0) is sqrt(4.5) = 2.1213
+ * from the light, at cos = 2 / 2.1213 = 0.9428 to the normal and 19.47
+ * degrees off the light's axis; the four corners agree, so the whole quad
+ * has their colour. */
+uint32_t lit_from_above(Graphics3DTest *t, m3g_light *light) {
+    Ref<m3g_world> w = test_world(0xFF000000u);
+    Ref<m3g_appearance> ap = plain_appearance();
+    Ref<m3g_material> mat;
+    EXPECT_EQ(m3g_material_create(mat.out()), M3G_OK);
+    EXPECT_EQ(m3g_material_set_color(mat, M3G_DIFFUSE, 0xFFFFFFFFu), M3G_OK);
+    EXPECT_EQ(m3g_material_set_color(mat, M3G_MATERIAL_AMBIENT | M3G_SPECULAR, 0), M3G_OK);
+    EXPECT_EQ(m3g_appearance_set_material(ap, mat), M3G_OK);
+    Ref<m3g_mesh> m = quad_mesh(0xFFFFFFFFu, ap);
+    add(w, m.obj());
+    m3g_transformable_set_translation(tf(M3G_OBJECT(light)), 0, 0, 2);
+    add(w, M3G_OBJECT(light));
+    t->render_public(w);
+    return t->px_public(8, 8);
+}
+
+TEST_P(Graphics3DTest, OmniLightAttenuation) {
+    Ref<m3g_light> l;
+    ASSERT_EQ(m3g_light_create(l.out()), M3G_OK);
+    ASSERT_EQ(m3g_light_set_mode(l, M3G_OMNI), M3G_OK);
+    /* no attenuation: 255 * 0.9428 = 240 */
+    EXPECT_TRUE(near_argb(lit_from_above(this, l), 0xFFF0F0F0u, 1));
+    /* quadratic only: 1 / d^2 = 1 / 4.5: 255 * 0.9428 / 4.5 = 53 */
+    ASSERT_EQ(m3g_light_set_attenuation(l, 0, 0, 1), M3G_OK);
+    EXPECT_TRUE(near_argb(lit_from_above(this, l), 0xFF353535u, 1));
+}
+
+TEST_P(Graphics3DTest, SpotLightCone) {
+    Ref<m3g_light> l;
+    ASSERT_EQ(m3g_light_create(l.out()), M3G_OK);
+    ASSERT_EQ(m3g_light_set_mode(l, M3G_SPOT), M3G_OK);
+    ASSERT_EQ(m3g_light_set_spot_exponent(l, 0), M3G_OK);
+    /* the corners are 19.47 degrees off axis: inside a 30 degree cone
+     * (exponent 0: full strength, 255 * 0.9428 = 240), outside a 15 degree one */
+    ASSERT_EQ(m3g_light_set_spot_angle(l, 30), M3G_OK);
+    EXPECT_TRUE(near_argb(lit_from_above(this, l), 0xFFF0F0F0u, 1));
+    ASSERT_EQ(m3g_light_set_spot_angle(l, 15), M3G_OK);
+    EXPECT_EQ(lit_from_above(this, l), 0xFF000000u);
+}
+
 TEST_P(Graphics3DTest, EmissiveMaterialWithoutLights) {
     Ref<m3g_appearance> ap = plain_appearance();
     Ref<m3g_material> mat;
