@@ -873,6 +873,61 @@ TEST_P(Graphics3DTest, TextureReplaceShowsTheImageTopDown) {
     EXPECT_EQ(px(5, 10), 0xFFFFFFFFu);
 }
 
+TEST_P(Graphics3DTest, TwoTextureUnitsCombine) {
+    Ref<m3g_world> w = test_world(0xFF000000u);
+    /* two solid 2 x 2 images (Texture2D takes powers of two): red and grey */
+    const uint8_t red[12] = {255, 0, 0, 255, 0, 0, 255, 0, 0, 255, 0, 0};
+    const uint8_t grey[12] = {128, 128, 128, 128, 128, 128, 128, 128, 128, 128, 128, 128};
+    Ref<m3g_image2d> i0, i1;
+    ASSERT_EQ(m3g_image2d_create_from_pixels(M3G_RGB, 2, 2, red, 12, i0.out()), M3G_OK);
+    ASSERT_EQ(m3g_image2d_create_from_pixels(M3G_RGB, 2, 2, grey, 12, i1.out()), M3G_OK);
+    Ref<m3g_texture2d> t0, t1;
+    ASSERT_EQ(m3g_texture2d_create(i0, t0.out()), M3G_OK);
+    ASSERT_EQ(m3g_texture2d_create(i1, t1.out()), M3G_OK);
+    ASSERT_EQ(m3g_texture2d_set_blending(t0, M3G_FUNC_REPLACE), M3G_OK);
+    ASSERT_EQ(m3g_texture2d_set_blending(t1, M3G_FUNC_MODULATE), M3G_OK);
+    Ref<m3g_appearance> ap = plain_appearance();
+    ASSERT_EQ(m3g_appearance_set_texture(ap, 0, t0), M3G_OK);
+    ASSERT_EQ(m3g_appearance_set_texture(ap, 1, t1), M3G_OK);
+    Ref<m3g_mesh> m = quad_mesh(0xFFFFFFFFu, ap);
+    Ref<m3g_vertex_array> tc = shorts(2, {0, 1, 1, 1, 0, 0, 1, 0});
+    ASSERT_EQ(m3g_vertex_buffer_set_tex_coords(m3g_mesh_get_vertex_buffer(m), 1, tc, 1.0f,
+                                               nullptr, 0),
+              M3G_OK);
+    add(w, m.obj());
+    render(w);
+    /* unit 0 replaces with red, unit 1 modulates by 128/255: (128, 0, 0) */
+    EXPECT_TRUE(near_argb(px(8, 8), 0xFF800000u, 1));
+}
+
+TEST_P(Graphics3DTest, MorphingMeshIsDrawnMorphed) {
+    Ref<m3g_world> w = test_world(0xFF000000u);
+    Ref<m3g_appearance> ap = plain_appearance();
+    /* base: the h = 0.25 quad at the centre; target: the same quad moved
+     * +0.5 in x (raw +2 with scale 0.25); weight 1 -> 4 pixels right */
+    Ref<m3g_vertex_buffer> base = quad_vb(0xFFFFFFFFu, 0.0f, 0.25f);
+    Ref<m3g_vertex_buffer> target;
+    ASSERT_EQ(m3g_vertex_buffer_create(target.out()), M3G_OK);
+    Ref<m3g_vertex_array> pos = shorts(3, {1, -1, 0, 3, -1, 0, 1, 1, 0, 3, 1, 0});
+    float bias[3] = {0, 0, 0};
+    ASSERT_EQ(m3g_vertex_buffer_set_positions(target, pos, 0.25f, bias, 3), M3G_OK);
+    Ref<m3g_index_buffer> ib = strip4();
+    m3g_vertex_buffer *targets[1] = {target};
+    m3g_index_buffer *ibs[1] = {ib};
+    m3g_appearance *aps[1] = {ap};
+    Ref<m3g_morphing_mesh> mm;
+    ASSERT_EQ(m3g_morphing_mesh_create(base, targets, 1, ibs, 1, aps, 1, mm.out()), M3G_OK);
+    add(w, mm.obj());
+    render(w);
+    EXPECT_EQ(px(7, 7), 0xFFFFFFFFu); /* weight 0: the base */
+    EXPECT_EQ(px(11, 7), 0xFF000000u);
+    const float one[1] = {1.0f};
+    ASSERT_EQ(m3g_morphing_mesh_set_weights(mm, one, 1), M3G_OK);
+    render(w);
+    EXPECT_EQ(px(7, 7), 0xFF000000u);
+    EXPECT_EQ(px(11, 7), 0xFFFFFFFFu);
+}
+
 TEST_P(Graphics3DTest, ImmediateModeIgnoresTheNodesOwnTransform) {
     Ref<m3g_appearance> ap = plain_appearance();
     Ref<m3g_mesh> m = quad_mesh(0xFFFFFFFFu, ap, 0.0f, 0.25f);
