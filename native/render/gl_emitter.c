@@ -83,11 +83,14 @@ static void single_texture_unit(const m3g_gl *gl)
 }
 
 /* Loads an orthographic projection mapping surface pixels (y down) to clip
- * space, identity modelview, and neutral state for a 2D copy. */
+ * space over a viewport of the whole surface (the scissor box, the M3G
+ * viewport, still limits what is drawn), identity modelview, and neutral
+ * state for a 2D copy. m3g_gl_set_viewport undoes the viewport. */
 static void begin_2d(m3g_graphics3d *g)
 {
     const m3g_gl *gl = &g->gl;
     float m[16] = {0};
+    gl->glViewport(0, 0, g->clip_width, g->clip_height);
     m[0] = 2.0f / (float)g->clip_width;
     m[5] = -2.0f / (float)g->clip_height;
     m[10] = 1.0f;
@@ -132,8 +135,10 @@ m3g_status m3g_gl_draw_pixels(m3g_graphics3d *g, const uint8_t *rgba, int x, int
 
     begin_2d(g);
     gl->glGenTextures(1, &name);
-    if (!name)
+    if (!name) {
+        m3g_gl_set_viewport(g);
         return M3G_NO_MEMORY;
+    }
     gl->glBindTexture(GL_TEXTURE_2D, name);
     /* Power-of-two storage (ES 1.1 has no NPOT), the pixels in its corner;
      * nearest sampling at texel centres copies them exactly. */
@@ -153,6 +158,7 @@ m3g_status m3g_gl_draw_pixels(m3g_graphics3d *g, const uint8_t *rgba, int x, int
     gl->glDisable(GL_TEXTURE_2D);
     gl->glBindTexture(GL_TEXTURE_2D, 0);
     gl->glDeleteTextures(1, &name);
+    m3g_gl_set_viewport(g);
     return M3G_OK;
 }
 
@@ -255,12 +261,11 @@ m3g_status m3g_gl_clear(m3g_graphics3d *g, m3g_background *b)
     }
     gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     gl->glDepthMask(GL_TRUE);
-    m3g_gl_set_viewport(g);
+    /* the scissor box is the viewport (set when the call entered) */
     if (mask)
         gl->glClear(mask);
     if (b && b->color_clear && b->image)
         st = draw_background_image(g, b);
-    m3g_gl_set_viewport(g);
     return st;
 }
 

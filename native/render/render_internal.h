@@ -196,13 +196,15 @@ void m3g_gl_set_viewport(m3g_graphics3d *g);
 /* GL state for a fresh surface: viewport, scissor, depth range, defaults. */
 void m3g_gl_begin_frame(m3g_graphics3d *g);
 /* Draws RGBA pixels (rows top down) over the surface rectangle (x, y, w, h)
- * in surface coordinates with y down, unlit, unblended, no depth.
+ * in surface coordinates with y down, unlit, unblended, no depth, inside
+ * the scissor box (the viewport); the GL viewport is restored after.
  * M3G_NO_MEMORY when no texture could be made. */
 m3g_status m3g_gl_draw_pixels(m3g_graphics3d *g, const uint8_t *rgba, int x, int y, int w,
                               int h);
 /* Reads the surface into g->readback. */
 m3g_status m3g_gl_read_surface(m3g_graphics3d *g);
-/* Clears the viewport with background (may be NULL). */
+/* Clears the viewport with background (may be NULL); the viewport must be
+ * in GL already (the calls that draw set it on entering). */
 m3g_status m3g_gl_clear(m3g_graphics3d *g, m3g_background *background);
 /* Draws one queued item. */
 m3g_status m3g_gl_draw_item(m3g_graphics3d *g, const m3g_render_view *view,

@@ -1038,6 +1038,27 @@ TEST_P(Graphics3DTest, BackgroundImageBorderAndRepeat) {
     EXPECT_EQ(px(12, 12), 0xFF0000FFu);
 }
 
+TEST_P(Graphics3DTest, BackgroundImageFillsAViewportSmallerThanTheTarget) {
+    /* the 2 x 2 image over the viewport (4, 8, 8, 8): each texel 4 x 4
+     * pixels of that rectangle; the rest of the target is untouched */
+    const uint8_t rgb[12] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255};
+    Ref<m3g_image2d> img;
+    ASSERT_EQ(m3g_image2d_create_from_pixels(M3G_RGB, 2, 2, rgb, 12, img.out()), M3G_OK);
+    Ref<m3g_background> b = background(0xFF123456u);
+    ASSERT_EQ(m3g_background_set_image(b, img), M3G_OK);
+    bind();
+    ASSERT_EQ(m3g_graphics3d_set_viewport(g, 4, 8, 8, 8), M3G_OK);
+    ASSERT_EQ(m3g_graphics3d_clear(g, b), M3G_OK);
+    release();
+    const uint32_t texel[4] = {0xFFFF0000u, 0xFF00FF00u, 0xFF0000FFu, 0xFFFFFFFFu};
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            bool inside = x >= 4 && x < 12 && y >= 8;
+            uint32_t want = inside ? texel[((y - 8) / 4) * 2 + (x - 4) / 4] : 0x11223344u;
+            ASSERT_EQ(px(x, y), want) << x << "," << y;
+        }
+}
+
 TEST_P(Graphics3DTest, UnscaledSpriteIsItsCropInPixels) {
     Ref<m3g_world> w = test_world(0xFF000000u);
     /* 2 x 2 RGBA image: red, green / blue, white; unscaled: 2 x 2 pixels
