@@ -355,6 +355,15 @@ m3g_status m3g_graphics3d_set_depth_range(m3g_graphics3d *g, float near_value, f
 float m3g_graphics3d_get_depth_range_near(const m3g_graphics3d *g) { return g->depth_near; }
 float m3g_graphics3d_get_depth_range_far(const m3g_graphics3d *g) { return g->depth_far; }
 
+/* *out <- *t, or the identity for a NULL transform (the API's default). */
+static void transform_or_identity(const m3g_transform *t, m3g_transform *out)
+{
+    if (t)
+        *out = *t;
+    else
+        m3g_transform_set_identity(out);
+}
+
 /* --- camera and lights --------------------------------------------------------------- */
 
 m3g_status m3g_graphics3d_set_camera(m3g_graphics3d *g, m3g_camera *camera,
@@ -363,10 +372,7 @@ m3g_status m3g_graphics3d_set_camera(m3g_graphics3d *g, m3g_camera *camera,
     m3g_transform t;
     if (camera && !m3g_as_camera((m3g_object *)camera))
         return M3G_INVALID_VALUE;
-    if (transform)
-        t = *transform;
-    else
-        m3g_transform_set_identity(&t);
+    transform_or_identity(transform, &t);
     if (camera) {
         m3g_transform inv = t;
         if (m3g_transform_invert(&inv) != M3G_OK)
@@ -391,10 +397,7 @@ static void set_light_slot(m3g_render_light *slot, m3g_light *light, const m3g_t
     m3g_object_ref((m3g_object *)light);
     m3g_object_unref((m3g_object *)slot->light);
     slot->light = light;
-    if (t)
-        slot->transform = *t;
-    else
-        m3g_transform_set_identity(&slot->transform);
+    transform_or_identity(t, &slot->transform);
 }
 
 m3g_status m3g_graphics3d_add_light(m3g_graphics3d *g, m3g_light *light,
@@ -593,10 +596,7 @@ m3g_status m3g_graphics3d_render_node(m3g_graphics3d *g, m3g_node *node,
     st = immediate_view(g, &view);
     if (st != M3G_OK)
         return st;
-    if (transform)
-        t = *transform;
-    else
-        m3g_transform_set_identity(&t);
+    transform_or_identity(transform, &t);
     st = m3g_render_gather(g, node, &t, view.camera_scope, 0);
     if (st == M3G_OK)
         st = draw_queue(g, &view, 0, NULL);
@@ -623,10 +623,7 @@ m3g_status m3g_graphics3d_render_vertices(m3g_graphics3d *g, m3g_vertex_buffer *
         return st;
     if ((scope & view.camera_scope) == 0)
         return M3G_OK;
-    if (transform)
-        t = *transform;
-    else
-        m3g_transform_set_identity(&t);
+    transform_or_identity(transform, &t);
     st = m3g_vertex_buffer_get_vertices(vb, &g->immediate, M3G_MESH_ALL_VERTEX_DATA, &v);
     if (st == M3G_OK)
         st = enter(g);
