@@ -14,7 +14,7 @@
  * the environment variable M3G_REQUIRE_BACKENDS names it ("osmesa,egl", set
  * by scripts/test.sh): then a missing backend fails.
  */
-#include "m3g_geometry_test_util.h"
+#include "m3g_render_test_util.h"
 
 #include <string>
 #include <thread>
@@ -24,13 +24,6 @@ using namespace m3gtest;
 namespace {
 
 const int W = 16, H = 16;
-
-const char *backend_name(m3g_backend b) { return b == M3G_BACKEND_OSMESA ? "osmesa" : "egl"; }
-
-bool required(m3g_backend b) {
-    const char *env = std::getenv("M3G_REQUIRE_BACKENDS");
-    return env && std::string(env).find(backend_name(b)) != std::string::npos;
-}
 
 m3g_node *nd(m3g_object *o) { return m3g_as_node(o); }
 m3g_transformable *tf(m3g_object *o) { return m3g_as_transformable(o); }
@@ -130,14 +123,7 @@ class Graphics3DTest : public M3GTest, public ::testing::WithParamInterface<m3g_
 protected:
     void SetUp() override {
         M3GTest::SetUp();
-        m3g_status st = m3g_graphics3d_create(GetParam(), &g);
-        if (st != M3G_OK) {
-            if (required(GetParam()))
-                FAIL() << backend_name(GetParam()) << " backend required but not available: "
-                       << m3g_status_string(st);
-            else
-                GTEST_SKIP() << backend_name(GetParam()) << " backend not available here";
-        }
+        open_backend_or_skip(GetParam(), &g);
         pixels.assign(W * H, 0x11223344u);
     }
     void TearDown() override {

@@ -8,7 +8,7 @@
  * Backends missing on the machine skip, unless M3G_REQUIRE_BACKENDS names
  * them (scripts/test.sh).
  */
-#include "m3g_test_util.h"
+#include "m3g_render_test_util.h"
 
 #include <string>
 
@@ -18,8 +18,6 @@ namespace {
 
 const int S = 64;
 
-
-const char *backend_name(m3g_backend b) { return b == M3G_BACKEND_OSMESA ? "osmesa" : "egl"; }
 
 struct Loaded {
     m3g_object **roots = nullptr;
@@ -42,13 +40,7 @@ class RenderFilesTest : public M3GTest,
 protected:
     void SetUp() override {
         M3GTest::SetUp();
-        m3g_backend b = std::get<0>(GetParam());
-        if (m3g_graphics3d_create(b, &g) != M3G_OK) {
-            const char *env = std::getenv("M3G_REQUIRE_BACKENDS");
-            if (env && std::string(env).find(backend_name(b)) != std::string::npos)
-                FAIL() << backend_name(b) << " backend required but not available";
-            GTEST_SKIP() << backend_name(b) << " backend not available here";
-        }
+        open_backend_or_skip(std::get<0>(GetParam()), &g);
     }
     void TearDown() override {
         m3g_graphics3d_destroy(g);
