@@ -282,9 +282,10 @@ static GLenum image_format(int format)
     }
 }
 
-/* The GL texture holding `img`, uploaded (again) when its pixels changed.
- * The slot keeps a reference, so the address cannot be reused meanwhile. */
-static m3g_status texture_for(m3g_graphics3d *g, m3g_image2d *img, GLuint *name)
+/* Binds the GL texture holding `img`, uploaded (again) when its pixels
+ * changed; its slot into *out when out is not NULL. The slot keeps a
+ * reference, so the address cannot be reused meanwhile. */
+static m3g_status texture_for(m3g_graphics3d *g, m3g_image2d *img, const m3g_texture_slot **out)
 {
     const m3g_gl *gl = &g->gl;
     m3g_texture_slot *slot = NULL;
@@ -329,7 +330,8 @@ static m3g_status texture_for(m3g_graphics3d *g, m3g_image2d *img, GLuint *name)
             return M3G_NO_MEMORY;
         slot->version = img->version;
     }
-    *name = slot->name;
+    if (out)
+        *out = slot;
     return M3G_OK;
 }
 
@@ -378,10 +380,9 @@ static m3g_status set_texture_unit(m3g_graphics3d *g, int u, const m3g_texture2d
     gl->glActiveTexture(GL_TEXTURE0 + u);
     gl->glClientActiveTexture(GL_TEXTURE0 + u);
     if (t && coords) {
-        GLuint name;
         GLfloat blend[4];
         m3g_transform m;
-        m3g_status st = texture_for(g, t->image, &name);
+        m3g_status st = texture_for(g, t->image, NULL);
         if (st != M3G_OK)
             return st;
         gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter(t));
@@ -684,7 +685,7 @@ static m3g_status draw_sprite(m3g_graphics3d *g, const m3g_render_view *view,
     int iy0 = y0 < 0 ? 0 : y0, iy1 = y1 > img->height ? img->height : y1;
     float fx0, fx1, fy0, fy1; /* the visible part as fractions of the quad, left to right, top down */
     m3g_transform mv = view->view;
-    GLuint name;
+    const m3g_texture_slot *slot;
     m3g_status st;
     int i;
 
@@ -765,19 +766,13 @@ static m3g_status draw_sprite(m3g_graphics3d *g, const m3g_render_view *view,
     gl->glMatrixMode(GL_MODELVIEW);
     gl->glLoadIdentity();
     single_texture_unit(gl);
-    st = texture_for(g, (m3g_image2d *)img, &name);
+    st = texture_for(g, (m3g_image2d *)img, &slot);
     if (st != M3G_OK)
         return st;
-    {
+    for (i = 0; i < 4; i++) {
         /* texel units -> the power-of-two storage's coordinates */
-        const m3g_texture_slot *slot = NULL;
-        for (i = 0; i < g->texture_count; i++)
-            if (g->textures[i].image == img)
-                slot = &g->textures[i];
-        for (i = 0; i < 4; i++) {
-            tex[2 * i] /= (float)slot->width;
-            tex[2 * i + 1] /= (float)slot->height;
-        }
+        tex[2 * i] /= (float)slot->width;
+        tex[2 * i + 1] /= (float)slot->height;
     }
     gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
