@@ -41,6 +41,7 @@
 #include "loader.h"
 #include "graphics3d.h"
 #include "writer.h"
+#include "gltf.h"
 
 #define M3G_VERSION_MAJOR 1
 #define M3G_VERSION_MINOR 1
