@@ -40,23 +40,8 @@ else()
 endif()
 
 # Core library ------------------------------------------------------------
-file(GLOB M3G_CORE_SOURCES CONFIGURE_DEPENDS
-  ${CMAKE_SOURCE_DIR}/native/core/*.c
-  ${CMAKE_SOURCE_DIR}/native/anim/*.c
-  ${CMAKE_SOURCE_DIR}/native/scene/*.c
-  ${CMAKE_SOURCE_DIR}/native/io/*.c
-  ${CMAKE_SOURCE_DIR}/native/render/*.c)
-
-# The .m3g loader's zlib sections and PNG images.
 find_package(ZLIB REQUIRED)
 find_package(PNG REQUIRED)
-
-# Rendering: the emitter needs the OpenGL ES 1.1 header; the backends need
-# OSMesa's (host builds) and EGL's (every build) headers only. Their
-# libraries are opened at run time (dlopen, native/render/backend_dl.c) and
-# GL is looked up by name through their get-proc-address calls, so libm3g
-# and libm3gjni link no GL, EGL or OSMesa library and load without them
-# (tests/c/test_backend_loading.cpp checks their NEEDED entries).
 find_path(GLES_INCLUDE_DIR GLES/gl.h REQUIRED)
 # OSMesa is for hosts; a cross build for a device takes EGL only.
 if(CMAKE_CROSSCOMPILING)
@@ -66,52 +51,29 @@ else()
 endif()
 option(M3G_WITH_OSMESA "Build the OSMesa rendering backend" ${_m3g_osmesa_default})
 option(M3G_WITH_EGL "Build the EGL rendering backend" ON)
-set(M3G_RENDER_DEFINITIONS "")
-set(M3G_RENDER_INCLUDES ${GLES_INCLUDE_DIR})
-set(M3G_RENDER_LIBS ${CMAKE_DL_LIBS})
-list(REMOVE_ITEM M3G_CORE_SOURCES ${CMAKE_SOURCE_DIR}/native/render/backend_osmesa.c
-     ${CMAKE_SOURCE_DIR}/native/render/backend_egl.c)
-if(M3G_WITH_OSMESA)
-  find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
-  list(APPEND M3G_CORE_SOURCES ${CMAKE_SOURCE_DIR}/native/render/backend_osmesa.c)
-  list(APPEND M3G_RENDER_DEFINITIONS M3G_HAVE_OSMESA)
-  list(APPEND M3G_RENDER_INCLUDES ${OSMESA_INCLUDE_DIR})
-endif()
-if(M3G_WITH_EGL)
-  find_path(EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
-  list(APPEND M3G_CORE_SOURCES ${CMAKE_SOURCE_DIR}/native/render/backend_egl.c)
-  list(APPEND M3G_RENDER_DEFINITIONS M3G_HAVE_EGL)
-  list(APPEND M3G_RENDER_INCLUDES ${EGL_INCLUDE_DIR})
+
+if(M3G_FUZZ AND M3G_BUILD_TESTS)
+  message(FATAL_ERROR "M3G_FUZZ=ON builds a loader for fuzzing only; configure it with -DM3G_BUILD_TESTS=OFF")
 endif()
 
-add_library(m3g_objects OBJECT ${M3G_CORE_SOURCES})
-target_include_directories(m3g_objects
-  PUBLIC ${CMAKE_SOURCE_DIR}/include
-  PRIVATE ${CMAKE_SOURCE_DIR}/native ${CGLM_INCLUDE_DIR} ${ZLIB_INCLUDE_DIRS} ${PNG_INCLUDE_DIRS}
-          ${M3G_RENDER_INCLUDES})
-target_compile_definitions(m3g_objects PRIVATE CGLM_ALL_UNALIGNED M3G_SHARED_BUILD
-                           ${M3G_RENDER_DEFINITIONS})
-
-if(M3G_FUZZ)
-  # Coverage feedback from the library itself, not only from the harness;
-  # the loader then takes a wrong checksum or TotalFileSize (native/io/loader.c),
-  # which the C tests check is refused: they are not built with it.
-  if(M3G_BUILD_TESTS)
-    message(FATAL_ERROR "M3G_FUZZ=ON builds a loader for fuzzing only; configure it with -DM3G_BUILD_TESTS=OFF")
-  endif()
-  target_compile_options(m3g_objects PRIVATE -fsanitize=fuzzer-no-link)
-  target_compile_definitions(m3g_objects PRIVATE FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
-endif()
-
-add_library(m3g SHARED $<TARGET_OBJECTS:m3g_objects>)
-add_library(m3g_static STATIC $<TARGET_OBJECTS:m3g_objects>)
+# One static library per layer (native/CMakeLists.txt), then the two
+# libraries applications link, made of every layer's objects.
+add_subdirectory(native)
+get_property(M3G_LAYER_TARGETS GLOBAL PROPERTY M3G_LAYERS)
+get_property(M3G_EXTERNAL_LIBS GLOBAL PROPERTY M3G_EXTERNAL_LIBS)
+set(_m3g_layer_objects "")
+foreach(l ${M3G_LAYER_TARGETS})
+  list(APPEND _m3g_layer_objects $<TARGET_OBJECTS:${l}>)
+endforeach()
+add_library(m3g SHARED ${_m3g_layer_objects})
+add_library(m3g_static STATIC ${_m3g_layer_objects})
 set_target_properties(m3g_static PROPERTIES OUTPUT_NAME m3g)
 foreach(t m3g m3g_static)
-  target_include_directories(${t} PUBLIC ${CMAKE_SOURCE_DIR}/include)
-  target_link_libraries(${t} PUBLIC PNG::PNG ZLIB::ZLIB ${M3G_RENDER_LIBS})
-  if(UNIX)
-    target_link_libraries(${t} PUBLIC m)
-  endif()
+  target_include_directories(${t} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+                                         $<INSTALL_INTERFACE:include>)
+  # What the layers call outside (zlib, libpng, libdl, libm); not the layer
+  # archives themselves: their objects are already in.
+  target_link_libraries(${t} PUBLIC ${M3G_EXTERNAL_LIBS})
 endforeach()
 set_target_properties(m3g PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 
@@ -145,9 +107,9 @@ if(M3G_BUILD_BENCH)
 endif()
 
 # Command-line tools (m3g-info, ...) and fuzz targets, once they exist.
-if(EXISTS ${CMAKE_SOURCE_DIR}/tools/CMakeLists.txt)
+if(EXISTS ${PROJECT_SOURCE_DIR}/tools/CMakeLists.txt)
   add_subdirectory(tools)
 endif()
-if(M3G_FUZZ AND EXISTS ${CMAKE_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
+if(M3G_FUZZ AND EXISTS ${PROJECT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)
   add_subdirectory(tests/fuzz)
 endif()

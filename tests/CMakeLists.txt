@@ -13,6 +13,7 @@ endif()
 include(GoogleTest)
 add_subdirectory(c)
 add_subdirectory(footprint)
+add_subdirectory(layers)
 # The Java suite needs a JVM that can load the JNI library: not for a cross build.
 if(M3G_BUILD_JNI AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(java)

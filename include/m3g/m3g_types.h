@@ -10,6 +10,13 @@
  * reference, released with m3g_object_unref. Getters that return objects
  * return *borrowed* pointers (no reference added); call m3g_object_ref to keep
  * one. Objects hold counted references to the objects they use.
+ *
+ * Receivers: the object a call acts on (its first parameter, m3g_foo *) is
+ * never NULL; passing NULL is a programming error, caught by an assertion in
+ * debug builds and undefined otherwise (the Java peers always hold one).
+ * Release calls are the exception: m3g_object_unref(NULL) and the other
+ * destroy/free calls ignore NULL. Other pointer arguments are checked where
+ * the spec throws NullPointerException (M3G_NULL_POINTER), and documented.
  */
 #ifndef M3G_TYPES_H
 #define M3G_TYPES_H

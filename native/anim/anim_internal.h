@@ -5,7 +5,10 @@
 #ifndef M3G_ANIM_INTERNAL_H
 #define M3G_ANIM_INTERNAL_H
 
-#include "core/m3g_internal.h"
+#include "m3g_internal.h"
+#include <m3g/keyframe_sequence.h>
+#include <m3g/animation_controller.h>
+#include <m3g/animation_track.h>
 
 /* Blend buffer size kept on the stack; wider properties use the object's
  * anim_scratch, sized when the track is added (never per frame). */

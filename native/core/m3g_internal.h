@@ -5,8 +5,19 @@
 #ifndef M3G_INTERNAL_H
 #define M3G_INTERNAL_H
 
-#include <m3g/m3g.h>
+/* Only what the object model needs: each layer includes the public headers
+ * of its own classes (an upper layer is not reachable from here). */
+#include <m3g/m3g_types.h>
+#include <m3g/m3g_memory.h>
+#include <m3g/object3d.h>
+#include <assert.h>
 #include <string.h>
+
+/* The receiver rule (m3g_types.h): a call's receiver is never NULL. That is
+ * the caller's contract, checked only here, in debug builds (NDEBUG unset:
+ * CMAKE_BUILD_TYPE=Debug), never turned into a status. Arguments that the
+ * spec lets be null are checked in the open and give M3G_NULL_POINTER. */
+#define M3G_ASSERT(cond) assert(cond)
 
 /* --- allocation (memory.c) ------------------------------------------------ */
 

@@ -2,8 +2,10 @@
 #ifndef M3G_IO_INTERNAL_H
 #define M3G_IO_INTERNAL_H
 
-#include "core/m3g_internal.h"
+#include "m3g_internal.h"
+#include "scene_classes.h"
 #include <m3g/loader.h>
+#include <m3g/writer.h>
 
 /* ---- the .m3g format (semantics section 8), stated once for both sides ---- */
 

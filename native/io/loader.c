@@ -10,7 +10,7 @@
  * refuses a value fails the load. Any failure unwinds everything.
  */
 #include "io_internal.h"
-#include "scene/geometry_internal.h"
+#include "geometry_internal.h"
 
 #include <stdarg.h>
 #include <stdio.h>

@@ -12,8 +12,8 @@
  * the same on every host and never needs an aligned store.
  */
 #include "io_internal.h"
-#include "scene/appearance_internal.h"
-#include "scene/geometry_internal.h"
+#include "appearance_internal.h"
+#include "geometry_internal.h"
 
 #include <stdarg.h>
 #include <stdio.h>

@@ -1,7 +1,7 @@
 /* backend_dl.c - opens the rendering backends' libraries at run time, so
  * that libm3g itself needs neither libOSMesa nor libEGL to load. */
-#include "core/m3g_internal.h"
-#include "render/backend.h"
+#include "m3g_internal.h"
+#include "backend.h"
 #include <dlfcn.h>
 #include <stdarg.h>
 #include <stdio.h>

@@ -2,8 +2,8 @@
  * on Mesa's surfaceless platform when the library has it (no display
  * server needed), else on EGL's default display (devices). libEGL is
  * opened at run time (backend_dl.c). */
-#include "core/m3g_internal.h"
-#include "render/backend.h"
+#include "m3g_internal.h"
+#include "backend.h"
 #define EGL_EGL_PROTOTYPES 0 /* every call goes through the table below */
 #include <EGL/egl.h>
 #include <EGL/eglext.h>

@@ -1,8 +1,8 @@
 /* backend_osmesa.c - the OSMesa backend: Mesa's software rasteriser drawing
  * into memory, no display or GPU needed. libOSMesa is opened at run time
  * (backend_dl.c); its prototypes below are only used for the types. */
-#include "core/m3g_internal.h"
-#include "render/backend.h"
+#include "m3g_internal.h"
+#include "backend.h"
 #include <GL/osmesa.h>
 
 /* The OSMesa calls the backend makes, resolved by name. */

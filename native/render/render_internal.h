@@ -12,10 +12,10 @@
 #ifndef M3G_RENDER_INTERNAL_H
 #define M3G_RENDER_INTERNAL_H
 
-#include "scene/appearance_internal.h"
-#include "scene/geometry_internal.h"
-#include "scene/nodes_internal.h"
-#include "render/backend.h"
+#include "appearance_internal.h"
+#include "geometry_internal.h"
+#include "nodes_internal.h"
+#include "backend.h"
 #include <GLES/gl.h>
 
 /* --- GL function table ----------------------------------------------------- */

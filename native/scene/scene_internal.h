@@ -5,7 +5,8 @@
 #ifndef M3G_SCENE_INTERNAL_H
 #define M3G_SCENE_INTERNAL_H
 
-#include "anim/anim_internal.h"
+#include "anim_internal.h"
+#include "scene_classes.h"
 #include <cglm/cglm.h>
 
 /* A column-major m3g_transform seen as cglm's mat4. */

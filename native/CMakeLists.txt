@@ -1,0 +1,89 @@
+# The core, one static library per layer (DESIGN.md's layout): each links
+# only the layers below it and sees only their folders' internal headers, so
+# an upward #include "..._internal.h" does not compile, and
+# tests/layers checks that no layer's objects call up.
+#
+#   core <- anim <- scene <- render
+#                        <- io
+# (gltf, above scene and io, lives in native/gltf; jni in native/jni.)
+#
+# libm3g (shared) and libm3g.a are made of all the layers' objects.
+
+# m3g_layer(NAME SOURCES ... [DEPENDS layer ...] [LIBS external ...]): the
+# static library m3g_NAME from native/NAME's listed sources, linking the
+# layers below and the external libraries it calls (which libm3g then links
+# too: the global property M3G_EXTERNAL_LIBS). Its own folder is on the
+# include path of the layers that link it (BUILD_INTERFACE only: internal
+# headers are not installed).
+function(m3g_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPENDS;LIBS" ${ARGN})
+  list(TRANSFORM L_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/${name}/)
+  add_library(m3g_${name} STATIC ${L_SOURCES})
+  target_include_directories(m3g_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${name}>)
+  target_include_directories(m3g_${name} PRIVATE ${CGLM_INCLUDE_DIR})
+  target_compile_definitions(m3g_${name} PRIVATE CGLM_ALL_UNALIGNED M3G_SHARED_BUILD)
+  set(below "")
+  foreach(d ${L_DEPENDS})
+    target_link_libraries(m3g_${name} PUBLIC m3g_${d})
+    get_property(b GLOBAL PROPERTY M3G_LAYER_BELOW_${d})
+    list(APPEND below ${d} ${b})
+  endforeach()
+  list(REMOVE_DUPLICATES below)
+  # For tests/layers: the layers this one may call.
+  set_property(GLOBAL PROPERTY M3G_LAYER_BELOW_${name} "${below}")
+  target_link_libraries(m3g_${name} PUBLIC ${L_LIBS})
+  set_property(GLOBAL APPEND PROPERTY M3G_EXTERNAL_LIBS ${L_LIBS})
+  if(M3G_FUZZ)
+    # Coverage feedback from the library itself, not only from the harness;
+    # the loader then takes a wrong checksum or TotalFileSize (native/io),
+    # which the C tests check is refused: they are not built with it.
+    target_compile_options(m3g_${name} PRIVATE -fsanitize=fuzzer-no-link)
+    target_compile_definitions(m3g_${name} PRIVATE FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION)
+  endif()
+  set_property(GLOBAL APPEND PROPERTY M3G_LAYERS m3g_${name})
+  set_property(GLOBAL APPEND PROPERTY M3G_LAYER_NAMES ${name})
+endfunction()
+
+if(UNIX)
+  set(_m3g_libm m)
+endif()
+m3g_layer(core SOURCES memory.c object3d.c status.c LIBS ${_m3g_libm})
+
+m3g_layer(anim DEPENDS core SOURCES
+  animate.c animation_controller.c animation_track.c keyframe_sequence.c)
+
+m3g_layer(scene DEPENDS anim SOURCES
+  appearance.c background.c camera.c compositing_mode.c deform.c fog.c group.c image2d.c
+  index_buffer.c light.c material.c mesh.c morphing_mesh.c node.c pick.c polygon_mode.c
+  ray_intersection.c skinned_mesh.c sprite3d.c texture2d.c transform.c transformable.c
+  triangle_strip_array.c vertex_array.c vertex_buffer.c world.c)
+
+# The .m3g loader's zlib sections and PNG images.
+m3g_layer(io DEPENDS scene LIBS PNG::PNG ZLIB::ZLIB SOURCES loader.c png.c resolver.c writer.c)
+
+# Rendering: the emitter needs the OpenGL ES 1.1 header; the backends need
+# OSMesa's (host builds) and EGL's (every build) headers only. Their
+# libraries are opened at run time (render/backend_dl.c) and GL is looked up
+# by name through their get-proc-address calls, so libm3g and libm3gjni link
+# no GL, EGL or OSMesa library and load without them
+# (tests/c/test_backend_loading.cpp checks their NEEDED entries).
+set(_m3g_render_sources backend_dl.c gl_emitter.c graphics3d.c render_queue.c)
+set(_m3g_render_definitions "")
+set(_m3g_render_includes ${GLES_INCLUDE_DIR})
+if(M3G_WITH_OSMESA)
+  find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+  list(APPEND _m3g_render_sources backend_osmesa.c)
+  list(APPEND _m3g_render_definitions M3G_HAVE_OSMESA)
+  list(APPEND _m3g_render_includes ${OSMESA_INCLUDE_DIR})
+endif()
+if(M3G_WITH_EGL)
+  find_path(EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
+  list(APPEND _m3g_render_sources backend_egl.c)
+  list(APPEND _m3g_render_definitions M3G_HAVE_EGL)
+  list(APPEND _m3g_render_includes ${EGL_INCLUDE_DIR})
+endif()
+m3g_layer(render DEPENDS scene LIBS ${CMAKE_DL_LIBS} SOURCES ${_m3g_render_sources})
+target_include_directories(m3g_render PRIVATE ${_m3g_render_includes})
+target_compile_definitions(m3g_render PRIVATE ${_m3g_render_definitions})
