@@ -103,7 +103,7 @@ extern const m3g_class m3g_class_polygon_mode;
 extern const m3g_class m3g_class_material;
 extern const m3g_class m3g_class_fog;
 extern const m3g_class m3g_class_image2d;
-extern const m3g_class m3g_class_texture2d;
+extern const m3g_transformable_class m3g_class_texture2d;
 extern const m3g_class m3g_class_background;
 extern const m3g_class m3g_class_appearance;
 

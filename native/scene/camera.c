@@ -33,15 +33,17 @@ static void camera_destroy(m3g_object *obj)
     m3g_node_destroy(obj);
 }
 
-const m3g_class m3g_class_camera = {
-    .id = M3G_CLASS_CAMERA,
-    .name = "Camera",
-    .base = &m3g_class_node,
-    .size = sizeof(m3g_camera),
-    .destroy = camera_destroy,
-    .duplicate = m3g_node_duplicate,
-    .is_compatible = camera_is_compatible,
-    .apply_animation = camera_apply_animation,
+const m3g_node_class m3g_class_camera = {
+    .transformable.cls = {
+        .id = M3G_CLASS_CAMERA,
+        .name = "Camera",
+        .base = &m3g_class_node.transformable.cls,
+        .size = sizeof(m3g_camera),
+        .destroy = camera_destroy,
+        .duplicate = m3g_node_duplicate,
+        .is_compatible = camera_is_compatible,
+        .apply_animation = camera_apply_animation,
+    },
 };
 
 m3g_camera *m3g_as_camera(m3g_object *obj)
@@ -54,7 +56,7 @@ m3g_status m3g_camera_create(m3g_camera **out)
     m3g_camera *c;
     if (!out)
         return M3G_NULL_POINTER;
-    c = (m3g_camera *)m3g_object_new(&m3g_class_camera);
+    c = (m3g_camera *)m3g_object_new(&m3g_class_camera.transformable.cls);
     *out = c;
     if (!c)
         return M3G_NO_MEMORY;

@@ -22,7 +22,9 @@
 #ifndef M3G_GEOMETRY_INTERNAL_H
 #define M3G_GEOMETRY_INTERNAL_H
 
-#include "nodes_internal.h" /* the Node alignment life cycle the Mesh classes chain to */
+/* The Mesh classes need only scene_internal.h; io/writer.c takes the
+ * Camera, Light and Sprite3D structs from here. */
+#include "nodes_internal.h"
 
 /* --- VertexArray ------------------------------------------------------------ */
 
@@ -199,13 +201,6 @@ struct m3g_skinned_mesh {
     int bone_matrices_cap;
 };
 
-/*
- * 1 when removing `n` from its parent would take a bone away from a
- * SkinnedMesh: n, or a node below it, is a bone of a SkinnedMesh above n.
- * Group.removeChild refuses such a removal (spec 5.4).
- */
-int m3g_skinned_mesh_guards_node(const m3g_node *n);
-
 /* --- MorphingMesh ------------------------------------------------------------ */
 
 struct m3g_morphing_mesh {
@@ -217,9 +212,25 @@ struct m3g_morphing_mesh {
     const void **scratch_arrays;  /* target_count: their arrays */
 };
 
-extern const m3g_class m3g_class_mesh;
-extern const m3g_class m3g_class_skinned_mesh;
-extern const m3g_class m3g_class_morphing_mesh;
+/* The class table of the Mesh classes (see m3g_node_class). */
+typedef struct m3g_mesh_class {
+    m3g_node_class node;
+    /* m3g_mesh_get_vertices for this class: fills `out` (zeroed, with
+     * vertex_count and the vertex buffer's default colour set) with the
+     * arrays of `what` as the mesh is drawn and picked (skinned, morphed).
+     * On error m3g_mesh_get_vertices clears `out` again. Errors as
+     * m3g_mesh_get_vertices. */
+    m3g_status (*vertices)(m3g_mesh *m, unsigned what, m3g_mesh_vertices *out);
+} m3g_mesh_class;
+
+static inline const m3g_mesh_class *m3g_mesh_class_of(const m3g_mesh *m)
+{
+    return (const m3g_mesh_class *)(const void *)m->node.transformable.base.cls;
+}
+
+extern const m3g_mesh_class m3g_class_mesh;
+extern const m3g_mesh_class m3g_class_skinned_mesh;
+extern const m3g_mesh_class m3g_class_morphing_mesh;
 
 /* --- shared by mesh.c, skinned_mesh.c, morphing_mesh.c ------------------------ */
 
@@ -258,11 +269,10 @@ m3g_status m3g_vertex_buffer_convert_tex_coords(const m3g_vertex_buffer *vb, m3g
 m3g_status m3g_vertex_buffer_get_vertices(const m3g_vertex_buffer *vb, m3g_vertex_cache *cache,
                                           unsigned what, m3g_mesh_vertices *out);
 
-/* Deformed data of the derived classes (skinned_mesh.c, morphing_mesh.c). */
-m3g_status m3g_skinned_mesh_skin(m3g_skinned_mesh *sm, int positions, int normals,
-                                 float **out_positions, float **out_normals);
-m3g_status m3g_morphing_mesh_morph(m3g_morphing_mesh *mm, unsigned what,
-                                   m3g_mesh_vertices *out);
+/* The Mesh class's vertices entry: the arrays of `what`, undeformed, into
+ * the mesh's cache (the derived classes use it for the arrays they do not
+ * deform). Errors: M3G_NO_MEMORY. */
+m3g_status m3g_mesh_convert_vertices(m3g_mesh *m, unsigned what, m3g_mesh_vertices *out);
 
 /* --- deform.c: the kernels ----------------------------------------------------- */
 

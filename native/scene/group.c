@@ -1,20 +1,21 @@
 /* group.c - Group: children with the parenting rules of spec section 5.4. */
-#include "nodes_internal.h"
-#include "geometry_internal.h" /* m3g_skinned_mesh_guards_node */
+#include "scene_internal.h"
 
-const m3g_class m3g_class_group = {
-    .id = M3G_CLASS_GROUP,
-    .name = "Group",
-    .base = &m3g_class_node,
-    .size = sizeof(m3g_group),
-    .destroy = m3g_group_destroy,
-    .get_references = m3g_group_references,
-    .duplicate = m3g_group_duplicate,
-    .is_compatible = m3g_node_is_compatible,
-    .apply_animation = m3g_node_apply_animation,
-    .animated_reference_count = m3g_group_animated_reference_count,
-    .animated_reference = m3g_group_animated_reference,
-    M3G_GROUP_SUBNODE_ENTRIES,
+const m3g_node_class m3g_class_group = {
+    .transformable.cls = {
+        .id = M3G_CLASS_GROUP,
+        .name = "Group",
+        .base = &m3g_class_node.transformable.cls,
+        .size = sizeof(m3g_group),
+        .destroy = m3g_group_destroy,
+        .get_references = m3g_group_references,
+        .duplicate = m3g_group_duplicate,
+        .is_compatible = m3g_node_is_compatible,
+        .apply_animation = m3g_node_apply_animation,
+        .animated_reference_count = m3g_group_animated_reference_count,
+        .animated_reference = m3g_group_animated_reference,
+        M3G_GROUP_SUBNODE_ENTRIES,
+    },
 };
 
 m3g_group *m3g_as_group(m3g_object *obj)
@@ -27,7 +28,7 @@ m3g_status m3g_group_create(m3g_group **out)
     m3g_group *g;
     if (!out)
         return M3G_NULL_POINTER;
-    g = (m3g_group *)m3g_object_new(&m3g_class_group);
+    g = (m3g_group *)m3g_object_new(&m3g_class_group.transformable.cls);
     *out = g;
     if (!g)
         return M3G_NO_MEMORY;
@@ -122,14 +123,13 @@ m3g_object *m3g_group_animated_reference(m3g_object *obj, int index)
 
 int m3g_group_ancestor_check(const m3g_group *g, const m3g_node *child, int *steps)
 {
-    const m3g_class *cls = child->transformable.base.cls;
     const m3g_node *n;
     *steps = 0;
     /* Every ancestor of g has a node below it: a child without subnodes (a
      * new node, as when a chain is built top-down) cannot be one, so only a
      * child with a subtree pays for the walk up from g (to its root: child
      * has no parent, so it can only be g's root). */
-    if (!cls->subnode_count || cls->subnode_count((m3g_object *)child) == 0)
+    if (m3g_node_subnode_count(child) == 0)
         return 0;
     for (n = g->node.parent; n; n = n->parent) {
         ++*steps;
@@ -146,12 +146,24 @@ m3g_status m3g_group_add_child(m3g_group *g, m3g_node *child)
         return M3G_NULL_POINTER;
     if (child->parent == &g->node)
         return M3G_OK;
-    if (child == &g->node || child->parent ||
-        m3g_object_is_instance((m3g_object *)child, M3G_CLASS_WORLD))
+    if (child == &g->node || child->parent || m3g_node_class_of(child)->root_only)
         return M3G_INVALID_VALUE;
     if (m3g_group_ancestor_check(g, child, &steps))
         return M3G_INVALID_VALUE;
     return append_child(g, child);
+}
+
+/* 1 when an ancestor of n pins n's subtree to its place (its class's
+ * pins_subtree entry says so). */
+static int pinned(const m3g_node *n)
+{
+    const m3g_node *a;
+    for (a = n->parent; a; a = a->parent) {
+        const m3g_node_class *cls = m3g_node_class_of(a);
+        if (cls->pins_subtree && cls->pins_subtree(a, n))
+            return 1;
+    }
+    return 0;
 }
 
 m3g_status m3g_group_remove_child(m3g_group *g, m3g_node *child)
@@ -159,8 +171,8 @@ m3g_status m3g_group_remove_child(m3g_group *g, m3g_node *child)
     int i;
     if (!child || child->parent != &g->node)
         return M3G_OK;
-    if (m3g_skinned_mesh_guards_node(child))
-        return M3G_INVALID_VALUE; /* a SkinnedMesh bone is, or is below, child */
+    if (pinned(child))
+        return M3G_INVALID_VALUE;
     for (i = 0; i < g->child_count; i++) {
         if (g->children[i] == child) {
             memmove(g->children + i, g->children + i + 1,

@@ -41,15 +41,17 @@ static void light_destroy(m3g_object *obj)
     m3g_node_destroy(obj);
 }
 
-const m3g_class m3g_class_light = {
-    .id = M3G_CLASS_LIGHT,
-    .name = "Light",
-    .base = &m3g_class_node,
-    .size = sizeof(m3g_light),
-    .destroy = light_destroy,
-    .duplicate = m3g_node_duplicate,
-    .is_compatible = light_is_compatible,
-    .apply_animation = light_apply_animation,
+const m3g_node_class m3g_class_light = {
+    .transformable.cls = {
+        .id = M3G_CLASS_LIGHT,
+        .name = "Light",
+        .base = &m3g_class_node.transformable.cls,
+        .size = sizeof(m3g_light),
+        .destroy = light_destroy,
+        .duplicate = m3g_node_duplicate,
+        .is_compatible = light_is_compatible,
+        .apply_animation = light_apply_animation,
+    },
 };
 
 m3g_light *m3g_as_light(m3g_object *obj)
@@ -62,7 +64,7 @@ m3g_status m3g_light_create(m3g_light **out)
     m3g_light *l;
     if (!out)
         return M3G_NULL_POINTER;
-    l = (m3g_light *)m3g_object_new(&m3g_class_light);
+    l = (m3g_light *)m3g_object_new(&m3g_class_light.transformable.cls);
     *out = l;
     if (!l)
         return M3G_NO_MEMORY;

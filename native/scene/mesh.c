@@ -2,18 +2,21 @@
  * the float vertex data of every Mesh class (m3g_mesh_get_vertices). */
 #include "geometry_internal.h"
 
-const m3g_class m3g_class_mesh = {
-    .id = M3G_CLASS_MESH,
-    .name = "Mesh",
-    .base = &m3g_class_node,
-    .size = sizeof(m3g_mesh),
-    .destroy = m3g_mesh_destroy,
-    .get_references = m3g_mesh_references,
-    .duplicate = m3g_mesh_duplicate,
-    .is_compatible = m3g_node_is_compatible,
-    .apply_animation = m3g_node_apply_animation,
-    .animated_reference_count = m3g_mesh_animated_reference_count,
-    .animated_reference = m3g_mesh_animated_reference,
+const m3g_mesh_class m3g_class_mesh = {
+    .node.transformable.cls = {
+        .id = M3G_CLASS_MESH,
+        .name = "Mesh",
+        .base = &m3g_class_node.transformable.cls,
+        .size = sizeof(m3g_mesh),
+        .destroy = m3g_mesh_destroy,
+        .get_references = m3g_mesh_references,
+        .duplicate = m3g_mesh_duplicate,
+        .is_compatible = m3g_node_is_compatible,
+        .apply_animation = m3g_node_apply_animation,
+        .animated_reference_count = m3g_mesh_animated_reference_count,
+        .animated_reference = m3g_mesh_animated_reference,
+    },
+    .vertices = m3g_mesh_convert_vertices,
 };
 
 static m3g_object *obj_of(m3g_mesh *m)
@@ -167,7 +170,7 @@ m3g_status m3g_mesh_create(m3g_vertex_buffer *vb, m3g_index_buffer *const *subme
     if (!out)
         return M3G_NULL_POINTER;
     *out = NULL;
-    m = (m3g_mesh *)m3g_object_new(&m3g_class_mesh);
+    m = (m3g_mesh *)m3g_object_new(&m3g_class_mesh.node.transformable.cls);
     if (!m)
         return M3G_NO_MEMORY;
     st = m3g_mesh_init(m, vb, submeshes, submesh_count, appearances, appearance_count);
@@ -357,6 +360,11 @@ m3g_status m3g_vertex_buffer_get_vertices(const m3g_vertex_buffer *vb, m3g_verte
     return st;
 }
 
+m3g_status m3g_mesh_convert_vertices(m3g_mesh *m, unsigned what, m3g_mesh_vertices *out)
+{
+    return convert(m->vertex_buffer, &m->cache, what, out);
+}
+
 m3g_status m3g_mesh_get_vertices(m3g_mesh *m, unsigned what, m3g_mesh_vertices *out)
 {
     m3g_status st;
@@ -367,19 +375,7 @@ m3g_status m3g_mesh_get_vertices(m3g_mesh *m, unsigned what, m3g_mesh_vertices *
         return M3G_NULL_POINTER;
     out->vertex_count = m->vertex_buffer->vertex_count;
     default_color(m->vertex_buffer, out->default_color);
-    if (m3g_object_is_instance(obj_of(m), M3G_CLASS_MORPHING_MESH)) {
-        st = m3g_morphing_mesh_morph((m3g_morphing_mesh *)m, what, out);
-    } else if (m3g_object_is_instance(obj_of(m), M3G_CLASS_SKINNED_MESH)) {
-        float *pos = NULL, *nrm = NULL;
-        st = m3g_skinned_mesh_skin((m3g_skinned_mesh *)m, (what & M3G_MESH_POSITIONS) != 0,
-                                   (what & M3G_MESH_NORMALS) != 0, &pos, &nrm);
-        out->positions = pos;
-        out->normals = nrm;
-        if (st == M3G_OK)
-            st = convert(m->vertex_buffer, &m->cache, what & ~(M3G_MESH_POSITIONS | M3G_MESH_NORMALS), out);
-    } else {
-        st = convert(m->vertex_buffer, &m->cache, what, out);
-    }
+    st = m3g_mesh_class_of(m)->vertices(m, what, out);
     if (st != M3G_OK) {
         int n = out->vertex_count;
         memset(out, 0, sizeof *out);

@@ -99,19 +99,24 @@ static void morphing_mesh_apply_animation(m3g_object *obj, int property, const f
         mm->weights[i] = i < n ? v[i] : 0.0f;
 }
 
-const m3g_class m3g_class_morphing_mesh = {
-    .id = M3G_CLASS_MORPHING_MESH,
-    .name = "MorphingMesh",
-    .base = &m3g_class_mesh,
-    .size = sizeof(m3g_morphing_mesh),
-    .destroy = morphing_mesh_destroy,
-    .get_references = morphing_mesh_references,
-    .duplicate = morphing_mesh_duplicate,
-    .is_compatible = morphing_mesh_is_compatible,
-    .apply_animation = morphing_mesh_apply_animation,
-    /* As Mesh: the targets are not animated (spec 4). */
-    .animated_reference_count = m3g_mesh_animated_reference_count,
-    .animated_reference = m3g_mesh_animated_reference,
+static m3g_status morphing_mesh_vertices(m3g_mesh *m, unsigned what, m3g_mesh_vertices *out);
+
+const m3g_mesh_class m3g_class_morphing_mesh = {
+    .node.transformable.cls = {
+        .id = M3G_CLASS_MORPHING_MESH,
+        .name = "MorphingMesh",
+        .base = &m3g_class_mesh.node.transformable.cls,
+        .size = sizeof(m3g_morphing_mesh),
+        .destroy = morphing_mesh_destroy,
+        .get_references = morphing_mesh_references,
+        .duplicate = morphing_mesh_duplicate,
+        .is_compatible = morphing_mesh_is_compatible,
+        .apply_animation = morphing_mesh_apply_animation,
+        /* As Mesh: the targets are not animated (spec 4). */
+        .animated_reference_count = m3g_mesh_animated_reference_count,
+        .animated_reference = m3g_mesh_animated_reference,
+    },
+    .vertices = morphing_mesh_vertices,
 };
 
 m3g_morphing_mesh *m3g_as_morphing_mesh(m3g_object *obj)
@@ -136,7 +141,7 @@ m3g_status m3g_morphing_mesh_create(m3g_vertex_buffer *base, m3g_vertex_buffer *
     for (i = 0; i < target_count; i++)
         if (!targets[i])
             return M3G_NULL_POINTER;
-    mm = (m3g_morphing_mesh *)m3g_object_new(&m3g_class_morphing_mesh);
+    mm = (m3g_morphing_mesh *)m3g_object_new(&m3g_class_morphing_mesh.node.transformable.cls);
     if (!mm)
         return M3G_NO_MEMORY;
     st = m3g_mesh_init(&mm->mesh, base, submeshes, submesh_count, appearances, appearance_count);
@@ -242,9 +247,11 @@ static m3g_status gather(m3g_morphing_mesh *mm, int which, int *used, int *morph
     return M3G_OK;
 }
 
-m3g_status m3g_morphing_mesh_morph(m3g_morphing_mesh *mm, unsigned what, m3g_mesh_vertices *out)
+/* The vertices entry: every array of `what` morphed, and the default
+ * colour. */
+static m3g_status morphing_mesh_vertices(m3g_mesh *m, unsigned what, m3g_mesh_vertices *out)
 {
-    m3g_mesh *m = &mm->mesh;
+    m3g_morphing_mesh *mm = (m3g_morphing_mesh *)m;
     const m3g_vertex_buffer *vb = m->vertex_buffer;
     static const unsigned flag[3 + M3G_NUM_TEXTURE_UNITS] = {
         M3G_MESH_POSITIONS, M3G_MESH_NORMALS, M3G_MESH_COLORS, M3G_MESH_TEX_COORDS,

@@ -1,16 +1,18 @@
 /* node.c - Node: alpha factor, enable flags, scope, parent, getTransformTo,
  * alignment. */
-#include "nodes_internal.h"
+#include "scene_internal.h"
 #include <math.h>
 
 /* Abstract: concrete nodes chain to these entries. */
-const m3g_class m3g_class_node = {
-    .id = M3G_CLASS_NODE,
-    .name = "Node",
-    .base = &m3g_class_transformable,
-    .duplicate = m3g_node_duplicate,
-    .is_compatible = m3g_node_is_compatible,
-    .apply_animation = m3g_node_apply_animation,
+const m3g_node_class m3g_class_node = {
+    .transformable.cls = {
+        .id = M3G_CLASS_NODE,
+        .name = "Node",
+        .base = &m3g_class_transformable.cls,
+        .duplicate = m3g_node_duplicate,
+        .is_compatible = m3g_node_is_compatible,
+        .apply_animation = m3g_node_apply_animation,
+    },
 };
 
 m3g_node *m3g_as_node(m3g_object *obj)
@@ -123,37 +125,20 @@ m3g_status m3g_node_duplicate(m3g_object *src, m3g_object *dst)
 /* 1 when a is n or one of its ancestors. */
 static int is_ancestor_or_self(const m3g_node *a, const m3g_node *n);
 
-/* The nodes directly below n, in a fixed order: the class's subnodes (a
- * Group's children, a SkinnedMesh's skeleton). */
-static int children_of(const m3g_node *n)
-{
-    const m3g_class *cls = n->transformable.base.cls;
-    return cls->subnode_count ? cls->subnode_count((m3g_object *)&n->transformable.base) : 0;
-}
-
-/* The index-th node below n (0 <= index < children_of(n)), or NULL. */
-static m3g_node *child_at(const m3g_node *n, int index)
-{
-    const m3g_class *cls = n->transformable.base.cls;
-    return (m3g_node *)cls->subnode((m3g_object *)&n->transformable.base, index);
-}
-
 /* The position of child below its parent, or -1. */
 static int index_in_parent(const m3g_node *child)
 {
     const m3g_node *p = child->parent;
-    int i, n = children_of(p);
+    int i, n = m3g_node_subnode_count(p);
     for (i = 0; i < n; i++)
-        if (child_at(p, i) == child)
+        if (m3g_node_subnode(p, i) == child)
             return i;
     return -1;
 }
 
-/* *out <- the node of the dst subtree at the place `node` (src_root or below
- * it) has in the src subtree, or NULL if the shapes differ. The path is kept
- * on an explicit stack: subtrees can be any depth. Errors: M3G_NO_MEMORY. */
-static m3g_status counterpart(const m3g_node *src_root, m3g_node *dst_root, const m3g_node *node,
-                              m3g_node **out)
+/* The path is kept on an explicit stack: subtrees can be any depth. */
+m3g_status m3g_node_counterpart(const m3g_node *src_root, m3g_node *dst_root,
+                                const m3g_node *node, m3g_node **out)
 {
     int local[32];
     m3g_stack path;
@@ -173,7 +158,7 @@ static m3g_status counterpart(const m3g_node *src_root, m3g_node *dst_root, cons
     }
     for (; path.count && d; path.count--) {
         int k = *(int *)m3g_stack_top(&path);
-        d = k < children_of(d) ? child_at(d, k) : NULL;
+        d = k < m3g_node_subnode_count(d) ? m3g_node_subnode(d, k) : NULL;
     }
     m3g_stack_release(&path);
     *out = d;
@@ -190,7 +175,7 @@ static m3g_status remap_one(const m3g_node *src_root, m3g_node *dst_root, const 
         m3g_node *r = s->align[i].ref;
         if (r && is_ancestor_or_self(src_root, r)) {
             m3g_node *copy;
-            m3g_status st = counterpart(src_root, dst_root, r, &copy);
+            m3g_status st = m3g_node_counterpart(src_root, dst_root, r, &copy);
             if (st != M3G_OK)
                 return st;
             if (copy && copy != d)
@@ -227,13 +212,13 @@ m3g_status m3g_node_duplicate_alignment(m3g_object *src, m3g_object *dst)
         const m3g_node *s, *sc;
         m3g_node *dc;
         f = (pair_frame *)m3g_stack_top(&stack);
-        if (f->next >= children_of(f->s) || f->next >= children_of(f->d)) {
+        if (f->next >= m3g_node_subnode_count(f->s) || f->next >= m3g_node_subnode_count(f->d)) {
             stack.count--;
             continue;
         }
         s = f->s;
-        sc = child_at(s, f->next);
-        dc = child_at(f->d, f->next);
+        sc = m3g_node_subnode(s, f->next);
+        dc = m3g_node_subnode(f->d, f->next);
         f->next++;
         if (!sc || !dc)
             continue;
@@ -574,11 +559,11 @@ static m3g_status align_subtree(m3g_node *n, m3g_node *ref)
     while (stack.count) {
         m3g_node *c;
         f = (align_frame *)m3g_stack_top(&stack);
-        if (f->next >= children_of(f->n)) {
+        if (f->next >= m3g_node_subnode_count(f->n)) {
             stack.count--;
             continue;
         }
-        c = child_at(f->n, f->next++);
+        c = m3g_node_subnode(f->n, f->next++);
         if (!c)
             continue;
         if ((st = align_one(c, ref)) != M3G_OK)

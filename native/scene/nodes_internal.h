@@ -1,6 +1,5 @@
 /*
- * nodes_internal.h - structs of Camera, Light and Sprite3D, and the Node
- * entries every concrete Node class must chain to for alignment (node.c).
+ * nodes_internal.h - structs of Camera, Light and Sprite3D.
  */
 #ifndef M3G_NODES_INTERNAL_H
 #define M3G_NODES_INTERNAL_H
@@ -35,26 +34,9 @@ struct m3g_sprite3d {
     int32_t crop[4];        /* x, y, width, height (negative sizes mirror) */
 };
 
-extern const m3g_class m3g_class_camera;
-extern const m3g_class m3g_class_light;
-extern const m3g_class m3g_class_sprite3d;
-
-/*
- * Alignment life cycle. Every concrete Node class must:
- * - call m3g_node_destroy from its destroy entry (it unlinks the node's own
- *   alignment references and clears those of the nodes aligned to it);
- * - call m3g_node_duplicate (scene_internal.h) first thing in its duplicate
- *   entry, before anything that can fail (it links the copy's alignment
- *   references, so the copy is destroyable);
- * - when it has subnodes (children, a skeleton), call
- *   m3g_node_duplicate_alignment(src, dst) from its subnodes_duplicated
- *   entry for the top copy, so that the copies' alignment references into
- *   the duplicated subtree point at the copies.
- */
-void m3g_node_destroy(m3g_object *obj);
-/* Errors: M3G_NO_MEMORY (some references may still point into src's subtree;
- * dst stays destroyable). */
-m3g_status m3g_node_duplicate_alignment(m3g_object *src, m3g_object *dst);
+extern const m3g_node_class m3g_class_camera;
+extern const m3g_node_class m3g_class_light;
+extern const m3g_node_class m3g_class_sprite3d;
 
 /*
  * The projection matrix of a Camera into *out. Returns 0 when it cannot be

@@ -10,10 +10,11 @@
  * does (it takes the ray into the mesh's frame): see mesh_frame_sign.
  *
  * The walk is iterative (deep graphs must not exhaust a thread's stack): an
- * explicit stack of the groups whose children are still to be visited, in
- * the same depth-first order as a recursion over the children would take. A
- * group's frame is dropped before its last child is visited, so a chain
- * (one child per level) needs a single frame however deep it is.
+ * explicit stack of the nodes whose subnodes (a Group's children, a
+ * SkinnedMesh's skeleton) are still to be visited, in the same depth-first
+ * order as a recursion over them would take. A node's frame is dropped
+ * before its last subnode is visited, so a chain (one child per level)
+ * needs a single frame however deep it is.
  */
 #include "nodes_internal.h"
 #include "geometry_internal.h"
@@ -247,11 +248,11 @@ static void pick_sprite(pick_state *ps, m3g_node *n, const m3g_transform *to_gro
     ps->sprite_t = py / (float)h;
 }
 
-/* A group whose children are still to be visited. */
+/* A node whose subnodes are still to be visited. */
 typedef struct pick_frame {
-    const m3g_group *group;
-    int next;               /* the child to visit next */
-    m3g_transform to_group; /* the group's transform to the picked group */
+    const m3g_node *node;
+    int next;               /* the subnode to visit next */
+    m3g_transform to_group; /* the node's transform to the picked group */
 } pick_frame;
 
 typedef struct pick_stack {
@@ -259,14 +260,14 @@ typedef struct pick_stack {
     int count, capacity;
 } pick_stack;
 
-static m3g_status push_frame(pick_stack *s, const m3g_group *g, const m3g_transform *to_group)
+static m3g_status push_frame(pick_stack *s, const m3g_node *n, const m3g_transform *to_group)
 {
     pick_frame *f = m3g_array_grow(s->frames, &s->capacity, s->count, sizeof *f);
     if (!f)
         return M3G_NO_MEMORY;
     s->frames = f;
     f += s->count++;
-    f->group = g;
+    f->node = n;
     f->next = 0;
     f->to_group = *to_group;
     return M3G_OK;
@@ -280,32 +281,20 @@ static void child_to_group(const m3g_node *child, const m3g_transform *to_group,
     glm_mat4_mul(M3G_MAT4((m3g_transform *)to_group), M3G_MAT4(&c), M3G_MAT4(out));
 }
 
-/* Tests node n itself; a group with children (or a SkinnedMesh's skeleton)
- * is pushed for the walk to go on below. Nothing below a node with picking
- * disabled is a candidate. */
+/* Tests node n itself; a node with subnodes is pushed for the walk to go on
+ * below. Nothing below a node with picking disabled is a candidate. */
 static m3g_status visit(pick_state *ps, pick_stack *s, m3g_node *n, const m3g_transform *to_group)
 {
     m3g_object *obj = &n->transformable.base;
-    const m3g_group *g;
     m3g_status st = M3G_OK;
     if (!n->picking_enabled)
         return M3G_OK;
-    if ((g = m3g_as_group(obj)) != NULL) {
-        if (g->child_count > 0)
-            st = push_frame(s, g, to_group);
-    } else if (m3g_as_mesh(obj)) {
+    if (m3g_as_mesh(obj))
         st = pick_mesh(ps, n, to_group);
-        if (st == M3G_OK && m3g_as_skinned_mesh(obj)) {
-            m3g_group *skeleton = m3g_skinned_mesh_get_skeleton(m3g_as_skinned_mesh(obj));
-            if (skeleton) {
-                m3g_transform t;
-                child_to_group(&skeleton->node, to_group, &t);
-                st = visit(ps, s, &skeleton->node, &t); /* a group: pushed, no deeper */
-            }
-        }
-    } else if (m3g_object_is_instance(obj, M3G_CLASS_SPRITE3D)) {
+    else if (m3g_object_is_instance(obj, M3G_CLASS_SPRITE3D))
         pick_sprite(ps, n, to_group);
-    }
+    if (st == M3G_OK && m3g_node_subnode_count(n) > 0)
+        st = push_frame(s, n, to_group);
     return st;
 }
 
@@ -318,12 +307,14 @@ static m3g_status walk(pick_state *ps, m3g_group *root)
     st = visit(ps, &s, &root->node, &identity);
     while (st == M3G_OK && s.count > 0) {
         pick_frame *f = &s.frames[s.count - 1];
-        m3g_node *child = f->group->children[f->next++];
+        m3g_node *child = m3g_node_subnode(f->node, f->next++);
         m3g_transform t;
-        child_to_group(child, &f->to_group, &t);
-        if (f->next == f->group->child_count)
-            s.count--; /* done with this group: its frame is not needed below */
-        st = visit(ps, &s, child, &t);
+        if (child)
+            child_to_group(child, &f->to_group, &t);
+        if (f->next >= m3g_node_subnode_count(f->node))
+            s.count--; /* done with this node: its frame is not needed below */
+        if (child)
+            st = visit(ps, &s, child, &t);
     }
     m3g_free_array(s.frames, (size_t)s.capacity, sizeof *s.frames);
     return st;

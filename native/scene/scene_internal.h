@@ -55,10 +55,61 @@ struct m3g_world {
     m3g_object *background;    /* counted */
 };
 
-extern const m3g_class m3g_class_transformable;
-extern const m3g_class m3g_class_node;
-extern const m3g_class m3g_class_group;
-extern const m3g_class m3g_class_world;
+/*
+ * The class tables of the scene graph. A Transformable's class is an
+ * m3g_transformable_class, a Node's an m3g_node_class (a Mesh's an
+ * m3g_mesh_class, geometry_internal.h): each embeds its base's table first,
+ * so obj->cls of such an object points at the whole table. What a base class
+ * needs to know of its subclasses is an entry here, never a class id.
+ */
+typedef struct m3g_transformable_class {
+    m3g_class cls;
+    /* 1: setTransform takes any 4x4 matrix (Texture2D: a texture matrix may
+     * be projective). 0: only an affine one, bottom row (0 0 0 1) (every
+     * Node class, spec 5.1). */
+    int general_matrix;
+} m3g_transformable_class;
+
+typedef struct m3g_node_class {
+    m3g_transformable_class transformable;
+    /* 1: a node of this class is always a root and never a Group's child or
+     * a skeleton (World). */
+    int root_only;
+    /* 1 when `holder` (an ancestor of n, of this class) holds references
+     * into n's subtree that would dangle if n were taken from its parent (a
+     * SkinnedMesh's bones): Group.removeChild refuses that removal (spec
+     * 5.4). NULL: never. */
+    int (*pins_subtree)(const m3g_node *holder, const m3g_node *n);
+} m3g_node_class;
+
+static inline const m3g_transformable_class *m3g_transformable_class_of(const m3g_transformable *t)
+{
+    return (const m3g_transformable_class *)(const void *)t->base.cls;
+}
+
+static inline const m3g_node_class *m3g_node_class_of(const m3g_node *n)
+{
+    return (const m3g_node_class *)(const void *)n->transformable.base.cls;
+}
+
+/* The subnodes of n through its class entries (m3g_internal.h): their
+ * number (0 when the class has none) and the index-th one (may be NULL). */
+static inline int m3g_node_subnode_count(const m3g_node *n)
+{
+    const m3g_class *cls = n->transformable.base.cls;
+    return cls->subnode_count ? cls->subnode_count((m3g_object *)&n->transformable.base) : 0;
+}
+
+static inline m3g_node *m3g_node_subnode(const m3g_node *n, int index)
+{
+    const m3g_class *cls = n->transformable.base.cls;
+    return (m3g_node *)cls->subnode((m3g_object *)&n->transformable.base, index);
+}
+
+extern const m3g_transformable_class m3g_class_transformable;
+extern const m3g_node_class m3g_class_node;
+extern const m3g_node_class m3g_class_group;
+extern const m3g_node_class m3g_class_world;
 
 /* Initialises the Transformable part to identity. */
 void m3g_transformable_init(m3g_transformable *t);
@@ -70,8 +121,30 @@ void m3g_transformable_composite(const m3g_transformable *t, m3g_transform *out)
 void m3g_node_init(m3g_node *n);
 int m3g_node_is_compatible(int property);
 void m3g_node_apply_animation(m3g_object *obj, int property, const float *v, int n);
-/* The duplicate fix-up of a Node: a copy has no parent. */
+
+/*
+ * Alignment life cycle. Every concrete Node class must:
+ * - call m3g_node_destroy from its destroy entry (it unlinks the node's own
+ *   alignment references and clears those of the nodes aligned to it);
+ * - call m3g_node_duplicate first thing in its duplicate entry, before
+ *   anything that can fail (a copy has no parent; it links the copy's
+ *   alignment references, so the copy is destroyable);
+ * - when it has subnodes (children, a skeleton), call
+ *   m3g_node_duplicate_alignment(src, dst) from its subnodes_duplicated
+ *   entry for the top copy, so that the copies' alignment references into
+ *   the duplicated subtree point at the copies.
+ */
+void m3g_node_destroy(m3g_object *obj);
 m3g_status m3g_node_duplicate(m3g_object *src, m3g_object *dst);
+/* Errors: M3G_NO_MEMORY (some references may still point into src's subtree;
+ * dst stays destroyable). */
+m3g_status m3g_node_duplicate_alignment(m3g_object *src, m3g_object *dst);
+/* *out <- the node of dst_root's subtree at the place `node` (src_root or
+ * below it) has in src_root's subtree, or NULL when the two subtrees differ
+ * in shape there (dst_root is meant to be a duplicate of src_root).
+ * Errors: M3G_NO_MEMORY (*out NULL). */
+m3g_status m3g_node_counterpart(const m3g_node *src_root, m3g_node *dst_root,
+                                const m3g_node *node, m3g_node **out);
 
 void m3g_group_destroy(m3g_object *obj);
 int m3g_group_references(m3g_object *obj, m3g_object **refs);

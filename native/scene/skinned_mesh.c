@@ -96,51 +96,6 @@ static int grown_capacity(const m3g_skinned_mesh *sm, int needed)
     return cap > M3G_MAX_VERTEX_COUNT ? M3G_MAX_VERTEX_COUNT : cap;
 }
 
-/* *out <- `node` in copy_root's tree at the place `node` has in root's tree
- * (node is root or below it; the trees have the same shape: one is a
- * duplicate of the other), or NULL if the shapes differ. The path is kept on
- * an explicit stack: a skeleton can be any depth. Errors: M3G_NO_MEMORY. */
-static m3g_status corresponding_node(const m3g_node *root, m3g_node *copy_root,
-                                     const m3g_node *node, m3g_node **out)
-{
-    const m3g_node *local[32];
-    m3g_stack path;
-    const m3g_node *x;
-    m3g_node *c = copy_root;
-
-    *out = NULL;
-    m3g_stack_init(&path, local, (int)(sizeof local / sizeof local[0]), sizeof local[0]);
-    for (x = node; x && x != root; x = x->parent) {
-        const m3g_node **slot = (const m3g_node **)m3g_stack_push(&path);
-        if (!slot) {
-            m3g_stack_release(&path);
-            return M3G_NO_MEMORY;
-        }
-        *slot = x;
-    }
-    while (path.count && c) {
-        /* a is the next node down from root towards node, p its parent */
-        const m3g_node *a = *(const m3g_node **)m3g_stack_top(&path);
-        const m3g_node *p = a->parent;
-        path.count--;
-        if (m3g_object_is_instance((const m3g_object *)p, M3G_CLASS_SKINNED_MESH)) {
-            /* a is the skeleton of a nested SkinnedMesh. */
-            m3g_skinned_mesh *csm = m3g_as_skinned_mesh((m3g_object *)c);
-            c = csm ? skeleton_node(csm) : NULL;
-        } else {
-            const m3g_group *pg = (const m3g_group *)p;
-            m3g_group *cg = m3g_as_group((m3g_object *)c);
-            int i;
-            for (i = 0; i < pg->child_count && pg->children[i] != a; i++)
-                ;
-            c = cg && i < cg->child_count ? cg->children[i] : NULL;
-        }
-    }
-    m3g_stack_release(&path);
-    *out = c;
-    return M3G_OK;
-}
-
 static m3g_status skinned_mesh_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
 {
     const m3g_skinned_mesh *src = (const m3g_skinned_mesh *)src_obj;
@@ -228,8 +183,8 @@ static m3g_status skinned_mesh_subnodes_duplicated(m3g_object *src_obj, m3g_obje
             return M3G_NO_MEMORY;
         dst->bone_capacity = src->bone_count;
         for (i = 0; i < src->bone_count; i++) {
-            m3g_status st = corresponding_node(skeleton_node(src), skeleton_node(dst),
-                                               src->bones[i].node, &dst->bones[i].node);
+            m3g_status st = m3g_node_counterpart(skeleton_node(src), skeleton_node(dst),
+                                                 src->bones[i].node, &dst->bones[i].node);
             if (st != M3G_OK)
                 return st;
             dst->bones[i].at_rest = src->bones[i].at_rest;
@@ -255,23 +210,44 @@ static m3g_object *skinned_mesh_animated_reference(m3g_object *obj, int index)
                : (m3g_object *)sm->skeleton;
 }
 
-const m3g_class m3g_class_skinned_mesh = {
-    .id = M3G_CLASS_SKINNED_MESH,
-    .name = "SkinnedMesh",
-    .base = &m3g_class_mesh,
-    .size = sizeof(m3g_skinned_mesh),
-    .destroy = skinned_mesh_destroy,
-    .get_references = skinned_mesh_references,
-    .duplicate = skinned_mesh_duplicate,
-    .is_compatible = m3g_node_is_compatible,
-    .apply_animation = m3g_node_apply_animation,
-    .animated_reference_count = skinned_mesh_animated_reference_count,
-    .animated_reference = skinned_mesh_animated_reference,
-    .subnode_count = skinned_mesh_subnode_count,
-    .subnode = skinned_mesh_subnode,
-    .adopt_subnode = skinned_mesh_adopt_subnode,
-    .detach_subnode = skinned_mesh_detach_subnode,
-    .subnodes_duplicated = skinned_mesh_subnodes_duplicated,
+/* The pins_subtree entry: removing n from its parent would take a bone away
+ * (n, or a node below it, is a bone of sm). */
+static int skinned_mesh_pins_subtree(const m3g_node *holder, const m3g_node *n)
+{
+    const m3g_skinned_mesh *sm = (const m3g_skinned_mesh *)holder;
+    int i;
+    for (i = 0; i < sm->bone_count; i++) {
+        const m3g_node *x;
+        for (x = sm->bones[i].node; x && x != holder; x = x->parent)
+            if (x == n)
+                return 1;
+    }
+    return 0;
+}
+
+static m3g_status skinned_mesh_vertices(m3g_mesh *m, unsigned what, m3g_mesh_vertices *out);
+
+const m3g_mesh_class m3g_class_skinned_mesh = {
+    .node.transformable.cls = {
+        .id = M3G_CLASS_SKINNED_MESH,
+        .name = "SkinnedMesh",
+        .base = &m3g_class_mesh.node.transformable.cls,
+        .size = sizeof(m3g_skinned_mesh),
+        .destroy = skinned_mesh_destroy,
+        .get_references = skinned_mesh_references,
+        .duplicate = skinned_mesh_duplicate,
+        .is_compatible = m3g_node_is_compatible,
+        .apply_animation = m3g_node_apply_animation,
+        .animated_reference_count = skinned_mesh_animated_reference_count,
+        .animated_reference = skinned_mesh_animated_reference,
+        .subnode_count = skinned_mesh_subnode_count,
+        .subnode = skinned_mesh_subnode,
+        .adopt_subnode = skinned_mesh_adopt_subnode,
+        .detach_subnode = skinned_mesh_detach_subnode,
+        .subnodes_duplicated = skinned_mesh_subnodes_duplicated,
+    },
+    .node.pins_subtree = skinned_mesh_pins_subtree,
+    .vertices = skinned_mesh_vertices,
 };
 
 m3g_skinned_mesh *m3g_as_skinned_mesh(m3g_object *obj)
@@ -292,14 +268,14 @@ m3g_status m3g_skinned_mesh_create(m3g_vertex_buffer *vb, m3g_index_buffer *cons
     *out = NULL;
     if (!skeleton)
         return M3G_NULL_POINTER;
-    sm = (m3g_skinned_mesh *)m3g_object_new(&m3g_class_skinned_mesh);
+    sm = (m3g_skinned_mesh *)m3g_object_new(&m3g_class_skinned_mesh.node.transformable.cls);
     if (!sm)
         return M3G_NO_MEMORY;
     sm->weights_dirty = 1;
     st = m3g_mesh_init(&sm->mesh, vb, submeshes, submesh_count, appearances, appearance_count);
     if (st == M3G_OK &&
         (!m3g_object_is_instance(sk, M3G_CLASS_GROUP) ||
-         m3g_object_is_instance(sk, M3G_CLASS_WORLD) || skeleton->node.parent))
+         m3g_node_class_of(&skeleton->node)->root_only || skeleton->node.parent))
         st = M3G_INVALID_VALUE;
     if (st != M3G_OK) {
         m3g_object_unref(obj_of(sm));
@@ -468,27 +444,6 @@ m3g_status m3g_skinned_mesh_get_bone_vertices(const m3g_skinned_mesh *sm, m3g_no
     return M3G_OK;
 }
 
-/* --- Group.removeChild guard ---------------------------------------------------- */
-
-int m3g_skinned_mesh_guards_node(const m3g_node *n)
-{
-    const m3g_node *a;
-    for (a = n->parent; a; a = a->parent) {
-        const m3g_skinned_mesh *sm;
-        int i;
-        if (!m3g_object_is_instance((const m3g_object *)a, M3G_CLASS_SKINNED_MESH))
-            continue;
-        sm = (const m3g_skinned_mesh *)a;
-        for (i = 0; i < sm->bone_count; i++) {
-            const m3g_node *x;
-            for (x = sm->bones[i].node; x && x != a; x = x->parent)
-                if (x == n)
-                    return 1;
-        }
-    }
-    return 0;
-}
-
 /* --- skinning ----------------------------------------------------------------- */
 
 static void normalize_weights(m3g_skinned_mesh *sm)
@@ -508,8 +463,10 @@ static void normalize_weights(m3g_skinned_mesh *sm)
     sm->weights_dirty = 0;
 }
 
-m3g_status m3g_skinned_mesh_skin(m3g_skinned_mesh *sm, int positions, int normals,
-                                 float **out_positions, float **out_normals)
+/* The skinned positions and normals (each when asked for and present) into
+ * the mesh's cache; *out_* NULL for those not computed. */
+static m3g_status skin(m3g_skinned_mesh *sm, int positions, int normals, float **out_positions,
+                       float **out_normals)
 {
     m3g_mesh *m = &sm->mesh;
     const m3g_vertex_buffer *vb = m->vertex_buffer;
@@ -576,4 +533,17 @@ m3g_status m3g_skinned_mesh_skin(m3g_skinned_mesh *sm, int positions, int normal
     *out_positions = job.out_positions;
     *out_normals = job.out_normals;
     return M3G_OK;
+}
+
+/* The vertices entry: positions and normals skinned, the rest as Mesh. */
+static m3g_status skinned_mesh_vertices(m3g_mesh *m, unsigned what, m3g_mesh_vertices *out)
+{
+    float *pos = NULL, *nrm = NULL;
+    m3g_status st = skin((m3g_skinned_mesh *)m, (what & M3G_MESH_POSITIONS) != 0,
+                         (what & M3G_MESH_NORMALS) != 0, &pos, &nrm);
+    out->positions = pos;
+    out->normals = nrm;
+    if (st == M3G_OK)
+        st = m3g_mesh_convert_vertices(m, what & ~(M3G_MESH_POSITIONS | M3G_MESH_NORMALS), out);
+    return st;
 }

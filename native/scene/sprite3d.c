@@ -72,18 +72,20 @@ static m3g_object *sprite_animated_reference(m3g_object *obj, int index)
     return ((m3g_sprite3d *)obj)->appearance;
 }
 
-const m3g_class m3g_class_sprite3d = {
-    .id = M3G_CLASS_SPRITE3D,
-    .name = "Sprite3D",
-    .base = &m3g_class_node,
-    .size = sizeof(m3g_sprite3d),
-    .destroy = sprite_destroy,
-    .get_references = sprite_references,
-    .duplicate = sprite_duplicate,
-    .is_compatible = sprite_is_compatible,
-    .apply_animation = sprite_apply_animation,
-    .animated_reference_count = sprite_animated_reference_count,
-    .animated_reference = sprite_animated_reference,
+const m3g_node_class m3g_class_sprite3d = {
+    .transformable.cls = {
+        .id = M3G_CLASS_SPRITE3D,
+        .name = "Sprite3D",
+        .base = &m3g_class_node.transformable.cls,
+        .size = sizeof(m3g_sprite3d),
+        .destroy = sprite_destroy,
+        .get_references = sprite_references,
+        .duplicate = sprite_duplicate,
+        .is_compatible = sprite_is_compatible,
+        .apply_animation = sprite_apply_animation,
+        .animated_reference_count = sprite_animated_reference_count,
+        .animated_reference = sprite_animated_reference,
+    },
 };
 
 static m3g_object *obj_of(m3g_sprite3d *s)
@@ -134,7 +136,7 @@ m3g_status m3g_sprite3d_create(int scaled, m3g_image2d *image, m3g_appearance *a
     *out = NULL;
     if ((st = check_image(image)) != M3G_OK || (st = check_appearance(appearance)) != M3G_OK)
         return st;
-    s = (m3g_sprite3d *)m3g_object_new(&m3g_class_sprite3d);
+    s = (m3g_sprite3d *)m3g_object_new(&m3g_class_sprite3d.transformable.cls);
     if (!s)
         return M3G_NO_MEMORY;
     m3g_node_init(&s->node);

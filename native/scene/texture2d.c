@@ -35,17 +35,20 @@ static void texture_apply_animation(m3g_object *obj, int property, const float *
         m3g_transformable_apply_animation(obj, property, v, n);
 }
 
-const m3g_class m3g_class_texture2d = {
-    .id = M3G_CLASS_TEXTURE2D,
-    .name = "Texture2D",
-    .base = &m3g_class_transformable,
-    .size = sizeof(m3g_texture2d),
-    .destroy = texture_destroy,
-    .get_references = texture_references,
-    .duplicate = texture_duplicate,
-    .is_compatible = texture_is_compatible,
-    .apply_animation = texture_apply_animation,
-    /* animate() does not follow the image */
+const m3g_transformable_class m3g_class_texture2d = {
+    .cls = {
+        .id = M3G_CLASS_TEXTURE2D,
+        .name = "Texture2D",
+        .base = &m3g_class_transformable.cls,
+        .size = sizeof(m3g_texture2d),
+        .destroy = texture_destroy,
+        .get_references = texture_references,
+        .duplicate = texture_duplicate,
+        .is_compatible = texture_is_compatible,
+        .apply_animation = texture_apply_animation,
+        /* animate() does not follow the image */
+    },
+    .general_matrix = 1,
 };
 
 m3g_texture2d *m3g_as_texture2d(m3g_object *obj)
@@ -80,7 +83,7 @@ m3g_status m3g_texture2d_create(m3g_image2d *image, m3g_texture2d **out)
     st = check_image(image);
     if (st != M3G_OK)
         return st;
-    t = (m3g_texture2d *)m3g_object_new(&m3g_class_texture2d);
+    t = (m3g_texture2d *)m3g_object_new(&m3g_class_texture2d.cls);
     if (!t)
         return M3G_NO_MEMORY;
     m3g_transformable_init(&t->transformable);

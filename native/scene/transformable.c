@@ -2,13 +2,15 @@
 #include "scene_internal.h"
 #include <math.h>
 
-/* Abstract: Node and Texture2D chain to these entries. */
-const m3g_class m3g_class_transformable = {
-    .id = M3G_CLASS_TRANSFORMABLE,
-    .name = "Transformable",
-    .base = &m3g_class_object3d,
-    .is_compatible = m3g_transformable_is_compatible,
-    .apply_animation = m3g_transformable_apply_animation,
+/* Abstract: the Transformable classes chain to these entries. */
+const m3g_transformable_class m3g_class_transformable = {
+    .cls = {
+        .id = M3G_CLASS_TRANSFORMABLE,
+        .name = "Transformable",
+        .base = &m3g_class_object3d,
+        .is_compatible = m3g_transformable_is_compatible,
+        .apply_animation = m3g_transformable_apply_animation,
+    },
 };
 
 m3g_transformable *m3g_as_transformable(m3g_object *obj)
@@ -187,7 +189,7 @@ m3g_status m3g_transformable_set_transform(m3g_transformable *t, const m3g_trans
         return M3G_OK;
     }
     /* Nodes need an affine M: bottom row (0 0 0 1), i.e. m[3], m[7], m[11], m[15]. */
-    if (m3g_class_is(t->base.cls, M3G_CLASS_NODE) &&
+    if (!m3g_transformable_class_of(t)->general_matrix &&
         (m->m[3] != 0.0f || m->m[7] != 0.0f || m->m[11] != 0.0f || m->m[15] != 1.0f))
         return M3G_INVALID_VALUE;
     t->matrix = *m;

@@ -50,19 +50,22 @@ static m3g_object *world_animated_reference(m3g_object *obj, int index)
                                         : w->background;
 }
 
-const m3g_class m3g_class_world = {
-    .id = M3G_CLASS_WORLD,
-    .name = "World",
-    .base = &m3g_class_group,
-    .size = sizeof(m3g_world),
-    .destroy = world_destroy,
-    .get_references = world_references,
-    .duplicate = world_duplicate,
-    .is_compatible = m3g_node_is_compatible,
-    .apply_animation = m3g_node_apply_animation,
-    .animated_reference_count = world_animated_reference_count,
-    .animated_reference = world_animated_reference,
-    M3G_GROUP_SUBNODE_ENTRIES,
+const m3g_node_class m3g_class_world = {
+    .transformable.cls = {
+        .id = M3G_CLASS_WORLD,
+        .name = "World",
+        .base = &m3g_class_group.transformable.cls,
+        .size = sizeof(m3g_world),
+        .destroy = world_destroy,
+        .get_references = world_references,
+        .duplicate = world_duplicate,
+        .is_compatible = m3g_node_is_compatible,
+        .apply_animation = m3g_node_apply_animation,
+        .animated_reference_count = world_animated_reference_count,
+        .animated_reference = world_animated_reference,
+        M3G_GROUP_SUBNODE_ENTRIES,
+    },
+    .root_only = 1,
 };
 
 static m3g_object *obj_of_world(m3g_world *w)
@@ -80,7 +83,7 @@ m3g_status m3g_world_create(m3g_world **out)
     m3g_world *w;
     if (!out)
         return M3G_NULL_POINTER;
-    w = (m3g_world *)m3g_object_new(&m3g_class_world);
+    w = (m3g_world *)m3g_object_new(&m3g_class_world.transformable.cls);
     *out = w;
     if (!w)
         return M3G_NO_MEMORY;

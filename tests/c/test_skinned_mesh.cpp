@@ -390,6 +390,39 @@ TEST_F(SkinnedMeshTest, DuplicateHasItsOwnSkeletonAndBones) {
     EXPECT_EQ(m3g_group_remove_child(carm, chand), M3G_INVALID_VALUE);
 }
 
+TEST_F(SkinnedMeshTest, DuplicateFindsABoneInsideANestedSkeleton) {
+    // outer skeleton -> holder -> inner SkinnedMesh -> inner skeleton -> deep,
+    // and deep is a bone of the outer mesh: the copy's bone is the copy of
+    // deep, reached through the copy of the inner mesh's skeleton.
+    Skin outer({0, 0, 0});
+    Ref<m3g_group> holder = outer.bone();
+    Skin inner;
+    ASSERT_EQ(m3g_group_add_child(holder, nd(inner.mesh.get())), M3G_OK);
+    Ref<m3g_group> deep = inner.bone();
+    m3g_object_set_user_id(deep.obj(), 9);
+    ASSERT_EQ(m3g_skinned_mesh_add_transform(outer.mesh, nd(deep), 1, 0, 1), M3G_OK);
+    Ref<m3g_object> copy;
+    ASSERT_EQ(m3g_object_duplicate(outer.mesh.obj(), copy.out()), M3G_OK);
+    m3g_skinned_mesh *c = m3g_as_skinned_mesh(copy);
+    ASSERT_NE(c, nullptr);
+    m3g_node *cdeep = M3G_NODE(m3g_object_find(copy.get(), 9));
+    ASSERT_NE(cdeep, nullptr);
+    EXPECT_NE((void *)cdeep, (void *)deep.get());
+    EXPECT_EQ(bone_count_of(c, cdeep), 1);
+    // Every node at rest is at the identity: B = I. Moving the copy's deep
+    // by (0, 0, 5) gives M B = T(0, 0, 5): the copy's vertex follows, the
+    // original's does not.
+    m3g_transformable_set_translation(M3G_TRANSFORMABLE(cdeep), 0, 0, 5);
+    m3g_mesh_vertices v;
+    ASSERT_EQ(m3g_mesh_get_vertices(M3G_MESH(c), M3G_MESH_POSITIONS, &v), M3G_OK);
+    EXPECT_VEC_NEAR(vec(v.positions, 3), 1e-6f, 0, 0, 5);
+    EXPECT_VEC_NEAR(outer.positions(), 1e-6f, 0, 0, 0);
+    // The copy's outer mesh guards its bone inside the copied inner skeleton.
+    m3g_group *cinner_skeleton = m3g_as_group(M3G_OBJECT(m3g_node_get_parent(cdeep)));
+    ASSERT_NE(cinner_skeleton, nullptr);
+    EXPECT_EQ(m3g_group_remove_child(cinner_skeleton, cdeep), M3G_INVALID_VALUE);
+}
+
 TEST_F(SkinnedMeshTest, DuplicateOutOfMemory) {
     Skin s;
     Ref<m3g_group> a = s.bone(), b = s.bone(a);
