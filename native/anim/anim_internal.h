@@ -25,19 +25,41 @@ typedef struct m3g_ks_cursor {
 /* How a segment's quaternions are interpolated (slerp has three regimes). */
 enum { SLERP_LERP = 0, SLERP_ARC = 1, SLERP_OPPOSITE = 2 };
 
+/* The slerp set-up of one segment, from one quaternion to the next. */
+typedef struct m3g_slerp {
+    float theta;   /* SLERP_ARC: the angle between the two (0 otherwise) */
+    float inv_sin; /* SLERP_ARC: 1 / sin theta (0 otherwise) */
+    int mode;      /* SLERP_LERP, SLERP_ARC, SLERP_OPPOSITE */
+} m3g_slerp;
+
 /*
  * Derived cache: one record of floats per valid key, in range order, so that a
  * sample reads two adjacent records (and the times) and nothing else:
- *   [KR_INV_SPAN]            1 / length of the segment starting at the key (0 if empty)
- *   [KR_VALUE .. +C)         the key's value
- *   SPLINE: [+C .. +2C)      outgoing tangent, [+2C .. +3C) incoming tangent
- *   SLERP:  [+C .. +3)       slerp set-up key -> next key (theta, 1/sin theta, mode)
- *   SQUAD:  [+4 .. +8)       inner quaternion a, [+8 .. +12) inner quaternion b,
- *           [+12 .. +15)     set-up key -> next key, [+15 .. +18) set-up a -> next b
+ *   [KR_INV_SPAN]                1 / length of the segment starting at the key (0 if empty)
+ *   [KR_VALUE .. +C)             the key's value
+ *   SPLINE: [KR_TANGENT_OUT(C) .. +C)  outgoing tangent,
+ *           [KR_TANGENT_IN(C) .. +C)   incoming tangent
+ *   SQUAD:  [KR_SQUAD_A .. +4)   inner quaternion a (outgoing),
+ *           [KR_SQUAD_B .. +4)   inner quaternion b (incoming)
+ * SLERP and SQUAD keep the slerp set-ups of each segment beside the records,
+ * in m3g_keyframe_sequence.slerps (KS_SLERP_* per key).
  */
-#define KR_INV_SPAN 0
-#define KR_VALUE 1
-#define KR_SLERP_SIZE 3
+enum {
+    KR_INV_SPAN = 0,
+    KR_VALUE = 1,
+    KR_SLERP_SIZE = KR_VALUE + 4, /* the floats of a SLERP record */
+    KR_SQUAD_A = KR_VALUE + 4,
+    KR_SQUAD_B = KR_SQUAD_A + 4,
+    KR_SQUAD_SIZE = KR_SQUAD_B + 4 /* the floats of a SQUAD record */
+};
+#define KR_TANGENT_OUT(c) (KR_VALUE + (c))
+#define KR_TANGENT_IN(c) (KR_VALUE + 2 * (c))
+
+/* The slerp set-ups of valid key k: slerps[k * slerps_per_key + KS_SLERP_*]. */
+enum {
+    KS_SLERP_KEYS = 0,  /* the key -> the next key (SLERP, SQUAD) */
+    KS_SLERP_INNER = 1  /* inner quaternion a of the key -> b of the next (SQUAD) */
+};
 
 struct m3g_keyframe_sequence {
     m3g_object base;
@@ -59,6 +81,8 @@ struct m3g_keyframe_sequence {
     int32_t *range_times; /* keyframe_count, allocated when needed */
     float *records;       /* keyframe_count * record_stride */
     int record_stride;
+    m3g_slerp *slerps;    /* keyframe_count * slerps_per_key; NULL when 0 */
+    int slerps_per_key;   /* SLERP 1, SQUAD 2, else 0 */
     m3g_ks_cursor cursor;  /* for m3g_keyframe_sequence_sample */
 };
 

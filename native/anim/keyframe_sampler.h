@@ -14,34 +14,40 @@
  * Errors: M3G_INVALID_OPERATION (invalid sequence), M3G_NO_MEMORY. */
 m3g_status m3g_keyframe_sequence_prepare(m3g_keyframe_sequence *ks);
 
+/* The slerp set-ups of valid key k (SLERP, SQUAD). */
+static inline m3g_slerp *ks_slerps(const m3g_keyframe_sequence *ks, int k)
+{
+    return ks->slerps + (size_t)k * (size_t)ks->slerps_per_key;
+}
+
 /* Slerp set-up for a -> b without a shortest-arc flip (the spec lead's
  * behaviour): nearly equal keys are lerped, nearly opposite ones turn
  * through a perpendicular quaternion. */
-static inline void slerp_setup(const float a[4], const float b[4], float setup[KR_SLERP_SIZE])
+static inline void slerp_setup(const float a[4], const float b[4], m3g_slerp *setup)
 {
     float c = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-    setup[0] = 0.0f; /* theta */
-    setup[1] = 0.0f; /* 1 / sin theta */
+    setup->theta = 0.0f;
+    setup->inv_sin = 0.0f;
     if (c > 1.0f - 1e-5f) {
-        setup[2] = SLERP_LERP;
+        setup->mode = SLERP_LERP;
     } else if (c < -1.0f + 1e-5f) {
-        setup[2] = SLERP_OPPOSITE;
+        setup->mode = SLERP_OPPOSITE;
     } else {
-        setup[2] = SLERP_ARC;
-        setup[0] = acosf(c);
-        setup[1] = 1.0f / sinf(setup[0]);
+        setup->mode = SLERP_ARC;
+        setup->theta = acosf(c);
+        setup->inv_sin = 1.0f / sinf(setup->theta);
     }
 }
 
 static inline void slerp_apply(const float a[4], const float b[4], float s,
-                               const float setup[KR_SLERP_SIZE], float out[4])
+                               const m3g_slerp *setup, float out[4])
 {
     float ka, kb;
     int i;
-    if (setup[2] == SLERP_ARC) {
-        ka = sinf((1.0f - s) * setup[0]) * setup[1];
-        kb = sinf(s * setup[0]) * setup[1];
-    } else if (setup[2] == SLERP_LERP) {
+    if (setup->mode == SLERP_ARC) {
+        ka = sinf((1.0f - s) * setup->theta) * setup->inv_sin;
+        kb = sinf(s * setup->theta) * setup->inv_sin;
+    } else if (setup->mode == SLERP_LERP) {
         ka = 1.0f - s;
         kb = s;
     } else {
@@ -59,9 +65,9 @@ static inline void slerp_apply(const float a[4], const float b[4], float s,
 
 static inline void quat_slerp(const float a[4], const float b[4], float s, float out[4])
 {
-    float setup[KR_SLERP_SIZE];
-    slerp_setup(a, b, setup);
-    slerp_apply(a, b, s, setup, out);
+    m3g_slerp setup;
+    slerp_setup(a, b, &setup);
+    slerp_apply(a, b, s, &setup, out);
 }
 
 /* Length of the segment starting at valid key k (wrapping in LOOP mode). */
@@ -236,8 +242,8 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
         break;
     case M3G_SPLINE: {
         const float *a = ri + KR_VALUE, *b = rj + KR_VALUE;
-        const float *t_out = a + c;     /* outgoing tangent of key i */
-        const float *t_in = b + 2 * c;  /* incoming tangent of key j */
+        const float *t_out = ri + KR_TANGENT_OUT(c); /* outgoing tangent of key i */
+        const float *t_in = rj + KR_TANGENT_IN(c);   /* incoming tangent of key j */
         float s2 = s * s, s3 = s2 * s;
         float h00 = 2 * s3 - 3 * s2 + 1, h01 = -2 * s3 + 3 * s2;
         float h10 = s3 - 2 * s2 + s, h11 = s3 - s2;
@@ -248,15 +254,15 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
     }
     case M3G_SLERP: {
         float q[4];
-        slerp_apply(ri + KR_VALUE, rj + KR_VALUE, s, ri + KR_VALUE + 4, q);
+        slerp_apply(ri + KR_VALUE, rj + KR_VALUE, s, ks_slerps(ks, i) + KS_SLERP_KEYS, q);
         add_scaled(acc, q, weight, 4);
         break;
     }
     case M3G_SQUAD: {
-        const float *setup = ri + KR_VALUE + 12;
+        const m3g_slerp *setup = ks_slerps(ks, i);
         float q1[4], q2[4], q[4];
-        slerp_apply(ri + KR_VALUE, rj + KR_VALUE, s, setup, q1);
-        slerp_apply(ri + KR_VALUE + 4, rj + KR_VALUE + 8, s, setup + KR_SLERP_SIZE, q2);
+        slerp_apply(ri + KR_VALUE, rj + KR_VALUE, s, setup + KS_SLERP_KEYS, q1);
+        slerp_apply(ri + KR_SQUAD_A, rj + KR_SQUAD_B, s, setup + KS_SLERP_INNER, q2);
         quat_slerp(q1, q2, 2.0f * s * (1.0f - s), q);
         add_scaled(acc, q, weight, 4);
         break;

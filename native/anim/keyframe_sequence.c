@@ -5,6 +5,7 @@
  */
 #include "keyframe_sampler.h"
 
+#include <cglm/quat.h>
 #include <limits.h>
 #include <stdint.h>
 
@@ -21,22 +22,30 @@ static int64_t record_stride(int interpolation, int c)
 {
     switch (interpolation) {
     case M3G_SPLINE: return KR_VALUE + 3 * (int64_t)c;
-    case M3G_SLERP: return KR_VALUE + 4 + KR_SLERP_SIZE;
-    case M3G_SQUAD: return KR_VALUE + 4 + 8 + 2 * KR_SLERP_SIZE;
+    case M3G_SLERP: return KR_SLERP_SIZE;
+    case M3G_SQUAD: return KR_SQUAD_SIZE;
     default: return KR_VALUE + (int64_t)c;
     }
+}
+
+/* Slerp set-ups per valid key (KS_SLERP_*). */
+static int slerps_per_key(int interpolation)
+{
+    return interpolation == M3G_SQUAD ? 2 : interpolation == M3G_SLERP ? 1 : 0;
 }
 
 /* Whether every block a sequence of these counts may own (times, values, and
  * the range-order times and records prepare builds) fits, in total, in one
  * addressable object: a cheap refusal before any allocation, which also keeps
  * every later size product (size_t, 32 bits on ARM) from overflowing. */
-static int fits_address_space(int keyframe_count, int component_count, int64_t stride)
+static int fits_address_space(int keyframe_count, int component_count, int interpolation)
 {
+    int64_t stride = record_stride(interpolation, component_count);
     uint64_t per_key;
     if (stride > INT_MAX)
         return 0;
-    per_key = 2 * sizeof(int32_t) + ((uint64_t)component_count + (uint64_t)stride) * sizeof(float);
+    per_key = 2 * sizeof(int32_t) + ((uint64_t)component_count + (uint64_t)stride) * sizeof(float) +
+              (uint64_t)slerps_per_key(interpolation) * sizeof(m3g_slerp);
     return (uint64_t)keyframe_count <= (uint64_t)PTRDIFF_MAX / per_key;
 }
 
@@ -64,6 +73,11 @@ static size_t record_floats(const m3g_keyframe_sequence *ks)
     return (size_t)ks->keyframe_count * (size_t)ks->record_stride;
 }
 
+static size_t slerp_count(const m3g_keyframe_sequence *ks)
+{
+    return (size_t)ks->keyframe_count * (size_t)ks->slerps_per_key;
+}
+
 static void ks_destroy(m3g_object *obj)
 {
     m3g_keyframe_sequence *ks = (m3g_keyframe_sequence *)obj;
@@ -72,6 +86,7 @@ static void ks_destroy(m3g_object *obj)
     m3g_free_array(ks->values, value_floats(ks), sizeof(float));
     m3g_free_array(ks->range_times, n, sizeof(int32_t));
     m3g_free_array(ks->records, record_floats(ks), sizeof(float));
+    m3g_free_array(ks->slerps, slerp_count(ks), sizeof *ks->slerps);
 }
 
 static m3g_status ks_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
@@ -82,6 +97,7 @@ static m3g_status ks_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
     /* Caches are rebuilt on first use; only the keyframes are copied. */
     dst->range_times = NULL;
     dst->records = NULL;
+    dst->slerps = NULL;
     dst->state = KS_DIRTY;
     memset(&dst->cursor, 0, sizeof dst->cursor);
     if (alloc_keyframes(dst) != M3G_OK)
@@ -119,8 +135,7 @@ m3g_status m3g_keyframe_sequence_create(int keyframe_count, int component_count,
         return M3G_INVALID_VALUE;
     if ((interpolation == M3G_SLERP || interpolation == M3G_SQUAD) && component_count != 4)
         return M3G_INVALID_VALUE;
-    if (!fits_address_space(keyframe_count, component_count,
-                            record_stride(interpolation, component_count)))
+    if (!fits_address_space(keyframe_count, component_count, interpolation))
         return M3G_NO_MEMORY;
 
     ks = (m3g_keyframe_sequence *)m3g_object_new(&m3g_class_keyframe_sequence);
@@ -131,6 +146,7 @@ m3g_status m3g_keyframe_sequence_create(int keyframe_count, int component_count,
     ks->interpolation = interpolation;
     ks->repeat_mode = M3G_CONSTANT;
     ks->record_stride = (int)record_stride(interpolation, component_count);
+    ks->slerps_per_key = slerps_per_key(interpolation);
     ks->first = 0;
     ks->last = keyframe_count - 1;
     if (alloc_keyframes(ks) != M3G_OK) {
@@ -235,16 +251,6 @@ int m3g_keyframe_sequence_get_repeat_mode(const m3g_keyframe_sequence *ks)
 
 /* --- quaternion helpers (x, y, z, w) ---------------------------------------- */
 
-static void quat_mul(const float a[4], const float b[4], float out[4])
-{
-    float r[4];
-    r[0] = a[3] * b[0] + a[0] * b[3] + a[1] * b[2] - a[2] * b[1];
-    r[1] = a[3] * b[1] - a[0] * b[2] + a[1] * b[3] + a[2] * b[0];
-    r[2] = a[3] * b[2] + a[0] * b[1] - a[1] * b[0] + a[2] * b[3];
-    r[3] = a[3] * b[3] - a[0] * b[0] - a[1] * b[1] - a[2] * b[2];
-    memcpy(out, r, sizeof r);
-}
-
 /* log(q) of a unit quaternion: (atan2(|v|, w) / |v|) v, as a 3-vector. */
 static void quat_log(const float q[4], float out[3])
 {
@@ -269,9 +275,9 @@ static void quat_exp(const float u[3], float out[4])
 /* L(a, b) = log(a^-1 b) for unit quaternions. */
 static void quat_log_diff(const float a[4], const float b[4], float out[3])
 {
-    float inv[4] = {-a[0], -a[1], -a[2], a[3]};
-    float d[4];
-    quat_mul(inv, b, d);
+    /* copies: cglm takes non-const operands (it writes only dest) */
+    versor inv = {-a[0], -a[1], -a[2], a[3]}, bv = {b[0], b[1], b[2], b[3]}, d;
+    glm_quat_mul(inv, bv, d);
     quat_log(d, out);
 }
 
@@ -315,8 +321,8 @@ static void build_spline_tangents(m3g_keyframe_sequence *ks)
     for (k = 0; k < n; k++) {
         const float *prev = record(ks, k == 0 ? n - 1 : k - 1) + KR_VALUE;
         const float *next = record(ks, k == n - 1 ? 0 : k + 1) + KR_VALUE;
-        float *t_out = record(ks, k) + KR_VALUE + c;
-        float *t_in = t_out + c;
+        float *t_out = record(ks, k) + KR_TANGENT_OUT(c);
+        float *t_in = record(ks, k) + KR_TANGENT_IN(c);
         float f_in, f_out;
         tangent_factors(ks, k, &f_in, &f_out);
         for (i = 0; i < c; i++) {
@@ -334,12 +340,13 @@ static void build_squad_quats(m3g_keyframe_sequence *ks)
     int loop = ks->repeat_mode == M3G_LOOP;
     for (k = 0; k < n; k++) {
         float *rec = record(ks, k);
-        const float *q = rec + KR_VALUE;
+        float *q = rec + KR_VALUE;
         const float *prev = record(ks, k == 0 ? n - 1 : k - 1) + KR_VALUE;
         const float *next = record(ks, k == n - 1 ? 0 : k + 1) + KR_VALUE;
-        float *a = rec + KR_VALUE + 4;
-        float *b = a + 4;
-        float l_next[3] = {0, 0, 0}, l_prev[3] = {0, 0, 0}, centre[3], u[3], e[4];
+        float *a = rec + KR_SQUAD_A;
+        float *b = rec + KR_SQUAD_B;
+        float l_next[3] = {0, 0, 0}, l_prev[3] = {0, 0, 0}, centre[3], u[3];
+        versor e;
         float f_in, f_out;
         int has_next = loop || k < n - 1;
         int has_prev = loop || k > 0;
@@ -353,11 +360,11 @@ static void build_squad_quats(m3g_keyframe_sequence *ks)
         for (i = 0; i < 3; i++)
             u[i] = 0.5f * (f_out * centre[i] - l_next[i]);
         quat_exp(u, e);
-        quat_mul(q, e, a);
+        glm_quat_mul(q, e, a);
         for (i = 0; i < 3; i++)
             u[i] = 0.5f * (l_prev[i] - f_in * centre[i]);
         quat_exp(u, e);
-        quat_mul(q, e, b);
+        glm_quat_mul(q, e, b);
     }
 }
 
@@ -370,13 +377,10 @@ static void build_segments(m3g_keyframe_sequence *ks)
         float *next = record(ks, k + 1 < n ? k + 1 : 0);
         int64_t span = segment_length(ks, k);
         rec[KR_INV_SPAN] = span > 0 ? (float)(1.0 / (double)span) : 0.0f;
-        if (ks->interpolation == M3G_SLERP) {
-            slerp_setup(rec + KR_VALUE, next + KR_VALUE, rec + KR_VALUE + 4);
-        } else if (ks->interpolation == M3G_SQUAD) {
-            float *setup = rec + KR_VALUE + 12;
-            slerp_setup(rec + KR_VALUE, next + KR_VALUE, setup);
-            slerp_setup(rec + KR_VALUE + 4, next + KR_VALUE + 8, setup + KR_SLERP_SIZE);
-        }
+        if (ks->interpolation == M3G_SLERP || ks->interpolation == M3G_SQUAD)
+            slerp_setup(rec + KR_VALUE, next + KR_VALUE, ks_slerps(ks, k) + KS_SLERP_KEYS);
+        if (ks->interpolation == M3G_SQUAD)
+            slerp_setup(rec + KR_SQUAD_A, next + KR_SQUAD_B, ks_slerps(ks, k) + KS_SLERP_INNER);
     }
 }
 
@@ -412,6 +416,11 @@ m3g_status m3g_keyframe_sequence_prepare(m3g_keyframe_sequence *ks)
     if (!ks->records) {
         ks->records = (float *)m3g_alloc_array(record_floats(ks), sizeof(float));
         if (!ks->records)
+            return M3G_NO_MEMORY;
+    }
+    if (ks->slerps_per_key && !ks->slerps) {
+        ks->slerps = (m3g_slerp *)m3g_alloc_array(slerp_count(ks), sizeof *ks->slerps);
+        if (!ks->slerps)
             return M3G_NO_MEMORY;
     }
     if (ks->first == 0 && ks->last == n - 1) {

@@ -1254,6 +1254,37 @@ TEST_F(KeyframeSequenceTest, OutOfMemoryWhileSamplingThenRecovers) {
     EXPECT_GT(failed_allocations(), failed_before);
 }
 
+TEST_F(KeyframeSequenceTest, OutOfMemoryWhileBuildingQuaternionCachesThenRecovers) {
+    // Keys qz(0) at 0 and qz(90) at 20 (CONSTANT, duration 40), sampled at
+    // t = 5: s = 5/20 = 0.25. SLERP: qz(0.25 * 90) = qz(22.5). SQUAD (§1.5):
+    // with both ends open the tangent factors are 0, so the inner quaternions
+    // are a0 = q0 exp(-L/2) = qz(-45), b1 = q1 exp(L/2) = qz(135) (L =
+    // log(q0^-1 q1) = (0, 0, pi/4)); slerp(q0, q1, s) = qz(22.5),
+    // slerp(a0, b1, s) = qz(-45 + 0.25 * 180) = qz(0), and
+    // slerp(qz(22.5), qz(0), 2 s (1 - s) = 0.375) = qz(22.5 - 0.375 * 22.5)
+    // = qz(14.0625). Whatever allocation fails while the caches are built,
+    // the sample reports M3G_OK or M3G_NO_MEMORY and the next one is right.
+    const long failed_before = failed_allocations();
+    for (long n = 0; n < 20; ++n) {
+        SCOPED_TRACE(n);
+        for (int interp : {M3G_SLERP, M3G_SQUAD}) {
+            Ref<m3g_keyframe_sequence> ks = make_seq(2, 4, interp);
+            std::vector<float> q0 = qz(0), q1 = qz(90);
+            ASSERT_EQ(m3g_keyframe_sequence_set_keyframe(ks, 0, 0, q0.data(), 4), M3G_OK);
+            ASSERT_EQ(m3g_keyframe_sequence_set_keyframe(ks, 1, 20, q1.data(), 4), M3G_OK);
+            ASSERT_EQ(m3g_keyframe_sequence_set_duration(ks, 40), M3G_OK);
+            float out[4];
+            fail_allocation_after(n);
+            m3g_status st = m3g_keyframe_sequence_sample(ks, 5, out, 4, nullptr);
+            stop_failing_allocations();
+            EXPECT_TRUE(st == M3G_OK || st == M3G_NO_MEMORY) << st;
+            expect_quat(sample(ks, 5), qz(interp == M3G_SLERP ? 22.5 : 14.0625), 1e-5f,
+                        interp == M3G_SLERP ? "SLERP" : "SQUAD");
+        }
+    }
+    EXPECT_GT(failed_allocations(), failed_before);
+}
+
 } // namespace
 
 /* ---- segment search over many keys -------------------------------------------- */
