@@ -190,16 +190,67 @@ TEST_F(AlignmentTest, AligningToAnAncestorDoesNotLeak) {
     EXPECT_EQ(m3g_object_get_ref_count(w.obj()), 1);
 }
 
+/* Records the user objects released, i.e. the destructions of the objects
+ * that carry one, while it is installed. */
+class ReleaseLog {
+public:
+    ReleaseLog() {
+        m3g_user_object_hooks h = {nullptr, &ReleaseLog::release, this};
+        m3g_set_user_object_hooks(&h);
+    }
+    ~ReleaseLog() { m3g_set_user_object_hooks(nullptr); }
+    int count(const void *user) const {
+        int n = 0;
+        for (const void *u : released_) n += u == user;
+        return n;
+    }
+
+private:
+    static void release(void *user, void *ctx) {
+        static_cast<ReleaseLog *>(ctx)->released_.push_back(user);
+    }
+    std::vector<const void *> released_;
+};
+
 TEST_F(AlignmentTest, WorldAndItsChildrenDestroyedTogether) {
+    // w holds a, b and c; a and b align to each other, b and c to w too. The
+    // last reference to w goes: w, a and b die in that one call, one after
+    // the other, each clearing the slots aimed at it. c, kept by the test,
+    // is left with no parent and no alignment reference, and nothing of w,
+    // a or b stays allocated.
+    ReleaseLog log;
+    static int tok_w, tok_a, tok_b, tok_c;
+    Ref<m3g_group> c = make_group();
+    const long c_blocks = live_blocks();
+    m3g_object_set_user_object(c.obj(), &tok_c);
     Ref<m3g_world> w = make_world();
+    m3g_object_set_user_object(w.obj(), &tok_w);
     {
         Ref<m3g_group> a = make_group(), b = make_group();
+        m3g_object_set_user_object(a.obj(), &tok_a);
+        m3g_object_set_user_object(b.obj(), &tok_b);
         add(w, a);
         add(w, b);
+        add(w, c);
         ASSERT_EQ(m3g_node_set_alignment(nd(a), nd(b), M3G_ORIGIN, nullptr, M3G_NONE), M3G_OK);
         ASSERT_EQ(m3g_node_set_alignment(nd(b), nd(a), M3G_ORIGIN, nd(w), M3G_Y_AXIS), M3G_OK);
+        ASSERT_EQ(m3g_node_set_alignment(nd(c), nd(a), M3G_X_AXIS, nd(w), M3G_Z_AXIS), M3G_OK);
     }
-    w.reset(); // ASan: no use of a freed slot while the children go one by one
+    EXPECT_EQ(log.count(&tok_a), 0); // the world still holds a and b
+    w.reset();
+    EXPECT_EQ(log.count(&tok_w), 1);
+    EXPECT_EQ(log.count(&tok_a), 1);
+    EXPECT_EQ(log.count(&tok_b), 1);
+    EXPECT_EQ(log.count(&tok_c), 0);
+    EXPECT_EQ(live_blocks(), c_blocks) << "a block of w, a or b is still allocated";
+    EXPECT_EQ(m3g_node_get_parent(nd(c)), nullptr);
+    EXPECT_EQ(reference(nd(c), M3G_Z_AXIS), nullptr);
+    EXPECT_EQ(target(nd(c), M3G_Z_AXIS), M3G_NONE);
+    EXPECT_EQ(reference(nd(c), M3G_Y_AXIS), nullptr);
+    EXPECT_EQ(target(nd(c), M3G_Y_AXIS), M3G_NONE);
+    c.reset();
+    EXPECT_EQ(log.count(&tok_c), 1);
+    EXPECT_EQ(live_blocks(), 0);
 }
 
 /* ---- align: Z axis ---------------------------------------------------------- */
