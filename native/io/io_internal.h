@@ -1,44 +1,10 @@
-/* io_internal.h - shared between the loader's and the writer's files (not installed). */
+/* io_internal.h - what the io files call across each other (not installed);
+ * the file format itself is in format.h. */
 #ifndef M3G_IO_INTERNAL_H
 #define M3G_IO_INTERNAL_H
 
-#include "core/m3g_internal.h"
+#include "format.h"
 #include <m3g/loader.h>
-
-/* ---- the .m3g format (semantics section 8), stated once for both sides ---- */
-
-/* The 12-byte file identifier: "\xABJSR184\xBB\r\n\x1A\n" (8.2). */
-extern const uint8_t m3g_io_file_identifier[12];
-
-/* Object types beyond the class ids (concrete class ids are their types, 8.3). */
-#define M3G_IO_TYPE_HEADER 0
-#define M3G_IO_TYPE_EXTERNAL_REFERENCE 255
-
-/* Section CompressionScheme values. */
-#define M3G_IO_SCHEME_NONE 0
-#define M3G_IO_SCHEME_ZLIB 1
-
-/* Bytes of a section besides its objects: scheme, two lengths, checksum. */
-#define M3G_IO_SECTION_OVERHEAD 13
-
-/* The only file format version (8.4 Header; ambiguity 5). */
-#define M3G_IO_VERSION_MAJOR 1
-#define M3G_IO_VERSION_MINOR 0
-
-/* Java class name of a class id ("?" for none). */
-const char *m3g_io_class_name(m3g_class_id id);
-
-/* 1 when the bits of a Float32 are allowed in a file: normal or +0 (8.1). */
-static inline int m3g_io_float_bits_ok(uint32_t u)
-{
-    uint32_t e = (u >> 23) & 0xFF;
-    return e != 0xFF && (e != 0 || u == 0);
-}
-
-/* zlib allocation hooks routed to m3g_alloc (so the allocator hooks and the
- * out-of-memory tests see zlib's blocks). opaque is unused. */
-void *m3g_io_zalloc(void *opaque, unsigned items, unsigned size);
-void m3g_io_zfree(void *opaque, void *p);
 
 /* ---- loading ---------------------------------------------------------- */
 

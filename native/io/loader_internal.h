@@ -1,0 +1,179 @@
+/*
+ * loader_internal.h - the loader's state and the calls between its files
+ * (not installed): reader.c (failures, allocation budget, byte reader),
+ * load_objects.c (one reader per object type), references.c (external
+ * references), loader.c (sections and entry points).
+ */
+#ifndef M3G_IO_LOADER_INTERNAL_H
+#define M3G_IO_LOADER_INTERNAL_H
+
+#include "io_internal.h"
+
+/* The fuzz build (tests/fuzz) takes a wrong Adler-32 or TotalFileSize, so
+ * that mutated inputs reach the object parsers instead of stopping at the
+ * checksum. Never in a library that reads real files. */
+#ifdef FUZZING_BUILD_MODE_UNSAFE_FOR_PRODUCTION
+#define M3G_IO_FUZZING 1
+#else
+#define M3G_IO_FUZZING 0
+#endif
+
+/* ---- state ----------------------------------------------------------------- */
+
+typedef struct param_set {
+    m3g_object *obj; /* one reference */
+    uint32_t count;
+    uint32_t *ids;
+    uint32_t *lengths;
+    uint8_t **data;
+} param_set;
+
+typedef struct cache_entry {
+    char *uri; /* normalised (see references.c), NUL-terminated */
+    size_t uri_size; /* strlen(uri) */
+    size_t uri_cap; /* bytes allocated for uri */
+    m3g_object *obj; /* one reference */
+} cache_entry;
+
+/* One load, shared by the top file and the files it references. */
+typedef struct shared_state {
+    const m3g_loader_options *opts;
+    size_t used;
+    size_t limit;
+    int max_depth;
+    cache_entry *cache;
+    int cache_count, cache_cap;
+    const char *stack[64]; /* normalised URIs being loaded (borrowed); [0] may be
+                            * the top file's own name (m3g_io_load_named) */
+    int stack_count;
+    param_set *params;
+    int param_count, param_cap;
+    char *err;
+    size_t err_size;
+    int err_set;
+    /* Status of the first failure (set with its message): M3G_IO for a bad
+     * or refused file, M3G_NO_MEMORY when the allocator failed. */
+    m3g_status status;
+    const char *resolve_why; /* the resolver's reason for a failure, or NULL */
+} shared_state;
+
+typedef struct entry {
+    m3g_object *obj; /* one reference; NULL for the header */
+    int referenced;
+    int external; /* from an ExternalReference: may share obj with another entry */
+} entry;
+
+/* One file being read. */
+typedef struct file_ctx {
+    shared_state *sh;
+    const char *uri; /* NULL: the top-level data */
+    int depth;
+    entry *objs;
+    int count, cap;
+    int section;
+    int object_index; /* index the current object gets */
+    const char *type_name;
+    int header_seen;
+} file_ctx;
+
+/* The data of the object being read. */
+typedef struct rd {
+    const uint8_t *p;
+    size_t n;
+    size_t pos;
+} rd;
+
+/* ---- failures (reader.c) -----------------------------------------------------
+ *
+ * Every failure goes through these, which keep the first failure's message
+ * (placed by file, section, object and field) and status (sh->status). The
+ * readers only pass "failed" up (a nonzero status, mostly M3G_IO);
+ * m3g_loader_load returns the recorded status, so an allocator failure
+ * anywhere, also in a nested file, ends the load with M3G_NO_MEMORY and
+ * everything else with M3G_IO. Each returns the status it recorded.
+ */
+
+/* The file is bad or refused: M3G_IO. */
+m3g_status m3g_rd_fail(file_ctx *fc, const char *field, const char *fmt, ...)
+    __attribute__((format(printf, 3, 4)));
+/* A failure with a given status (M3G_IO or M3G_NO_MEMORY). */
+m3g_status m3g_rd_fail_status(file_ctx *fc, m3g_status st, const char *field, const char *fmt,
+                              ...) __attribute__((format(printf, 4, 5)));
+/* The allocator failed (not the file): M3G_NO_MEMORY, "out of memory while <what>". */
+m3g_status m3g_rd_fail_mem(file_ctx *fc, const char *field, const char *what);
+/* A create call or setter refused a value from the file, or ran out of memory. */
+m3g_status m3g_rd_refused(file_ctx *fc, m3g_status st, const char *field);
+/* Charges the allocation budget before an allocation the file asks for. */
+m3g_status m3g_rd_charge(file_ctx *fc, const char *field, size_t bytes);
+
+/* Inside an object reader with a `fail:` label: a step that failed (and said
+ * why), and a create call or setter whose refusal fails the load. */
+#define TRY(x)                                                                             \
+    do {                                                                                   \
+        m3g_status try_st_ = (x);                                                          \
+        if (try_st_ != M3G_OK)                                                             \
+            goto fail;                                                                     \
+    } while (0)
+#define SET(x, field)                                                                      \
+    do {                                                                                   \
+        m3g_status set_st_ = (x);                                                          \
+        if (set_st_ != M3G_OK) {                                                           \
+            m3g_rd_refused(fc, set_st_, field);                                            \
+            goto fail;                                                                     \
+        }                                                                                  \
+    } while (0)
+
+/* ---- the byte reader (reader.c) ------------------------------------------------
+ *
+ * Each reads one field of the basic types (8.1) at r->pos, checked (bytes
+ * left, booleans 0/1, floats normal or +0), and fails naming `field`.
+ */
+
+static inline size_t m3g_rd_left(const rd *r)
+{
+    return r->n - r->pos;
+}
+
+m3g_status m3g_rd_need(file_ctx *fc, rd *r, const char *field, size_t bytes);
+/* count elements of at least `each` bytes still fit in the object data */
+m3g_status m3g_rd_need_count(file_ctx *fc, rd *r, const char *field, uint32_t count, size_t each);
+m3g_status m3g_rd_u8(file_ctx *fc, rd *r, const char *field, uint8_t *out);
+m3g_status m3g_rd_u16(file_ctx *fc, rd *r, const char *field, uint16_t *out);
+m3g_status m3g_rd_u32(file_ctx *fc, rd *r, const char *field, uint32_t *out);
+m3g_status m3g_rd_i32(file_ctx *fc, rd *r, const char *field, int32_t *out);
+m3g_status m3g_rd_f32(file_ctx *fc, rd *r, const char *field, float *out);
+m3g_status m3g_rd_floats(file_ctx *fc, rd *r, const char *field, float *out, int n);
+m3g_status m3g_rd_bool(file_ctx *fc, rd *r, const char *field, int *out);
+/* ColorRGB -> 0x00RRGGBB; ColorRGBA -> 0xAARRGGBB */
+m3g_status m3g_rd_rgb(file_ctx *fc, rd *r, const char *field, uint32_t *out);
+m3g_status m3g_rd_rgba(file_ctx *fc, rd *r, const char *field, uint32_t *out);
+/* Null-terminated string inside the object data; *out points into it. */
+m3g_status m3g_rd_string(file_ctx *fc, rd *r, const char *field, const char **out, size_t *len);
+/* ObjectIndex of an earlier object of class `want` (0 = null when allowed).
+ * `weak`: the referrer will not hold a counted reference (Node alignment),
+ * so the target stays a root unless something else references it; else it
+ * would be released at the end of the load and the reference cleared. */
+m3g_status m3g_rd_ref_as(file_ctx *fc, rd *r, const char *field, m3g_class_id want,
+                         int allow_null, int weak, m3g_object **out);
+m3g_status m3g_rd_ref(file_ctx *fc, rd *r, const char *field, m3g_class_id want,
+                      int allow_null, m3g_object **out);
+
+/* ---- across the loader's files --------------------------------------------------- */
+
+/* Reads one object of scene type `type` (1 .. M3G_IO_LAST_SCENE_TYPE) from r
+ * into *out (a new reference), or fails (load_objects.c). */
+m3g_status m3g_io_read_object(file_ctx *fc, rd *r, unsigned type, m3g_object **out);
+
+/* Reads an ExternalReference and loads (or takes from the cache) what it
+ * names into *out, a new reference (references.c). */
+m3g_status m3g_io_read_external(file_ctx *fc, rd *r, m3g_object **out);
+/* Releases the cache of referenced files. */
+void m3g_io_free_cache(shared_state *sh);
+
+/* Loads a whole .m3g or PNG file at `depth` (0: the top file); uri is its
+ * normalised URI (NULL for the top file). *roots gets the objects nothing
+ * in the file references (loader.c). */
+m3g_status m3g_io_load_data(shared_state *sh, const uint8_t *data, size_t size, const char *uri,
+                            int depth, m3g_object ***roots, int *root_count);
+
+#endif
