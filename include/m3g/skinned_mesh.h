@@ -45,6 +45,11 @@ M3G_API m3g_status m3g_skinned_mesh_create(m3g_vertex_buffer *vb,
                                            m3g_appearance *const *appearances,
                                            int appearance_count, m3g_group *skeleton,
                                            m3g_skinned_mesh **out);
+/* The most distinct bones one SkinnedMesh takes (bones are numbered in 16
+ * bits): m3g_skinned_mesh_add_transform of a further bone fails with
+ * M3G_NO_MEMORY. */
+#define M3G_SKINNED_MESH_MAX_BONES 65535
+
 /* NULL when obj is not a SkinnedMesh. */
 M3G_API m3g_skinned_mesh *m3g_as_skinned_mesh(m3g_object *obj);
 
@@ -60,7 +65,7 @@ M3G_API m3g_group *m3g_skinned_mesh_get_skeleton(const m3g_skinned_mesh *sm);
  * 0, or vertex_count <= 0); M3G_INVALID_INDEX (first_vertex < 0, or
  * first_vertex + vertex_count > 65535); M3G_ARITHMETIC (first use of a bone
  * whose transform to the mesh is singular, so B does not exist);
- * M3G_NO_MEMORY (also past 65535 distinct bones).
+ * M3G_NO_MEMORY (also for a new bone past M3G_SKINNED_MESH_MAX_BONES).
  */
 M3G_API m3g_status m3g_skinned_mesh_add_transform(m3g_skinned_mesh *sm, m3g_node *bone,
                                                   int weight, int first_vertex,

@@ -34,19 +34,19 @@ static m3g_status rd_header(file_ctx *fc, rd *r, size_t file_size)
     return M3G_OK;
 }
 
-static m3g_status add_entry(file_ctx *fc, m3g_object *obj)
+static m3g_status add_entry(file_ctx *fc, m3g_object *obj, int external)
 {
-    entry *ne = m3g_array_grow(fc->objs, &fc->cap, fc->count, sizeof *ne);
+    entry *e, *ne = m3g_array_grow(fc->objs, &fc->cap, fc->count, sizeof *ne);
     if (!ne) {
         if (obj)
             m3g_object_unref(obj);
         return m3g_rd_fail_mem(fc, NULL, "adding the object to the object table");
     }
     fc->objs = ne;
-    fc->objs[fc->count].obj = obj;
-    fc->objs[fc->count].referenced = 0;
-    fc->objs[fc->count].external = 0;
-    fc->count++;
+    e = &fc->objs[fc->count++];
+    memset(e, 0, sizeof *e);
+    e->obj = obj;
+    e->external = (uint8_t)external;
     return M3G_OK;
 }
 
@@ -95,9 +95,8 @@ static m3g_status rd_objects(file_ctx *fc, const uint8_t *p, size_t n, size_t fi
         }
         if (type == M3G_IO_TYPE_HEADER)
             fc->header_seen = 1;
-        if (add_entry(fc, obj))
+        if (add_entry(fc, obj, type == M3G_IO_TYPE_EXTERNAL_REFERENCE))
             return M3G_IO;
-        fc->objs[fc->count - 1].external = type == M3G_IO_TYPE_EXTERNAL_REFERENCE;
         in_section++;
         pos += M3G_IO_OBJECT_HEAD + (size_t)len;
     }

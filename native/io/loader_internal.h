@@ -59,8 +59,9 @@ typedef struct shared_state {
 
 typedef struct entry {
     m3g_object *obj; /* one reference; NULL for the header */
-    int referenced;
-    int external; /* from an ExternalReference: may share obj with another entry */
+    uint8_t referenced;
+    uint8_t external; /* from an ExternalReference: may share obj with another entry */
+    int bone_of;      /* object index of the SkinnedMesh that last took obj as a bone */
 } entry;
 
 /* One file being read. */
@@ -106,23 +107,6 @@ m3g_status m3g_rd_refused(file_ctx *fc, m3g_status st, const char *field);
 /* Charges the allocation budget before an allocation the file asks for. */
 m3g_status m3g_rd_charge(file_ctx *fc, const char *field, size_t bytes);
 
-/* Inside an object reader with a `fail:` label: a step that failed (and said
- * why), and a create call or setter whose refusal fails the load. */
-#define TRY(x)                                                                             \
-    do {                                                                                   \
-        m3g_status try_st_ = (x);                                                          \
-        if (try_st_ != M3G_OK)                                                             \
-            goto fail;                                                                     \
-    } while (0)
-#define SET(x, field)                                                                      \
-    do {                                                                                   \
-        m3g_status set_st_ = (x);                                                          \
-        if (set_st_ != M3G_OK) {                                                           \
-            m3g_rd_refused(fc, set_st_, field);                                            \
-            goto fail;                                                                     \
-        }                                                                                  \
-    } while (0)
-
 /* ---- the byte reader (reader.c) ------------------------------------------------
  *
  * Each reads one field of the basic types (8.1) at r->pos, checked (bytes
@@ -149,14 +133,19 @@ m3g_status m3g_rd_rgb(file_ctx *fc, rd *r, const char *field, uint32_t *out);
 m3g_status m3g_rd_rgba(file_ctx *fc, rd *r, const char *field, uint32_t *out);
 /* Null-terminated string inside the object data; *out points into it. */
 m3g_status m3g_rd_string(file_ctx *fc, rd *r, const char *field, const char **out, size_t *len);
-/* ObjectIndex of an earlier object of class `want` (0 = null when allowed).
- * `weak`: the referrer will not hold a counted reference (Node alignment),
- * so the target stays a root unless something else references it; else it
- * would be released at the end of the load and the reference cleared. */
-m3g_status m3g_rd_ref_as(file_ctx *fc, rd *r, const char *field, m3g_class_id want,
-                         int allow_null, int weak, m3g_object **out);
+/* ObjectIndex of an earlier object of class `want` (0 = null when allowed):
+ * its entry in the object table (NULL for null). `weak`: the referrer will
+ * not hold a counted reference (Node alignment), so the target stays a root
+ * unless something else references it; else it would be released at the
+ * end of the load and the reference cleared. */
+m3g_status m3g_rd_ref_entry(file_ctx *fc, rd *r, const char *field, m3g_class_id want,
+                            int allow_null, int weak, entry **out);
+/* The same, giving the object (NULL for null). */
 m3g_status m3g_rd_ref(file_ctx *fc, rd *r, const char *field, m3g_class_id want,
                       int allow_null, m3g_object **out);
+/* A weak reference that may be null. */
+m3g_status m3g_rd_weak_ref(file_ctx *fc, rd *r, const char *field, m3g_class_id want,
+                           m3g_object **out);
 
 /* ---- across the loader's files --------------------------------------------------- */
 

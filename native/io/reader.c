@@ -195,15 +195,15 @@ m3g_status m3g_rd_string(file_ctx *fc, rd *r, const char *field, const char **ou
     return M3G_OK;
 }
 
-m3g_status m3g_rd_ref_as(file_ctx *fc, rd *r, const char *field, m3g_class_id want,
-                         int allow_null, int weak, m3g_object **out)
+m3g_status m3g_rd_ref_entry(file_ctx *fc, rd *r, const char *field, m3g_class_id want,
+                            int allow_null, int weak, entry **out)
 {
     uint32_t idx;
     entry *e;
     if (m3g_rd_u32(fc, r, field, &idx))
         return M3G_IO;
     *out = NULL;
-    if (idx == 0) {
+    if (idx == M3G_IO_NULL_INDEX) {
         if (!allow_null)
             return m3g_rd_fail(fc, field, "null reference where an object is required");
         return M3G_OK;
@@ -221,13 +221,27 @@ m3g_status m3g_rd_ref_as(file_ctx *fc, rd *r, const char *field, m3g_class_id wa
                            m3g_io_class_name(want));
     if (!weak)
         e->referenced = 1;
-    *out = e->obj;
+    *out = e;
     return M3G_OK;
+}
+
+static m3g_status ref_object(file_ctx *fc, rd *r, const char *field, m3g_class_id want,
+                             int allow_null, int weak, m3g_object **out)
+{
+    entry *e = NULL;
+    m3g_status st = m3g_rd_ref_entry(fc, r, field, want, allow_null, weak, &e);
+    *out = e ? e->obj : NULL;
+    return st;
 }
 
 m3g_status m3g_rd_ref(file_ctx *fc, rd *r, const char *field, m3g_class_id want, int allow_null,
                       m3g_object **out)
 {
-    return m3g_rd_ref_as(fc, r, field, want, allow_null, 0, out);
+    return ref_object(fc, r, field, want, allow_null, 0, out);
 }
 
+m3g_status m3g_rd_weak_ref(file_ctx *fc, rd *r, const char *field, m3g_class_id want,
+                           m3g_object **out)
+{
+    return ref_object(fc, r, field, want, 1, 1, out);
+}

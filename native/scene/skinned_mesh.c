@@ -381,7 +381,7 @@ m3g_status m3g_skinned_mesh_add_transform(m3g_skinned_mesh *sm, m3g_node *bone, 
     if (bi < 0) {
         m3g_transform at_rest;
         int found = 0;
-        if (sm->bone_count >= 65535)
+        if (sm->bone_count >= M3G_SKINNED_MESH_MAX_BONES)
             return M3G_NO_MEMORY;
         st = m3g_node_get_transform_to(self, bone, &at_rest, &found);
         if (st != M3G_OK)
