@@ -61,7 +61,8 @@ m3g_layer(scene DEPENDS anim SOURCES
   triangle_strip_array.c vertex_array.c vertex_buffer.c world.c)
 
 # The .m3g loader's zlib sections and PNG images.
-m3g_layer(io DEPENDS scene LIBS PNG::PNG ZLIB::ZLIB SOURCES loader.c png.c resolver.c writer.c)
+m3g_layer(io DEPENDS scene LIBS PNG::PNG ZLIB::ZLIB SOURCES
+  format.c reader.c load_objects.c references.c loader.c png.c resolver.c write_objects.c writer.c)
 
 # Rendering: the emitter needs the OpenGL ES 1.1 header; the backends need
 # OSMesa's (host builds) and EGL's (every build) headers only. Their
