@@ -94,7 +94,8 @@ int main(int argc, char **argv)
             status = 1;
         t_anim = ms_since(t0);
         t0 = bench_now_ns();
-        found = m3g_object_find(M3G_OBJECT(chain), levels);
+        if (m3g_object_find(M3G_OBJECT(chain), levels, &found) != M3G_OK)
+            status = 1;
         t_find = ms_since(t0);
         if (!found || m3g_object_get_user_id(found) != levels)
             status = 1;

@@ -11,6 +11,7 @@
 #ifndef M3G_KEYFRAME_SEQUENCE_H
 #define M3G_KEYFRAME_SEQUENCE_H
 
+#include "m3g_reasons.h"
 #include "m3g_types.h"
 
 #ifdef __cplusplus
@@ -20,15 +21,22 @@ extern "C" {
 /*
  * New sequence with every time and value 0, duration 0, CONSTANT, valid range
  * [0, keyframe_count - 1].
- * Errors: M3G_INVALID_VALUE (keyframe_count < 1, component_count < 1, unknown
- * interpolation, SLERP/SQUAD with component_count != 4); M3G_NO_MEMORY
- * (also, before anything is allocated, when the keyframes and the caches
- * sampling builds from them would not fit the address space; the largest
- * block is asked for first, so a count too large for memory fails without
- * filling the smaller one).
+ * Errors (reason): M3G_NULL_POINTER (OUT_NULL); M3G_INVALID_VALUE
+ * (KEYFRAME_COUNT: keyframe_count < 1; KEYFRAME_COMPONENTS: component_count
+ * < 1; KEYFRAME_INTERPOLATION: unknown interpolation; KEYFRAME_QUATERNION:
+ * SLERP/SQUAD with component_count != 4); M3G_NO_MEMORY (NO_MEMORY;
+ * KEYFRAME_TOO_LARGE: before anything is allocated, when the keyframes and
+ * the caches sampling builds from them would not fit the address space; the
+ * largest block is asked for first, so a count too large for memory fails
+ * without filling the smaller one).
+ * Every call of this header that fails has an _ex variant that also gives
+ * the reason (m3g_reasons.h).
  */
 M3G_API m3g_status m3g_keyframe_sequence_create(int keyframe_count, int component_count,
                                                 int interpolation, m3g_keyframe_sequence **out);
+M3G_API m3g_status m3g_keyframe_sequence_create_ex(int keyframe_count, int component_count,
+                                                   int interpolation,
+                                                   m3g_keyframe_sequence **out, m3g_reason *why);
 M3G_API m3g_keyframe_sequence *m3g_as_keyframe_sequence(m3g_object *obj);
 
 M3G_API int m3g_keyframe_sequence_get_component_count(const m3g_keyframe_sequence *ks);
@@ -38,29 +46,45 @@ M3G_API int m3g_keyframe_sequence_get_interpolation_type(const m3g_keyframe_sequ
 /*
  * Sets keyframe `index`. Values beyond component_count are ignored. SLERP and
  * SQUAD keys are normalised (a near-zero quaternion becomes the identity).
- * Errors (in this order): M3G_NULL_POINTER (value NULL); M3G_INVALID_VALUE
- * (value_count < component_count or time < 0); M3G_INVALID_INDEX.
+ * Errors (in this order; reason): M3G_NULL_POINTER (KEYFRAME_VALUE_NULL);
+ * M3G_INVALID_VALUE (KEYFRAME_VALUE_SHORT: value_count < component_count;
+ * KEYFRAME_TIME: time < 0); M3G_INVALID_INDEX (KEYFRAME_INDEX).
  */
 M3G_API m3g_status m3g_keyframe_sequence_set_keyframe(m3g_keyframe_sequence *ks, int index,
                                                       int time, const float *value,
                                                       int value_count);
+M3G_API m3g_status m3g_keyframe_sequence_set_keyframe_ex(m3g_keyframe_sequence *ks, int index,
+                                                         int time, const float *value,
+                                                         int value_count, m3g_reason *why);
 /*
  * *time receives the key time; with value non-NULL the stored value is
- * written. Errors: M3G_INVALID_INDEX; M3G_INVALID_VALUE (value non-NULL and
- * value_count < component_count).
+ * written. Errors (reason): M3G_INVALID_INDEX (KEYFRAME_INDEX);
+ * M3G_INVALID_VALUE (KEYFRAME_VALUE_SHORT: value non-NULL and value_count <
+ * component_count).
  */
 M3G_API m3g_status m3g_keyframe_sequence_get_keyframe(const m3g_keyframe_sequence *ks, int index,
                                                       float *value, int value_count, int *time);
-/* Errors: M3G_INVALID_INDEX (either index outside [0, keyframe_count - 1]). */
+M3G_API m3g_status m3g_keyframe_sequence_get_keyframe_ex(const m3g_keyframe_sequence *ks,
+                                                         int index, float *value,
+                                                         int value_count, int *time,
+                                                         m3g_reason *why);
+/* Errors: M3G_INVALID_INDEX (VALID_RANGE: either index outside
+ * [0, keyframe_count - 1]). */
 M3G_API m3g_status m3g_keyframe_sequence_set_valid_range(m3g_keyframe_sequence *ks, int first,
                                                          int last);
+M3G_API m3g_status m3g_keyframe_sequence_set_valid_range_ex(m3g_keyframe_sequence *ks, int first,
+                                                            int last, m3g_reason *why);
 M3G_API int m3g_keyframe_sequence_get_valid_range_first(const m3g_keyframe_sequence *ks);
 M3G_API int m3g_keyframe_sequence_get_valid_range_last(const m3g_keyframe_sequence *ks);
-/* Errors: M3G_INVALID_VALUE (duration <= 0). */
+/* Errors: M3G_INVALID_VALUE (DURATION: duration <= 0). */
 M3G_API m3g_status m3g_keyframe_sequence_set_duration(m3g_keyframe_sequence *ks, int duration);
+M3G_API m3g_status m3g_keyframe_sequence_set_duration_ex(m3g_keyframe_sequence *ks, int duration,
+                                                         m3g_reason *why);
 M3G_API int m3g_keyframe_sequence_get_duration(const m3g_keyframe_sequence *ks);
-/* Errors: M3G_INVALID_VALUE (neither M3G_CONSTANT nor M3G_LOOP). */
+/* Errors: M3G_INVALID_VALUE (REPEAT_MODE: neither M3G_CONSTANT nor M3G_LOOP). */
 M3G_API m3g_status m3g_keyframe_sequence_set_repeat_mode(m3g_keyframe_sequence *ks, int mode);
+M3G_API m3g_status m3g_keyframe_sequence_set_repeat_mode_ex(m3g_keyframe_sequence *ks, int mode,
+                                                            m3g_reason *why);
 M3G_API int m3g_keyframe_sequence_get_repeat_mode(const m3g_keyframe_sequence *ks);
 
 /*

@@ -5,6 +5,7 @@
 #ifndef M3G_OBJECT3D_H
 #define M3G_OBJECT3D_H
 
+#include "m3g_reasons.h"
 #include "m3g_types.h"
 
 #ifdef __cplusplus
@@ -54,18 +55,24 @@ M3G_API void m3g_object_set_peer(m3g_object *obj, void *peer);
 
 /*
  * Adds an animation track. Tracks are kept ordered by target property.
- * Errors: M3G_NULL_POINTER (track NULL); M3G_INVALID_VALUE (property not
- * animatable on this class, track already attached here, or another attached
- * track on the same property has a different component count);
- * M3G_NO_MEMORY.
+ * Errors (reason): M3G_NULL_POINTER (TRACK_NULL); M3G_INVALID_VALUE
+ * (TRACK_NOT_ANIMATABLE: property not animatable on this class;
+ * TRACK_ALREADY_ATTACHED; TRACK_COMPONENTS_DIFFER: another attached track on
+ * the same property has a different component count); M3G_NO_MEMORY.
+ * The _ex variant also gives the reason (m3g_reasons.h).
  */
 M3G_API m3g_status m3g_object_add_animation_track(m3g_object *obj, m3g_animation_track *track);
+M3G_API m3g_status m3g_object_add_animation_track_ex(m3g_object *obj, m3g_animation_track *track,
+                                                     m3g_reason *why);
 /* Removes a track; NULL or a track not attached does nothing. */
 M3G_API void m3g_object_remove_animation_track(m3g_object *obj, m3g_animation_track *track);
 M3G_API int m3g_object_get_animation_track_count(const m3g_object *obj);
-/* Borrowed track at `index`. Errors: M3G_INVALID_INDEX. */
+/* Borrowed track at `index`. Errors: M3G_INVALID_INDEX (TRACK_INDEX). */
 M3G_API m3g_status m3g_object_get_animation_track(const m3g_object *obj, int index,
                                                   m3g_animation_track **track);
+M3G_API m3g_status m3g_object_get_animation_track_ex(const m3g_object *obj, int index,
+                                                     m3g_animation_track **track,
+                                                     m3g_reason *why);
 
 /*
  * Applies the animations of obj and of the objects it references (spec
@@ -83,20 +90,24 @@ M3G_API m3g_status m3g_object_get_animation_track(const m3g_object *obj, int ind
  */
 M3G_API m3g_status m3g_object_animate(m3g_object *obj, int32_t world_time, int32_t *validity);
 
-/* Borrowed pointer to obj or the first object reachable from it with that
- * user ID (depth first, references in getReferences order), or NULL. Any
- * depth works (no recursion); NULL also when the walk's stack could not
- * grow (no memory). */
-M3G_API m3g_object *m3g_object_find(m3g_object *obj, int32_t user_id);
+/* *out <- borrowed pointer to obj or the first object reachable from it with
+ * that user ID (depth first, references in getReferences order), or NULL when
+ * there is none (status M3G_OK). Any depth works (no recursion).
+ * Errors: M3G_NULL_POINTER (out NULL); M3G_NO_MEMORY (the walk's stack could
+ * not grow; *out is NULL, which then does not mean "not found"). */
+M3G_API m3g_status m3g_object_find(m3g_object *obj, int32_t user_id, m3g_object **out);
 
 /*
  * Direct references of obj (animation tracks first, then class-specific
  * ones), borrowed. *count receives the number; with refs non-NULL the first
  * *count entries are filled.
- * Errors: M3G_INVALID_VALUE (refs non-NULL and capacity < count).
+ * Errors: M3G_INVALID_VALUE (REFERENCES_TOO_SHORT: refs non-NULL and
+ * capacity < count).
  */
 M3G_API m3g_status m3g_object_get_references(m3g_object *obj, m3g_object **refs, int capacity,
                                              int *count);
+M3G_API m3g_status m3g_object_get_references_ex(m3g_object *obj, m3g_object **refs,
+                                                int capacity, int *count, m3g_reason *why);
 
 /*
  * A copy of obj (new reference in *out). User ID, user object and animation

@@ -16,6 +16,7 @@
 #ifndef M3G_TEXTURE2D_H
 #define M3G_TEXTURE2D_H
 
+#include "m3g_reasons.h"
 #include "m3g_types.h"
 #include "transformable.h"
 
@@ -43,35 +44,49 @@ extern "C" {
  * own reference to the image): identity transform, M3G_FUNC_MODULATE,
  * M3G_WRAP_REPEAT in S and T, level filter M3G_FILTER_BASE_LEVEL, image
  * filter M3G_FILTER_NEAREST, blend color 0x00000000.
- * Errors: M3G_NULL_POINTER (out or image NULL); M3G_INVALID_VALUE (image is
- * not an Image2D, or its width or height is not a power of two or exceeds
+ * Errors (reason): M3G_NULL_POINTER (OUT_NULL; TEXTURE_IMAGE_NULL);
+ * M3G_INVALID_VALUE (TEXTURE_NOT_IMAGE: image is not an Image2D;
+ * TEXTURE_IMAGE_SIZE: its width or height is not a power of two or exceeds
  * M3G_MAX_TEXTURE_DIMENSION); M3G_NO_MEMORY.
+ * Every call of this header that fails has an _ex variant that also gives
+ * the reason (m3g_reasons.h).
  */
 M3G_API m3g_status m3g_texture2d_create(m3g_image2d *image, m3g_texture2d **out);
+M3G_API m3g_status m3g_texture2d_create_ex(m3g_image2d *image, m3g_texture2d **out,
+                                           m3g_reason *why);
 /* NULL when obj is not a Texture2D. */
 M3G_API m3g_texture2d *m3g_as_texture2d(m3g_object *obj);
 
-/* Errors: as m3g_texture2d_create (M3G_NULL_POINTER, M3G_INVALID_VALUE); the
- * old image is kept on error. */
+/* Errors: as m3g_texture2d_create (M3G_NULL_POINTER, M3G_INVALID_VALUE, with
+ * the same reasons); the old image is kept on error. */
 M3G_API m3g_status m3g_texture2d_set_image(m3g_texture2d *t, m3g_image2d *image);
+M3G_API m3g_status m3g_texture2d_set_image_ex(m3g_texture2d *t, m3g_image2d *image,
+                                              m3g_reason *why);
 /* Borrowed; never NULL. */
 M3G_API m3g_image2d *m3g_texture2d_get_image(const m3g_texture2d *t);
 
-/* Errors: M3G_INVALID_VALUE (not M3G_FUNC_ADD .. M3G_FUNC_REPLACE, 224..228). */
+/* Errors: M3G_INVALID_VALUE (TEXTURE_BLENDING: not M3G_FUNC_ADD ..
+ * M3G_FUNC_REPLACE, 224..228). */
 M3G_API m3g_status m3g_texture2d_set_blending(m3g_texture2d *t, int func);
+M3G_API m3g_status m3g_texture2d_set_blending_ex(m3g_texture2d *t, int func, m3g_reason *why);
 M3G_API int m3g_texture2d_get_blending(const m3g_texture2d *t);
-/* Errors: M3G_INVALID_VALUE (either not M3G_WRAP_CLAMP or M3G_WRAP_REPEAT;
- * nothing changes). */
+/* Errors: M3G_INVALID_VALUE (TEXTURE_WRAPPING: either not M3G_WRAP_CLAMP or
+ * M3G_WRAP_REPEAT; nothing changes). */
 M3G_API m3g_status m3g_texture2d_set_wrapping(m3g_texture2d *t, int wrap_s, int wrap_t);
+M3G_API m3g_status m3g_texture2d_set_wrapping_ex(m3g_texture2d *t, int wrap_s, int wrap_t,
+                                                 m3g_reason *why);
 M3G_API int m3g_texture2d_get_wrapping_s(const m3g_texture2d *t);
 M3G_API int m3g_texture2d_get_wrapping_t(const m3g_texture2d *t);
 /* level_filter: M3G_FILTER_BASE_LEVEL, M3G_FILTER_LINEAR or
  * M3G_FILTER_NEAREST; image_filter: M3G_FILTER_LINEAR or M3G_FILTER_NEAREST.
  * Drawing an RGB or RGBA image made from a palette uses the base level
  * whatever the level filter (image2d.h); the getters report what was set.
- * Errors: M3G_INVALID_VALUE (anything else; nothing changes). */
+ * Errors: M3G_INVALID_VALUE (TEXTURE_LEVEL_FILTER, TEXTURE_IMAGE_FILTER:
+ * anything else; nothing changes). */
 M3G_API m3g_status m3g_texture2d_set_filtering(m3g_texture2d *t, int level_filter,
                                                int image_filter);
+M3G_API m3g_status m3g_texture2d_set_filtering_ex(m3g_texture2d *t, int level_filter,
+                                                  int image_filter, m3g_reason *why);
 M3G_API int m3g_texture2d_get_level_filter(const m3g_texture2d *t);
 M3G_API int m3g_texture2d_get_image_filter(const m3g_texture2d *t);
 /* rgb as 0x??RRGGBB; the top byte is ignored. */

@@ -10,6 +10,7 @@
 #ifndef M3G_VERTEX_ARRAY_H
 #define M3G_VERTEX_ARRAY_H
 
+#include "m3g_reasons.h"
 #include "m3g_types.h"
 #include "transform.h"
 
@@ -22,12 +23,18 @@ extern "C" {
 
 /*
  * New array, every component 0 (one reference to the caller).
- * Errors: M3G_NULL_POINTER (out NULL); M3G_INVALID_VALUE (vertex_count
- * outside 1..65535, component_count outside 2..4, component_size neither 1
- * nor 2); M3G_NO_MEMORY.
+ * Errors (reason): M3G_NULL_POINTER (OUT_NULL); M3G_INVALID_VALUE
+ * (VERTEX_COUNT: vertex_count outside 1..65535; VERTEX_COMPONENTS:
+ * component_count outside 2..4; VERTEX_COMPONENT_SIZE: component_size
+ * neither 1 nor 2); M3G_NO_MEMORY.
+ * Every call of this header that fails has an _ex variant that also gives
+ * the reason (m3g_reasons.h).
  */
 M3G_API m3g_status m3g_vertex_array_create(int vertex_count, int component_count,
                                            int component_size, m3g_vertex_array **out);
+M3G_API m3g_status m3g_vertex_array_create_ex(int vertex_count, int component_count,
+                                              int component_size, m3g_vertex_array **out,
+                                              m3g_reason *why);
 /* NULL when obj is not a VertexArray. */
 M3G_API m3g_vertex_array *m3g_as_vertex_array(m3g_object *obj);
 
@@ -43,28 +50,43 @@ M3G_API int m3g_vertex_array_get_component_type(const m3g_vertex_array *va);
  * _shorts variants for size 2. value_count is the length of `values`;
  * values past vertex_count * component_count are ignored. vertex_count 0
  * copies nothing.
- * Errors, checked in this order (nothing changes on error):
- *   M3G_NULL_POINTER    values NULL;
- *   M3G_INVALID_OPERATION the array's component size is not the call's
- *                       (as the spec lead's engine: IllegalStateException);
- *   M3G_INVALID_VALUE   vertex_count < 0;
- *   M3G_INVALID_INDEX   first_vertex < 0 or first_vertex + vertex_count >
- *                       the array's vertex count;
- *   M3G_INVALID_VALUE   value_count < vertex_count * component_count.
+ * Errors, checked in this order (nothing changes on error; reason after the
+ * status):
+ *   M3G_NULL_POINTER    VERTEX_VALUES_NULL: values NULL;
+ *   M3G_INVALID_OPERATION VERTEX_WRONG_TYPE: the array's component size is
+ *                       not the call's (as the spec lead's engine:
+ *                       IllegalStateException);
+ *   M3G_INVALID_VALUE   VERTEX_RANGE_COUNT: vertex_count < 0;
+ *   M3G_INVALID_INDEX   VERTEX_RANGE: first_vertex < 0 or first_vertex +
+ *                       vertex_count > the array's vertex count;
+ *   M3G_INVALID_VALUE   VERTEX_VALUES_SHORT: value_count < vertex_count *
+ *                       component_count.
  */
 M3G_API m3g_status m3g_vertex_array_set_bytes(m3g_vertex_array *va, int first_vertex,
                                               int vertex_count, const int8_t *values,
                                               int value_count);
+M3G_API m3g_status m3g_vertex_array_set_bytes_ex(m3g_vertex_array *va, int first_vertex,
+                                                 int vertex_count, const int8_t *values,
+                                                 int value_count, m3g_reason *why);
 M3G_API m3g_status m3g_vertex_array_set_shorts(m3g_vertex_array *va, int first_vertex,
                                                int vertex_count, const int16_t *values,
                                                int value_count);
-/* get(...): the reverse copy into values, with the same checks and errors;
- * values past vertex_count * component_count are left untouched. */
+M3G_API m3g_status m3g_vertex_array_set_shorts_ex(m3g_vertex_array *va, int first_vertex,
+                                                  int vertex_count, const int16_t *values,
+                                                  int value_count, m3g_reason *why);
+/* get(...): the reverse copy into values, with the same checks, errors and
+ * reasons; values past vertex_count * component_count are left untouched. */
 M3G_API m3g_status m3g_vertex_array_get_bytes(const m3g_vertex_array *va, int first_vertex,
                                               int vertex_count, int8_t *values, int value_count);
+M3G_API m3g_status m3g_vertex_array_get_bytes_ex(const m3g_vertex_array *va, int first_vertex,
+                                                 int vertex_count, int8_t *values,
+                                                 int value_count, m3g_reason *why);
 M3G_API m3g_status m3g_vertex_array_get_shorts(const m3g_vertex_array *va, int first_vertex,
                                                int vertex_count, int16_t *values,
                                                int value_count);
+M3G_API m3g_status m3g_vertex_array_get_shorts_ex(const m3g_vertex_array *va, int first_vertex,
+                                                  int vertex_count, int16_t *values,
+                                                  int value_count, m3g_reason *why);
 
 /*
  * Transform.transform(VertexArray in, float[] out, boolean W) (spec 5.2):

@@ -20,6 +20,7 @@
 #ifndef M3G_VERTEX_BUFFER_H
 #define M3G_VERTEX_BUFFER_H
 
+#include "m3g_reasons.h"
 #include "m3g_types.h"
 
 #ifdef __cplusplus
@@ -48,59 +49,86 @@ M3G_API int m3g_vertex_buffer_get_vertex_count(const m3g_vertex_buffer *vb);
  * values; NULL: 0, 0, 0); positions NULL removes the array and resets the
  * scale to 1 and the bias to 0 (scale and bias are then ignored, bias not
  * checked). A position p is used as scale * p + bias.
- * Errors (nothing changes): M3G_INVALID_VALUE (not a VertexArray, not 3
- * components, bias non-NULL with bias_count < 3, or a vertex count different
- * from the other arrays').
+ * Errors (nothing changes; reason): M3G_INVALID_VALUE (NOT_VERTEX_ARRAY;
+ * POSITIONS_COMPONENTS: not 3 components; POSITIONS_BIAS: bias non-NULL with
+ * bias_count < 3; VERTEX_COUNT_DIFFERS: a vertex count different from the
+ * other arrays').
+ * Every call of this header that fails has an _ex variant that also gives
+ * the reason (m3g_reasons.h).
  */
 M3G_API m3g_status m3g_vertex_buffer_set_positions(m3g_vertex_buffer *vb,
                                                    m3g_vertex_array *positions, float scale,
                                                    const float *bias, int bias_count);
+M3G_API m3g_status m3g_vertex_buffer_set_positions_ex(m3g_vertex_buffer *vb,
+                                                      m3g_vertex_array *positions, float scale,
+                                                      const float *bias, int bias_count,
+                                                      m3g_reason *why);
 /*
  * *positions <- the borrowed position array (NULL if none). When that array
  * is not NULL and scale_bias is not NULL, scale_bias[0..3] <- scale, bias x,
  * y, z; with no array, scale_bias is untouched.
- * Errors: M3G_NULL_POINTER (positions NULL); M3G_INVALID_VALUE (an array is
- * set, scale_bias non-NULL and count < 4).
+ * Errors (reason): M3G_NULL_POINTER (OUT_NULL: positions NULL);
+ * M3G_INVALID_VALUE (SCALE_BIAS_SHORT: an array is set, scale_bias non-NULL
+ * and count < 4).
  */
 M3G_API m3g_status m3g_vertex_buffer_get_positions(const m3g_vertex_buffer *vb,
                                                    float *scale_bias, int count,
                                                    m3g_vertex_array **positions);
+M3G_API m3g_status m3g_vertex_buffer_get_positions_ex(const m3g_vertex_buffer *vb,
+                                                      float *scale_bias, int count,
+                                                      m3g_vertex_array **positions,
+                                                      m3g_reason *why);
 
-/* Normals: 3 components; NULL removes. Errors: M3G_INVALID_VALUE (not a
- * VertexArray, not 3 components, vertex count mismatch). */
+/* Normals: 3 components; NULL removes. Errors: M3G_INVALID_VALUE
+ * (NOT_VERTEX_ARRAY; NORMALS_COMPONENTS: not 3 components;
+ * VERTEX_COUNT_DIFFERS). */
 M3G_API m3g_status m3g_vertex_buffer_set_normals(m3g_vertex_buffer *vb, m3g_vertex_array *normals);
+M3G_API m3g_status m3g_vertex_buffer_set_normals_ex(m3g_vertex_buffer *vb,
+                                                    m3g_vertex_array *normals, m3g_reason *why);
 M3G_API m3g_vertex_array *m3g_vertex_buffer_get_normals(const m3g_vertex_buffer *vb);
 
 /* Colors: 3 (RGB) or 4 (RGBA) components of size 1, read as unsigned bytes
- * (0xFF = 1.0); NULL removes. Errors: M3G_INVALID_VALUE (not a VertexArray,
- * component size 2, not 3 or 4 components, vertex count mismatch). */
+ * (0xFF = 1.0); NULL removes. Errors: M3G_INVALID_VALUE (NOT_VERTEX_ARRAY;
+ * COLORS_FORMAT: component size 2, not 3 or 4 components;
+ * VERTEX_COUNT_DIFFERS). */
 M3G_API m3g_status m3g_vertex_buffer_set_colors(m3g_vertex_buffer *vb, m3g_vertex_array *colors);
+M3G_API m3g_status m3g_vertex_buffer_set_colors_ex(m3g_vertex_buffer *vb, m3g_vertex_array *colors,
+                                                   m3g_reason *why);
 M3G_API m3g_vertex_array *m3g_vertex_buffer_get_colors(const m3g_vertex_buffer *vb);
 
 /*
  * Texture coordinates of `unit`: 2 or 3 components, used as scale * t + bias
  * (bias: bias_count >= the component count; NULL: 0); NULL removes the
  * array (and resets scale 1, bias 0, bias not checked).
- * Errors (checked in this order, nothing changes): M3G_INVALID_INDEX (unit
- * outside 0 .. M3G_NUM_TEXTURE_UNITS - 1); M3G_INVALID_VALUE (not a
- * VertexArray, not 2 or 3 components, bias shorter than the component
- * count, vertex count mismatch).
+ * Errors (checked in this order, nothing changes; reason): M3G_INVALID_INDEX
+ * (TEXTURE_UNIT: unit outside 0 .. M3G_NUM_TEXTURE_UNITS - 1);
+ * M3G_INVALID_VALUE (NOT_VERTEX_ARRAY; TEX_COORDS_COMPONENTS: not 2 or 3
+ * components; TEX_COORDS_BIAS: bias shorter than the component count;
+ * VERTEX_COUNT_DIFFERS).
  */
 M3G_API m3g_status m3g_vertex_buffer_set_tex_coords(m3g_vertex_buffer *vb, int unit,
                                                     m3g_vertex_array *tex_coords, float scale,
                                                     const float *bias, int bias_count);
+M3G_API m3g_status m3g_vertex_buffer_set_tex_coords_ex(m3g_vertex_buffer *vb, int unit,
+                                                       m3g_vertex_array *tex_coords, float scale,
+                                                       const float *bias, int bias_count,
+                                                       m3g_reason *why);
 /*
  * *tex_coords <- the borrowed array of `unit` (NULL if none). When that array
  * is not NULL and scale_bias is not NULL, scale_bias[0 .. components] <-
  * scale, then the bias of each component; with no array, scale_bias is
  * untouched.
- * Errors: M3G_NULL_POINTER (tex_coords NULL); M3G_INVALID_INDEX (unit out
- * of range); M3G_INVALID_VALUE (an array is set, scale_bias non-NULL and
- * count < components + 1).
+ * Errors (reason): M3G_NULL_POINTER (OUT_NULL: tex_coords NULL);
+ * M3G_INVALID_INDEX (TEXTURE_UNIT); M3G_INVALID_VALUE (SCALE_BIAS_SHORT: an
+ * array is set, scale_bias non-NULL and count < components + 1).
  */
 M3G_API m3g_status m3g_vertex_buffer_get_tex_coords(const m3g_vertex_buffer *vb, int unit,
                                                     float *scale_bias, int count,
                                                     m3g_vertex_array **tex_coords);
+M3G_API m3g_status m3g_vertex_buffer_get_tex_coords_ex(const m3g_vertex_buffer *vb, int unit,
+                                                       float *scale_bias, int count,
+                                                       m3g_vertex_array **tex_coords,
+                                                       m3g_reason *why);
 
 /* Default color as 0xAARRGGBB, used for every vertex when there is no color
  * array. */

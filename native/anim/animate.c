@@ -7,23 +7,30 @@
 
 m3g_status m3g_object_add_animation_track(m3g_object *obj, m3g_animation_track *track)
 {
+    return m3g_object_add_animation_track_ex(obj, track, NULL);
+}
+
+m3g_status m3g_object_add_animation_track_ex(m3g_object *obj, m3g_animation_track *track,
+                                             m3g_reason *why)
+{
     int i, pos, count;
+    m3g_why_clear(why);
     if (!track)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_TRACK_NULL);
     if (!obj->cls->is_compatible || !obj->cls->is_compatible(track->property))
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_TRACK_NOT_ANIMATABLE);
     count = track->sequence->component_count;
     for (i = 0; i < obj->track_count; i++) {
         const m3g_animation_track *t = obj->tracks[i];
         if (t == track)
-            return M3G_INVALID_VALUE;
+            return m3g_fail(why, M3G_REASON_TRACK_ALREADY_ATTACHED);
         if (t->property == track->property && t->sequence->component_count != count)
-            return M3G_INVALID_VALUE;
+            return m3g_fail(why, M3G_REASON_TRACK_COMPONENTS_DIFFER);
     }
     if (count > M3G_STACK_COMPONENTS && count > obj->anim_scratch_size) {
         float *s = (float *)m3g_alloc_array((size_t)count, sizeof(float));
         if (!s)
-            return M3G_NO_MEMORY;
+            return m3g_fail(why, M3G_REASON_NO_MEMORY);
         m3g_free_array(obj->anim_scratch, (size_t)obj->anim_scratch_size, sizeof(float));
         obj->anim_scratch = s;
         obj->anim_scratch_size = count;
@@ -32,7 +39,7 @@ m3g_status m3g_object_add_animation_track(m3g_object *obj, m3g_animation_track *
         m3g_animation_track **a = (m3g_animation_track **)m3g_array_grow(
             obj->tracks, &obj->track_capacity, obj->track_count, sizeof *a);
         if (!a)
-            return M3G_NO_MEMORY;
+            return m3g_fail(why, M3G_REASON_NO_MEMORY);
         obj->tracks = a;
     }
     /* After every track of a lower or equal property: same-property tracks
@@ -70,8 +77,15 @@ int m3g_object_get_animation_track_count(const m3g_object *obj)
 m3g_status m3g_object_get_animation_track(const m3g_object *obj, int index,
                                           m3g_animation_track **track)
 {
+    return m3g_object_get_animation_track_ex(obj, index, track, NULL);
+}
+
+m3g_status m3g_object_get_animation_track_ex(const m3g_object *obj, int index,
+                                             m3g_animation_track **track, m3g_reason *why)
+{
+    m3g_why_clear(why);
     if (index < 0 || index >= obj->track_count)
-        return M3G_INVALID_INDEX;
+        return m3g_fail(why, M3G_REASON_TRACK_INDEX);
     if (track)
         *track = obj->tracks[index];
     return M3G_OK;

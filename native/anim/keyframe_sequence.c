@@ -109,23 +109,34 @@ m3g_keyframe_sequence *m3g_as_keyframe_sequence(m3g_object *obj)
 m3g_status m3g_keyframe_sequence_create(int keyframe_count, int component_count,
                                         int interpolation, m3g_keyframe_sequence **out)
 {
+    return m3g_keyframe_sequence_create_ex(keyframe_count, component_count, interpolation, out,
+                                           NULL);
+}
+
+m3g_status m3g_keyframe_sequence_create_ex(int keyframe_count, int component_count,
+                                           int interpolation, m3g_keyframe_sequence **out,
+                                           m3g_reason *why)
+{
     m3g_keyframe_sequence *ks;
+    m3g_why_clear(why);
     if (!out)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     *out = NULL;
-    if (keyframe_count < 1 || component_count < 1)
-        return M3G_INVALID_VALUE;
+    if (keyframe_count < 1)
+        return m3g_fail(why, M3G_REASON_KEYFRAME_COUNT);
+    if (component_count < 1)
+        return m3g_fail(why, M3G_REASON_KEYFRAME_COMPONENTS);
     if (interpolation < M3G_LINEAR || interpolation > M3G_STEP)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_KEYFRAME_INTERPOLATION);
     if ((interpolation == M3G_SLERP || interpolation == M3G_SQUAD) && component_count != 4)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_KEYFRAME_QUATERNION);
     if (!fits_address_space(keyframe_count, component_count,
                             record_stride(interpolation, component_count)))
-        return M3G_NO_MEMORY;
+        return m3g_fail(why, M3G_REASON_KEYFRAME_TOO_LARGE);
 
     ks = (m3g_keyframe_sequence *)m3g_object_new(&m3g_class_keyframe_sequence);
     if (!ks)
-        return M3G_NO_MEMORY;
+        return m3g_fail(why, M3G_REASON_NO_MEMORY);
     ks->keyframe_count = keyframe_count;
     ks->component_count = component_count;
     ks->interpolation = interpolation;
@@ -135,7 +146,7 @@ m3g_status m3g_keyframe_sequence_create(int keyframe_count, int component_count,
     ks->last = keyframe_count - 1;
     if (alloc_keyframes(ks) != M3G_OK) {
         m3g_object_unref(&ks->base);
-        return M3G_NO_MEMORY;
+        return m3g_fail(why, M3G_REASON_NO_MEMORY);
     }
     *out = ks;
     return M3G_OK;
@@ -157,13 +168,23 @@ int m3g_keyframe_sequence_get_interpolation_type(const m3g_keyframe_sequence *ks
 m3g_status m3g_keyframe_sequence_set_keyframe(m3g_keyframe_sequence *ks, int index, int time,
                                               const float *value, int value_count)
 {
+    return m3g_keyframe_sequence_set_keyframe_ex(ks, index, time, value, value_count, NULL);
+}
+
+m3g_status m3g_keyframe_sequence_set_keyframe_ex(m3g_keyframe_sequence *ks, int index, int time,
+                                                 const float *value, int value_count,
+                                                 m3g_reason *why)
+{
     float *dst;
+    m3g_why_clear(why);
     if (!value)
-        return M3G_NULL_POINTER;
-    if (value_count < ks->component_count || time < 0)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_KEYFRAME_VALUE_NULL);
+    if (value_count < ks->component_count)
+        return m3g_fail(why, M3G_REASON_KEYFRAME_VALUE_SHORT);
+    if (time < 0)
+        return m3g_fail(why, M3G_REASON_KEYFRAME_TIME);
     if (index < 0 || index >= ks->keyframe_count)
-        return M3G_INVALID_INDEX;
+        return m3g_fail(why, M3G_REASON_KEYFRAME_INDEX);
     dst = ks->values + (size_t)index * (size_t)ks->component_count;
     memcpy(dst, value, (size_t)ks->component_count * sizeof(float));
     if (ks->interpolation == M3G_SLERP || ks->interpolation == M3G_SQUAD)
@@ -176,11 +197,19 @@ m3g_status m3g_keyframe_sequence_set_keyframe(m3g_keyframe_sequence *ks, int ind
 m3g_status m3g_keyframe_sequence_get_keyframe(const m3g_keyframe_sequence *ks, int index,
                                               float *value, int value_count, int *time)
 {
+    return m3g_keyframe_sequence_get_keyframe_ex(ks, index, value, value_count, time, NULL);
+}
+
+m3g_status m3g_keyframe_sequence_get_keyframe_ex(const m3g_keyframe_sequence *ks, int index,
+                                                 float *value, int value_count, int *time,
+                                                 m3g_reason *why)
+{
+    m3g_why_clear(why);
     if (index < 0 || index >= ks->keyframe_count)
-        return M3G_INVALID_INDEX;
+        return m3g_fail(why, M3G_REASON_KEYFRAME_INDEX);
     if (value) {
         if (value_count < ks->component_count)
-            return M3G_INVALID_VALUE;
+            return m3g_fail(why, M3G_REASON_KEYFRAME_VALUE_SHORT);
         memcpy(value, ks->values + (size_t)index * (size_t)ks->component_count,
                (size_t)ks->component_count * sizeof(float));
     }
@@ -191,8 +220,15 @@ m3g_status m3g_keyframe_sequence_get_keyframe(const m3g_keyframe_sequence *ks, i
 
 m3g_status m3g_keyframe_sequence_set_valid_range(m3g_keyframe_sequence *ks, int first, int last)
 {
+    return m3g_keyframe_sequence_set_valid_range_ex(ks, first, last, NULL);
+}
+
+m3g_status m3g_keyframe_sequence_set_valid_range_ex(m3g_keyframe_sequence *ks, int first, int last,
+                                                    m3g_reason *why)
+{
+    m3g_why_clear(why);
     if (first < 0 || first >= ks->keyframe_count || last < 0 || last >= ks->keyframe_count)
-        return M3G_INVALID_INDEX;
+        return m3g_fail(why, M3G_REASON_VALID_RANGE);
     ks->first = first;
     ks->last = last;
     ks->state = KS_DIRTY;
@@ -209,8 +245,15 @@ int m3g_keyframe_sequence_get_valid_range_last(const m3g_keyframe_sequence *ks)
 
 m3g_status m3g_keyframe_sequence_set_duration(m3g_keyframe_sequence *ks, int duration)
 {
+    return m3g_keyframe_sequence_set_duration_ex(ks, duration, NULL);
+}
+
+m3g_status m3g_keyframe_sequence_set_duration_ex(m3g_keyframe_sequence *ks, int duration,
+                                                 m3g_reason *why)
+{
+    m3g_why_clear(why);
     if (duration <= 0)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_DURATION);
     ks->duration = duration;
     ks->state = KS_DIRTY;
     return M3G_OK;
@@ -222,8 +265,15 @@ int m3g_keyframe_sequence_get_duration(const m3g_keyframe_sequence *ks)
 
 m3g_status m3g_keyframe_sequence_set_repeat_mode(m3g_keyframe_sequence *ks, int mode)
 {
+    return m3g_keyframe_sequence_set_repeat_mode_ex(ks, mode, NULL);
+}
+
+m3g_status m3g_keyframe_sequence_set_repeat_mode_ex(m3g_keyframe_sequence *ks, int mode,
+                                                    m3g_reason *why)
+{
+    m3g_why_clear(why);
     if (mode != M3G_CONSTANT && mode != M3G_LOOP)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_REPEAT_MODE);
     ks->repeat_mode = mode;
     ks->state = KS_DIRTY; /* end tangents differ between the modes */
     return M3G_OK;

@@ -6,6 +6,7 @@
 #define M3G_INTERNAL_H
 
 #include <m3g/m3g.h>
+#include <m3g/m3g_reasons.h>
 #include <string.h>
 
 /* --- allocation (memory.c) ------------------------------------------------ */
@@ -56,6 +57,23 @@ static inline void *m3g_stack_top(m3g_stack *s)
     return m3g_stack_at(s, s->count - 1);
 }
 void m3g_stack_release(m3g_stack *s);
+
+/* --- failure reasons (status.c, table in m3g_reasons.h) ------------------ */
+
+/* How a call with an `_ex` variant reports: it clears *why on entry and
+ * fails only through m3g_fail, which records the reason (why may be NULL)
+ * and returns the reason's status from the table. */
+static inline void m3g_why_clear(m3g_reason *why)
+{
+    if (why)
+        *why = M3G_REASON_NONE;
+}
+m3g_status m3g_fail(m3g_reason *why, m3g_reason reason);
+/* A failure passed on from a call that reports a status only (allocation). */
+static inline m3g_status m3g_fail_status(m3g_reason *why, m3g_status status)
+{
+    return m3g_fail(why, m3g_reason_of_status(status));
+}
 
 /* --- class table -------------------------------------------------------- */
 

@@ -163,22 +163,34 @@ static int collect_references(m3g_object *obj, m3g_object **refs)
 
 m3g_status m3g_object_get_references(m3g_object *obj, m3g_object **refs, int capacity, int *count)
 {
+    return m3g_object_get_references_ex(obj, refs, capacity, count, NULL);
+}
+
+m3g_status m3g_object_get_references_ex(m3g_object *obj, m3g_object **refs, int capacity,
+                                        int *count, m3g_reason *why)
+{
     int n = collect_references(obj, NULL);
+    m3g_why_clear(why);
     if (count)
         *count = n;
     if (refs) {
         if (capacity < n)
-            return M3G_INVALID_VALUE;
+            return m3g_fail(why, M3G_REASON_REFERENCES_TOO_SHORT);
         collect_references(obj, refs);
     }
     return M3G_OK;
 }
 
-m3g_object *m3g_object_find(m3g_object *obj, int32_t user_id)
+m3g_status m3g_object_find(m3g_object *obj, int32_t user_id, m3g_object **out)
 {
     m3g_object *local[64];
     m3g_stack stack;
     m3g_object *found = NULL;
+    m3g_status st = M3G_OK;
+
+    if (!out)
+        return M3G_NULL_POINTER;
+    *out = NULL;
 
     /* Depth first without recursion: each object's references go on the
      * stack in reverse, so they come off in getReferences order. */
@@ -198,8 +210,9 @@ m3g_object *m3g_object_find(m3g_object *obj, int32_t user_id)
         n = collect_references(o, NULL);
         if (n == 0)
             continue;
-        if (m3g_stack_reserve(&stack, n) != M3G_OK)
-            break; /* no memory: not found */
+        st = m3g_stack_reserve(&stack, n);
+        if (st != M3G_OK)
+            break; /* no memory: the caller must not read this as "not found" */
         refs = (m3g_object **)m3g_stack_at(&stack, stack.count);
         collect_references(o, refs);
         for (i = 0; i < n / 2; i++) {
@@ -210,7 +223,8 @@ m3g_object *m3g_object_find(m3g_object *obj, int32_t user_id)
         stack.count += n;
     }
     m3g_stack_release(&stack);
-    return found;
+    *out = found;
+    return st;
 }
 
 /* A copy of obj alone: header and class part, not its subnodes. */

@@ -1,20 +1,49 @@
-/* status.c - status descriptions and small numeric helpers shared by all layers. */
+/* status.c - status descriptions, the reason table (m3g_reasons.h) and small
+ * numeric helpers shared by all layers. */
 #include "m3g_internal.h"
 #include <math.h>
 
+/* The reason table (m3g_reasons.h), expanded once. */
+typedef struct reason_row {
+    m3g_status status;
+    const char *message;
+} reason_row;
+
+#define REASON_ROW(name, status, message) {status, message},
+static const reason_row reasons[M3G_REASON_COUNT] = {M3G_REASONS(REASON_ROW)};
+#undef REASON_ROW
+
+/* m3g_reason_of_status relies on the first rows being the statuses in order. */
+_Static_assert(M3G_REASON_NONE == (int)M3G_OK && M3G_REASON_NO_MEMORY == (int)M3G_NO_MEMORY,
+               "the plain reasons are the statuses in order");
+
+const char *m3g_reason_string(m3g_reason reason)
+{
+    return (unsigned)reason < M3G_REASON_COUNT ? reasons[reason].message : "unknown reason";
+}
+
+m3g_status m3g_reason_status(m3g_reason reason)
+{
+    return (unsigned)reason < M3G_REASON_COUNT ? reasons[reason].status : M3G_INVALID_OPERATION;
+}
+
+m3g_reason m3g_reason_of_status(m3g_status status)
+{
+    return (unsigned)status <= (unsigned)M3G_NO_MEMORY ? (m3g_reason)status
+                                                       : M3G_REASON_INVALID_OPERATION;
+}
+
 const char *m3g_status_string(m3g_status status)
 {
-    switch (status) {
-    case M3G_OK: return "ok";
-    case M3G_INVALID_VALUE: return "invalid value";
-    case M3G_INVALID_INDEX: return "index out of bounds";
-    case M3G_INVALID_OPERATION: return "invalid operation";
-    case M3G_NULL_POINTER: return "null pointer";
-    case M3G_ARITHMETIC: return "arithmetic error";
-    case M3G_IO: return "I/O error";
-    case M3G_NO_MEMORY: return "out of memory";
-    }
-    return "unknown status";
+    return (unsigned)status <= (unsigned)M3G_NO_MEMORY ? reasons[status].message
+                                                       : "unknown status";
+}
+
+m3g_status m3g_fail(m3g_reason *why, m3g_reason reason)
+{
+    if (why)
+        *why = reason;
+    return m3g_reason_status(reason);
 }
 
 void m3g_quat_normalize(float q[4])

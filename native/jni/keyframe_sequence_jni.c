@@ -11,10 +11,10 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(keyframeSequenceCreate)(JNIEnv *env, jclass cl
 {
     (void)cls;
     m3g_keyframe_sequence *ks = NULL;
-    m3g_status s = m3g_keyframe_sequence_create(keyframes, components, interpolation, &ks);
-    if (!m3gjni_check(env, s, "KeyframeSequence.<init>",
-                      "numKeyframes %d, numComponents %d, interpolation %d", (int)keyframes,
-                      (int)components, (int)interpolation)) {
+    m3g_reason why;
+    m3g_status s =
+        m3g_keyframe_sequence_create_ex(keyframes, components, interpolation, &ks, &why);
+    if (!m3gjni_check_why(env, s, why, "KeyframeSequence.<init>")) {
         return 0;
     }
     return m3gjni_to_handle(ks);
@@ -92,17 +92,9 @@ JNIEXPORT void JNICALL M3GJNI_FN(keyframeSequenceSetKeyframe)(JNIEnv *env, jclas
             (*env)->GetFloatArrayRegion(env, value, 0, n, v);
         }
     }
-    m3g_status s = m3g_keyframe_sequence_set_keyframe(k, index, time, v, (int)n);
-    if (s == M3G_INVALID_VALUE && len < comps) {
-        m3gjni_check(env, s, where, "value length %d < component count %d", (int)len, comps);
-    } else if (s == M3G_INVALID_VALUE) {
-        m3gjni_check(env, s, where, "time %d < 0", (int)time);
-    } else if (s == M3G_INVALID_INDEX) {
-        m3gjni_check(env, s, where, "index %d, keyframe count %d", (int)index,
-                     m3g_keyframe_sequence_get_keyframe_count(k));
-    } else {
-        m3gjni_check(env, s, where, value == NULL ? "value is null" : NULL);
-    }
+    m3g_reason why;
+    m3g_status s = m3g_keyframe_sequence_set_keyframe_ex(k, index, time, v, (int)n, &why);
+    m3gjni_check_why(env, s, why, where);
     if (value != NULL) {
         value_buf_free(&b);
     }
@@ -127,16 +119,10 @@ JNIEXPORT jint JNICALL M3GJNI_FN(keyframeSequenceGetKeyframe)(JNIEnv *env, jclas
         return 0;
     }
     int time = 0;
-    m3g_status s = m3g_keyframe_sequence_get_keyframe(k, index, v, (int)m3gjni_min(len, comps),
-                                                      &time);
-    int ok;
-    if (s == M3G_INVALID_INDEX) {
-        ok = m3gjni_check(env, s, where, "index %d, keyframe count %d", (int)index,
-                          m3g_keyframe_sequence_get_keyframe_count(k));
-    } else {
-        ok = m3gjni_check(env, s, where, "value length %d < component count %d", (int)len,
-                          comps);
-    }
+    m3g_reason why;
+    m3g_status s = m3g_keyframe_sequence_get_keyframe_ex(k, index, v,
+                                                         (int)m3gjni_min(len, comps), &time, &why);
+    int ok = m3gjni_check_why(env, s, why, where);
     if (ok && value != NULL) {
         (*env)->SetFloatArrayRegion(env, value, 0, comps, v);
     }
@@ -154,9 +140,9 @@ JNIEXPORT void JNICALL M3GJNI_FN(keyframeSequenceSetValidRange)(JNIEnv *env, jcl
     const char *where = "KeyframeSequence.setValidRange";
     m3g_keyframe_sequence *k = m3gjni_keyframe_sequence(env, jk, where);
     if (k != NULL) {
-        m3gjni_check(env, m3g_keyframe_sequence_set_valid_range(k, first, last), where,
-                     "first %d, last %d, keyframe count %d", (int)first, (int)last,
-                     m3g_keyframe_sequence_get_keyframe_count(k));
+        m3g_reason why;
+        m3g_status s = m3g_keyframe_sequence_set_valid_range_ex(k, first, last, &why);
+        m3gjni_check_why(env, s, why, where);
     }
 }
 
@@ -185,8 +171,9 @@ JNIEXPORT void JNICALL M3GJNI_FN(keyframeSequenceSetDuration)(JNIEnv *env, jclas
     const char *where = "KeyframeSequence.setDuration";
     m3g_keyframe_sequence *k = m3gjni_keyframe_sequence(env, jk, where);
     if (k != NULL) {
-        m3gjni_check(env, m3g_keyframe_sequence_set_duration(k, duration), where,
-                     "duration %d <= 0", (int)duration);
+        m3g_reason why;
+        m3g_status s = m3g_keyframe_sequence_set_duration_ex(k, duration, &why);
+        m3gjni_check_why(env, s, why, where);
     }
 }
 
@@ -205,9 +192,9 @@ JNIEXPORT void JNICALL M3GJNI_FN(keyframeSequenceSetRepeatMode)(JNIEnv *env, jcl
     const char *where = "KeyframeSequence.setRepeatMode";
     m3g_keyframe_sequence *k = m3gjni_keyframe_sequence(env, jk, where);
     if (k != NULL) {
-        m3gjni_check(env, m3g_keyframe_sequence_set_repeat_mode(k, mode), where,
-                     "mode %d is neither CONSTANT (%d) nor LOOP (%d)", (int)mode, M3G_CONSTANT,
-                     M3G_LOOP);
+        m3g_reason why;
+        m3g_status s = m3g_keyframe_sequence_set_repeat_mode_ex(k, mode, &why);
+        m3gjni_check_why(env, s, why, where);
     }
 }
 

@@ -79,6 +79,21 @@ int m3gjni_check(JNIEnv *env, m3g_status status, const char *where, const char *
     return 0;
 }
 
+int m3gjni_check_why(JNIEnv *env, m3g_status status, m3g_reason why, const char *where)
+{
+    if (status == M3G_OK) {
+        return 1;
+    }
+    if (m3g_reason_status(why) != status) {
+        /* Not from the table (a call that reports no reason): the status says it all. */
+        return m3gjni_check(env, status, where, NULL);
+    }
+    char msg[512];
+    snprintf(msg, sizeof msg, "%s: %s", where, m3g_reason_string(why));
+    throw_message(env, m3gjni_exception_class(status), msg);
+    return 0;
+}
+
 void m3gjni_throw_npe(JNIEnv *env, const char *where, const char *what)
 {
     m3gjni_check(env, M3G_NULL_POINTER, where, "%s", what);

@@ -6,41 +6,6 @@
 
 #include <stdlib.h>
 
-/* Explains an addAnimationTrack refusal; only runs after the core said no. */
-static void add_track_failed(JNIEnv *env, m3g_status s, m3g_object *o, m3g_animation_track *t)
-{
-    const char *where = "Object3D.addAnimationTrack";
-    if (s != M3G_INVALID_VALUE || t == NULL) {
-        m3gjni_check(env, s, where, t == NULL ? "track is null" : NULL);
-        return;
-    }
-    int property = m3g_animation_track_get_target_property(t);
-    int comps = m3g_keyframe_sequence_get_component_count(
-        m3g_animation_track_get_keyframe_sequence(t));
-    int n = m3g_object_get_animation_track_count(o);
-    for (int i = 0; i < n; i++) {
-        m3g_animation_track *other = NULL;
-        if (m3g_object_get_animation_track(o, i, &other) != M3G_OK || other == NULL) {
-            continue;
-        }
-        if (other == t) {
-            m3gjni_check(env, s, where, "track is already attached to this object");
-            return;
-        }
-        if (m3g_animation_track_get_target_property(other) == property) {
-            int oc = m3g_keyframe_sequence_get_component_count(
-                m3g_animation_track_get_keyframe_sequence(other));
-            if (oc != comps) {
-                m3gjni_check(env, s, where,
-                             "another track on property %d has %d components, this one %d",
-                             property, oc, comps);
-                return;
-            }
-        }
-    }
-    m3gjni_check(env, s, where, "property %d is not animatable on this object", property);
-}
-
 JNIEXPORT void JNICALL M3GJNI_FN(object3dAddAnimationTrack)(JNIEnv *env, jclass cls, jobject jo,
                                                             jobject jt)
 {
@@ -51,10 +16,9 @@ JNIEXPORT void JNICALL M3GJNI_FN(object3dAddAnimationTrack)(JNIEnv *env, jclass 
     if ((*env)->ExceptionCheck(env)) {
         return;
     }
-    m3g_status s = m3g_object_add_animation_track(o, t);
-    if (s != M3G_OK) {
-        add_track_failed(env, s, o, t);
-    }
+    m3g_reason why;
+    m3g_status s = m3g_object_add_animation_track_ex(o, t, &why);
+    m3gjni_check_why(env, s, why, where);
 }
 
 JNIEXPORT void JNICALL M3GJNI_FN(object3dRemoveAnimationTrack)(JNIEnv *env, jclass cls,
@@ -86,9 +50,9 @@ JNIEXPORT jobject JNICALL M3GJNI_FN(object3dGetAnimationTrack)(JNIEnv *env, jcla
         return NULL;
     }
     m3g_animation_track *t = NULL;
-    m3g_status s = m3g_object_get_animation_track(o, index, &t);
-    if (!m3gjni_check(env, s, "Object3D.getAnimationTrack", "index %d, track count %d",
-                      (int)index, m3g_object_get_animation_track_count(o))) {
+    m3g_reason why;
+    m3g_status s = m3g_object_get_animation_track_ex(o, index, &t, &why);
+    if (!m3gjni_check_why(env, s, why, "Object3D.getAnimationTrack")) {
         return NULL;
     }
     return m3gjni_peer(env, M3G_OBJECT(t));
@@ -139,7 +103,13 @@ JNIEXPORT jobject JNICALL M3GJNI_FN(object3dFind)(JNIEnv *env, jclass cls, jobje
 {
     (void)cls;
     m3g_object *o = m3gjni_object(env, jo);
-    return o == NULL ? NULL : m3gjni_peer(env, m3g_object_find(o, user_id));
+    m3g_object *found = NULL;
+    /* Out of memory must not read as "not found" (null). */
+    if (o == NULL ||
+        !m3gjni_check(env, m3g_object_find(o, user_id, &found), "Object3D.find", NULL)) {
+        return NULL;
+    }
+    return m3gjni_peer(env, found);
 }
 
 JNIEXPORT jint JNICALL M3GJNI_FN(object3dGetReferences)(JNIEnv *env, jclass cls, jobject jo,
@@ -171,8 +141,10 @@ JNIEXPORT jint JNICALL M3GJNI_FN(object3dGetReferences)(JNIEnv *env, jclass cls,
         }
     }
     int filled = 0;
-    m3g_status s = m3g_object_get_references(o, refs, len < count ? (int)len : count, &filled);
-    if (m3gjni_check(env, s, where, "array length %d < reference count %d", (int)len, count)) {
+    m3g_reason why;
+    m3g_status s =
+        m3g_object_get_references_ex(o, refs, len < count ? (int)len : count, &filled, &why);
+    if (m3gjni_check_why(env, s, why, where)) {
         /* Borrowed pointers: every one is held by o, which this call's
          * receiver keeps alive, and peer creation never frees objects. */
         for (int i = 0; i < filled && i < count; i++) {

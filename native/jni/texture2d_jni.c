@@ -3,19 +3,6 @@
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
 
-/* Why the core refused an image (only called after it did). */
-static void image_refused(JNIEnv *env, m3g_status s, const char *where, m3g_image2d *img)
-{
-    if (img == NULL) {
-        m3gjni_check(env, s, where, "image is null");
-    } else {
-        m3gjni_check(env, s, where,
-                     "image is %dx%d: width and height must be powers of two up to %d",
-                     m3g_image2d_get_width(img), m3g_image2d_get_height(img),
-                     M3G_MAX_TEXTURE_DIMENSION);
-    }
-}
-
 JNIEXPORT jlong JNICALL M3GJNI_FN(texture2dCreate)(JNIEnv *env, jclass cls, jobject jimage)
 {
     (void)cls;
@@ -25,9 +12,9 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(texture2dCreate)(JNIEnv *env, jclass cls, jobj
         return 0;
     }
     m3g_texture2d *t = NULL;
-    m3g_status s = m3g_texture2d_create(img, &t);
-    if (s != M3G_OK) {
-        image_refused(env, s, where, img);
+    m3g_reason why;
+    m3g_status s = m3g_texture2d_create_ex(img, &t, &why);
+    if (!m3gjni_check_why(env, s, why, where)) {
         return 0;
     }
     return m3gjni_to_handle(t);
@@ -43,10 +30,9 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetImage)(JNIEnv *env, jclass cls, job
     if (t == NULL || (*env)->ExceptionCheck(env)) {
         return;
     }
-    m3g_status s = m3g_texture2d_set_image(t, img);
-    if (s != M3G_OK) {
-        image_refused(env, s, where, img);
-    }
+    m3g_reason why;
+    m3g_status s = m3g_texture2d_set_image_ex(t, img, &why);
+    m3gjni_check_why(env, s, why, where);
 }
 
 JNIEXPORT jobject JNICALL M3GJNI_FN(texture2dGetImage)(JNIEnv *env, jclass cls, jobject jt)
@@ -63,8 +49,9 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetBlending)(JNIEnv *env, jclass cls, 
     const char *where = "Texture2D.setBlending";
     m3g_texture2d *o = m3gjni_texture2d(env, jo, where);
     if (o != NULL) {
-        m3gjni_check(env, m3g_texture2d_set_blending(o, func), where,
-                     "func %d is not one of FUNC_ADD (224) .. FUNC_REPLACE (228)", (int)func);
+        m3g_reason why;
+        m3g_status s = m3g_texture2d_set_blending_ex(o, func, &why);
+        m3gjni_check_why(env, s, why, where);
     }
 }
 
@@ -82,9 +69,9 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetWrapping)(JNIEnv *env, jclass cls, 
     const char *where = "Texture2D.setWrapping";
     m3g_texture2d *o = m3gjni_texture2d(env, jo, where);
     if (o != NULL) {
-        m3gjni_check(env, m3g_texture2d_set_wrapping(o, wrapS, wrapT), where,
-                     "wrapping (%d, %d): each must be WRAP_CLAMP (240) or WRAP_REPEAT (241)",
-                     (int)wrapS, (int)wrapT);
+        m3g_reason why;
+        m3g_status s = m3g_texture2d_set_wrapping_ex(o, wrapS, wrapT, &why);
+        m3gjni_check_why(env, s, why, where);
     }
 }
 
@@ -109,10 +96,9 @@ JNIEXPORT void JNICALL M3GJNI_FN(texture2dSetFiltering)(JNIEnv *env, jclass cls,
     const char *where = "Texture2D.setFiltering";
     m3g_texture2d *o = m3gjni_texture2d(env, jo, where);
     if (o != NULL) {
-        m3gjni_check(env, m3g_texture2d_set_filtering(o, levelFilter, imageFilter), where,
-                     "filtering (%d, %d): level must be FILTER_BASE_LEVEL (208), FILTER_LINEAR "
-                     "(209) or FILTER_NEAREST (210), image FILTER_LINEAR or FILTER_NEAREST",
-                     (int)levelFilter, (int)imageFilter);
+        m3g_reason why;
+        m3g_status s = m3g_texture2d_set_filtering_ex(o, levelFilter, imageFilter, &why);
+        m3gjni_check_why(env, s, why, where);
     }
 }
 

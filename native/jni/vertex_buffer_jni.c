@@ -30,36 +30,6 @@ static jsize load_bias(JNIEnv *env, jfloatArray bias, float out[3])
     return len;
 }
 
-/* Explains a refused set of an array; only runs after the core said no. */
-static void set_failed(JNIEnv *env, m3g_status s, const char *where, const char *role,
-                       const char *components, m3g_vertex_buffer *vb, m3g_vertex_array *va,
-                       jfloatArray bias, jsize bias_len, int unit)
-{
-    if (s == M3G_INVALID_INDEX) {
-        m3gjni_check(env, s, where, "texture unit %d (0..%d)", unit, M3G_NUM_TEXTURE_UNITS - 1);
-        return;
-    }
-    if (s != M3G_INVALID_VALUE || va == NULL) {
-        m3gjni_check(env, s, where, NULL);
-        return;
-    }
-    int comps = m3g_vertex_array_get_component_count(va);
-    int size = m3g_vertex_array_get_component_type(va);
-    int count = m3g_vertex_array_get_vertex_count(va);
-    if (bias != NULL && bias_len < comps && bias_len < 3) {
-        m3gjni_check(env, s, where, "bias length %d < %d components", (int)bias_len, comps);
-    } else if (m3g_vertex_buffer_get_vertex_count(vb) != 0 &&
-               count != m3g_vertex_buffer_get_vertex_count(vb)) {
-        m3gjni_check(env, s, where,
-                     "%s has %d vertices, the other arrays of this buffer %d (or replace them "
-                     "first)",
-                     role, count, m3g_vertex_buffer_get_vertex_count(vb));
-    } else {
-        m3gjni_check(env, s, where, "%s must have %s; this array has %d components of %d byte(s)",
-                     role, components, comps, size);
-    }
-}
-
 JNIEXPORT void JNICALL M3GJNI_FN(vertexBufferSetPositions)(JNIEnv *env, jclass cls, jobject jvb,
                                                            jobject jva, jfloat scale,
                                                            jfloatArray bias)
@@ -73,11 +43,10 @@ JNIEXPORT void JNICALL M3GJNI_FN(vertexBufferSetPositions)(JNIEnv *env, jclass c
     }
     float b[3] = {0, 0, 0};
     jsize len = load_bias(env, bias, b);
-    m3g_status s = m3g_vertex_buffer_set_positions(vb, va, scale, bias == NULL ? NULL : b,
-                                                   (int)m3gjni_min(len, 3));
-    if (s != M3G_OK) {
-        set_failed(env, s, where, "positions", "3 components", vb, va, bias, len, 0);
-    }
+    m3g_reason why;
+    m3g_status s = m3g_vertex_buffer_set_positions_ex(vb, va, scale, bias == NULL ? NULL : b,
+                                                      (int)m3gjni_min(len, 3), &why);
+    m3gjni_check_why(env, s, why, where);
 }
 
 JNIEXPORT jobject JNICALL M3GJNI_FN(vertexBufferGetPositions)(JNIEnv *env, jclass cls,
@@ -92,9 +61,10 @@ JNIEXPORT jobject JNICALL M3GJNI_FN(vertexBufferGetPositions)(JNIEnv *env, jclas
     jsize len = m3gjni_length(env, sb);
     float out[4];
     m3g_vertex_array *va = NULL;
-    m3g_status s = m3g_vertex_buffer_get_positions(vb, sb == NULL ? NULL : out,
-                                                   (int)m3gjni_min(len, 4), &va);
-    if (!m3gjni_check(env, s, where, "scaleBias length %d < 4", (int)len)) {
+    m3g_reason why;
+    m3g_status s = m3g_vertex_buffer_get_positions_ex(vb, sb == NULL ? NULL : out,
+                                                      (int)m3gjni_min(len, 4), &va, &why);
+    if (!m3gjni_check_why(env, s, why, where)) {
         return NULL;
     }
     if (sb != NULL && va != NULL) {
@@ -116,10 +86,9 @@ JNIEXPORT void JNICALL M3GJNI_FN(vertexBufferSetNormals)(JNIEnv *env, jclass cls
     if ((*env)->ExceptionCheck(env)) {
         return;
     }
-    m3g_status s = m3g_vertex_buffer_set_normals(vb, va);
-    if (s != M3G_OK) {
-        set_failed(env, s, where, "normals", "3 components", vb, va, NULL, 0, 0);
-    }
+    m3g_reason why;
+    m3g_status s = m3g_vertex_buffer_set_normals_ex(vb, va, &why);
+    m3gjni_check_why(env, s, why, where);
 }
 
 JNIEXPORT jobject JNICALL M3GJNI_FN(vertexBufferGetNormals)(JNIEnv *env, jclass cls, jobject jvb)
@@ -139,10 +108,9 @@ JNIEXPORT void JNICALL M3GJNI_FN(vertexBufferSetColors)(JNIEnv *env, jclass cls,
     if ((*env)->ExceptionCheck(env)) {
         return;
     }
-    m3g_status s = m3g_vertex_buffer_set_colors(vb, va);
-    if (s != M3G_OK) {
-        set_failed(env, s, where, "colors", "3 or 4 components of 1 byte", vb, va, NULL, 0, 0);
-    }
+    m3g_reason why;
+    m3g_status s = m3g_vertex_buffer_set_colors_ex(vb, va, &why);
+    m3gjni_check_why(env, s, why, where);
 }
 
 JNIEXPORT jobject JNICALL M3GJNI_FN(vertexBufferGetColors)(JNIEnv *env, jclass cls, jobject jvb)
@@ -165,12 +133,10 @@ JNIEXPORT void JNICALL M3GJNI_FN(vertexBufferSetTexCoords)(JNIEnv *env, jclass c
     }
     float b[3] = {0, 0, 0};
     jsize len = load_bias(env, bias, b);
-    m3g_status s = m3g_vertex_buffer_set_tex_coords(vb, unit, va, scale, bias == NULL ? NULL : b,
-                                                    (int)m3gjni_min(len, 3));
-    if (s != M3G_OK) {
-        set_failed(env, s, where, "texture coordinates", "2 or 3 components", vb, va, bias, len,
-                   (int)unit);
-    }
+    m3g_reason why;
+    m3g_status s = m3g_vertex_buffer_set_tex_coords_ex(
+        vb, unit, va, scale, bias == NULL ? NULL : b, (int)m3gjni_min(len, 3), &why);
+    m3gjni_check_why(env, s, why, where);
 }
 
 JNIEXPORT jobject JNICALL M3GJNI_FN(vertexBufferGetTexCoords)(JNIEnv *env, jclass cls,
@@ -186,14 +152,10 @@ JNIEXPORT jobject JNICALL M3GJNI_FN(vertexBufferGetTexCoords)(JNIEnv *env, jclas
     jsize len = m3gjni_length(env, sb);
     float out[4];
     m3g_vertex_array *va = NULL;
-    m3g_status s = m3g_vertex_buffer_get_tex_coords(vb, unit, sb == NULL ? NULL : out,
-                                                    (int)m3gjni_min(len, 4), &va);
-    if (s == M3G_INVALID_INDEX) {
-        m3gjni_check(env, s, where, "texture unit %d (0..%d)", (int)unit,
-                     M3G_NUM_TEXTURE_UNITS - 1);
-        return NULL;
-    }
-    if (!m3gjni_check(env, s, where, "scaleBias length %d < 1 + components", (int)len)) {
+    m3g_reason why;
+    m3g_status s = m3g_vertex_buffer_get_tex_coords_ex(vb, unit, sb == NULL ? NULL : out,
+                                                       (int)m3gjni_min(len, 4), &va, &why);
+    if (!m3gjni_check_why(env, s, why, where)) {
         return NULL;
     }
     if (sb != NULL && va != NULL) {

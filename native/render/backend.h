@@ -75,7 +75,7 @@ m3g_gl_proc m3g_dl_sym(void *handle, const char *name, char *reason, size_t reas
  * drivers do not survive being unloaded and loaded again). NULL ignored. */
 void m3g_dl_close(void *handle);
 /* snprintf into reason when it is not NULL. */
-void m3g_reason(char *reason, size_t reason_size, const char *fmt, ...)
+void m3g_backend_reason(char *reason, size_t reason_size, const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 3, 4)))
 #endif

@@ -7,7 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-void m3g_reason(char *reason, size_t reason_size, const char *fmt, ...)
+void m3g_backend_reason(char *reason, size_t reason_size, const char *fmt, ...)
 {
     va_list ap;
     if (!reason || reason_size == 0)
@@ -33,7 +33,7 @@ m3g_status m3g_dl_open(const char *env_var, const char *const *sonames, void **h
         if (*handle)
             return M3G_OK;
         error = dlerror();
-        m3g_reason(reason, reason_size, "%s (from %s)", error ? error : chosen, env_var);
+        m3g_backend_reason(reason, reason_size, "%s (from %s)", error ? error : chosen, env_var);
         return M3G_INVALID_OPERATION;
     }
     for (i = 0; sonames[i]; i++) {
@@ -43,7 +43,7 @@ m3g_status m3g_dl_open(const char *env_var, const char *const *sonames, void **h
         if (i == 0) {
             /* the first name's message is the telling one */
             error = dlerror();
-            m3g_reason(reason, reason_size, "%s", error ? error : sonames[0]);
+            m3g_backend_reason(reason, reason_size, "%s", error ? error : sonames[0]);
         }
     }
     return M3G_INVALID_OPERATION;
@@ -54,7 +54,7 @@ m3g_gl_proc m3g_dl_sym(void *handle, const char *name, char *reason, size_t reas
     /* POSIX makes dlsym's void * convertible to a function pointer */
     m3g_gl_proc f = (m3g_gl_proc)dlsym(handle, name);
     if (!f)
-        m3g_reason(reason, reason_size, "the library has no %s", name);
+        m3g_backend_reason(reason, reason_size, "the library has no %s", name);
     return f;
 }
 

@@ -99,7 +99,7 @@ static void egl_close(void *state);
 /* Fails the open: the reason with EGL's error code, everything closed. */
 static m3g_status egl_fail(egl_state *s, const char *what, char *reason, size_t reason_size)
 {
-    m3g_reason(reason, reason_size, "%s failed (EGL error 0x%04X)", what,
+    m3g_backend_reason(reason, reason_size, "%s failed (EGL error 0x%04X)", what,
                (unsigned)s->eglGetError());
     egl_close(s);
     return M3G_INVALID_OPERATION;
@@ -152,7 +152,7 @@ static m3g_status egl_open(void **state, char *reason, size_t reason_size)
             n = 0;
     }
     if (n < 1) {
-        m3g_reason(reason, reason_size,
+        m3g_backend_reason(reason, reason_size,
                    "no RGBA8888 pbuffer config for OpenGL ES 1.1 with a depth buffer");
         egl_close(s);
         return M3G_INVALID_OPERATION;

@@ -53,7 +53,7 @@ static m3g_status osm_open(void **state, char *reason, size_t reason_size)
     /* RGBA, 24-bit depth, no stencil or accumulation buffer */
     s->ctx = s->OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, NULL);
     if (!s->ctx) {
-        m3g_reason(reason, reason_size, "OSMesaCreateContextExt failed");
+        m3g_backend_reason(reason, reason_size, "OSMesaCreateContextExt failed");
         osm_close(s);
         return M3G_INVALID_OPERATION;
     }

@@ -72,7 +72,7 @@ static m3g_status open_backend(m3g_graphics3d *g, const m3g_backend_ops *ops, ch
     g->backend = ops;
     st = m3g_gl_load(&g->gl, ops->lookup, g->backend_state, &missing);
     if (st != M3G_OK) {
-        m3g_reason(reason, reason_size, "the driver has no %s", missing);
+        m3g_backend_reason(reason, reason_size, "the driver has no %s", missing);
         ops->close(g->backend_state);
         g->backend_state = NULL;
     }
@@ -91,7 +91,7 @@ m3g_status m3g_graphics3d_create_reason(m3g_backend backend, m3g_graphics3d **ou
     m3g_status st = M3G_INVALID_OPERATION;
     size_t used = 0;
     int i;
-    m3g_reason(reason, reason_size, "%s", "");
+    m3g_backend_reason(reason, reason_size, "%s", "");
     if (!out)
         return M3G_NULL_POINTER;
     *out = NULL;
@@ -99,7 +99,7 @@ m3g_status m3g_graphics3d_create_reason(m3g_backend backend, m3g_graphics3d **ou
         backend != M3G_BACKEND_EGL)
         return M3G_INVALID_VALUE;
     if (backend != M3G_BACKEND_DEFAULT && !find_backend(backend)) {
-        m3g_reason(reason, reason_size, "the %s backend is not built into this library",
+        m3g_backend_reason(reason, reason_size, "the %s backend is not built into this library",
                    m3g_backend_name(backend));
         return M3G_INVALID_OPERATION;
     }
@@ -117,7 +117,7 @@ m3g_status m3g_graphics3d_create_reason(m3g_backend backend, m3g_graphics3d **ou
             continue;
         if (reason && used + 1 < reason_size) {
             if (backend == M3G_BACKEND_DEFAULT)
-                m3g_reason(reason + used, reason_size - used, "%s%s: ", used ? "; " : "",
+                m3g_backend_reason(reason + used, reason_size - used, "%s%s: ", used ? "; " : "",
                            backends[i]->name);
             used = strlen(reason);
             st = open_backend(g, backends[i], reason + used, reason_size - used);
@@ -130,7 +130,7 @@ m3g_status m3g_graphics3d_create_reason(m3g_backend backend, m3g_graphics3d **ou
         m3g_free(g, sizeof *g);
         return st;
     }
-    m3g_reason(reason, reason_size, "%s", "");
+    m3g_backend_reason(reason, reason_size, "%s", "");
     *out = g;
     return M3G_OK;
 }

@@ -58,31 +58,37 @@ static int is_power_of_two(int n)
     return n > 0 && (n & (n - 1)) == 0;
 }
 
-static m3g_status check_image(m3g_image2d *image)
+static m3g_status check_image(m3g_image2d *image, m3g_reason *why)
 {
     if (!image)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_TEXTURE_IMAGE_NULL);
     if (!m3g_object_is_instance(&image->base, M3G_CLASS_IMAGE2D))
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_TEXTURE_NOT_IMAGE);
     if (!is_power_of_two(image->width) || !is_power_of_two(image->height) ||
         image->width > M3G_MAX_TEXTURE_DIMENSION || image->height > M3G_MAX_TEXTURE_DIMENSION)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_TEXTURE_IMAGE_SIZE);
     return M3G_OK;
 }
 
 m3g_status m3g_texture2d_create(m3g_image2d *image, m3g_texture2d **out)
 {
+    return m3g_texture2d_create_ex(image, out, NULL);
+}
+
+m3g_status m3g_texture2d_create_ex(m3g_image2d *image, m3g_texture2d **out, m3g_reason *why)
+{
     m3g_texture2d *t;
     m3g_status st;
+    m3g_why_clear(why);
     if (!out)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     *out = NULL;
-    st = check_image(image);
+    st = check_image(image, why);
     if (st != M3G_OK)
         return st;
     t = (m3g_texture2d *)m3g_object_new(&m3g_class_texture2d);
     if (!t)
-        return M3G_NO_MEMORY;
+        return m3g_fail(why, M3G_REASON_NO_MEMORY);
     m3g_transformable_init(&t->transformable);
     t->image = (m3g_image2d *)m3g_object_ref(&image->base);
     t->blending = M3G_FUNC_MODULATE;
@@ -95,7 +101,14 @@ m3g_status m3g_texture2d_create(m3g_image2d *image, m3g_texture2d **out)
 
 m3g_status m3g_texture2d_set_image(m3g_texture2d *t, m3g_image2d *image)
 {
-    m3g_status st = check_image(image);
+    return m3g_texture2d_set_image_ex(t, image, NULL);
+}
+
+m3g_status m3g_texture2d_set_image_ex(m3g_texture2d *t, m3g_image2d *image, m3g_reason *why)
+{
+    m3g_status st;
+    m3g_why_clear(why);
+    st = check_image(image, why);
     if (st != M3G_OK)
         return st;
     m3g_object_ref(&image->base);
@@ -111,8 +124,14 @@ m3g_image2d *m3g_texture2d_get_image(const m3g_texture2d *t)
 
 m3g_status m3g_texture2d_set_blending(m3g_texture2d *t, int func)
 {
+    return m3g_texture2d_set_blending_ex(t, func, NULL);
+}
+
+m3g_status m3g_texture2d_set_blending_ex(m3g_texture2d *t, int func, m3g_reason *why)
+{
+    m3g_why_clear(why);
     if (func < M3G_FUNC_ADD || func > M3G_FUNC_REPLACE)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_TEXTURE_BLENDING);
     t->blending = func;
     return M3G_OK;
 }
@@ -129,8 +148,15 @@ static int is_wrap(int mode)
 
 m3g_status m3g_texture2d_set_wrapping(m3g_texture2d *t, int wrap_s, int wrap_t)
 {
+    return m3g_texture2d_set_wrapping_ex(t, wrap_s, wrap_t, NULL);
+}
+
+m3g_status m3g_texture2d_set_wrapping_ex(m3g_texture2d *t, int wrap_s, int wrap_t,
+                                         m3g_reason *why)
+{
+    m3g_why_clear(why);
     if (!is_wrap(wrap_s) || !is_wrap(wrap_t))
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_TEXTURE_WRAPPING);
     t->wrap_s = wrap_s;
     t->wrap_t = wrap_t;
     return M3G_OK;
@@ -148,10 +174,17 @@ int m3g_texture2d_get_wrapping_t(const m3g_texture2d *t)
 
 m3g_status m3g_texture2d_set_filtering(m3g_texture2d *t, int level_filter, int image_filter)
 {
+    return m3g_texture2d_set_filtering_ex(t, level_filter, image_filter, NULL);
+}
+
+m3g_status m3g_texture2d_set_filtering_ex(m3g_texture2d *t, int level_filter, int image_filter,
+                                          m3g_reason *why)
+{
+    m3g_why_clear(why);
     if (level_filter < M3G_FILTER_BASE_LEVEL || level_filter > M3G_FILTER_NEAREST)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_TEXTURE_LEVEL_FILTER);
     if (image_filter != M3G_FILTER_LINEAR && image_filter != M3G_FILTER_NEAREST)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_TEXTURE_IMAGE_FILTER);
     t->level_filter = level_filter;
     t->image_filter = image_filter;
     return M3G_OK;

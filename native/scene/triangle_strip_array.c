@@ -50,15 +50,16 @@ m3g_triangle_strip_array *m3g_as_triangle_strip_array(m3g_object *obj)
 }
 
 /* Checks the strip lengths; *total <- their sum (saturated past 65536). */
-static m3g_status check_lengths(const int32_t *lengths, int count, int64_t *total)
+static m3g_status check_lengths(const int32_t *lengths, int count, int64_t *total,
+                                m3g_reason *why)
 {
     int i;
     *total = 0;
     if (count < 1)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_STRIP_LENGTHS_EMPTY);
     for (i = 0; i < count; i++) {
         if (lengths[i] < 3)
-            return M3G_INVALID_VALUE;
+            return m3g_fail(why, M3G_REASON_STRIP_TOO_SHORT);
         *total += lengths[i];
     }
     return M3G_OK;
@@ -94,22 +95,33 @@ m3g_status m3g_triangle_strip_array_create_implicit(int first_index, const int32
                                                     int strip_count,
                                                     m3g_triangle_strip_array **out)
 {
+    return m3g_triangle_strip_array_create_implicit_ex(first_index, strip_lengths, strip_count,
+                                                       out, NULL);
+}
+
+m3g_status m3g_triangle_strip_array_create_implicit_ex(int first_index,
+                                                       const int32_t *strip_lengths,
+                                                       int strip_count,
+                                                       m3g_triangle_strip_array **out,
+                                                       m3g_reason *why)
+{
     int64_t total;
     m3g_status st;
+    m3g_why_clear(why);
     if (!out)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     *out = NULL;
     if (!strip_lengths)
-        return M3G_NULL_POINTER;
-    st = check_lengths(strip_lengths, strip_count, &total);
+        return m3g_fail(why, M3G_REASON_STRIP_LENGTHS_NULL);
+    st = check_lengths(strip_lengths, strip_count, &total, why);
     if (st != M3G_OK)
         return st;
     /* Index range errors are IndexOutOfBounds (spec), the rest are values. */
     if (first_index < 0 || first_index + total > 65536)
-        return M3G_INVALID_INDEX;
+        return m3g_fail(why, M3G_REASON_STRIP_FIRST_INDEX);
     st = make(strip_lengths, strip_count, (int)total, out);
     if (st != M3G_OK)
-        return st;
+        return m3g_fail_status(why, st);
     (*out)->ib.first_index = first_index;
     (*out)->ib.max_index = first_index + (int)total - 1;
     return M3G_OK;
@@ -120,32 +132,45 @@ m3g_status m3g_triangle_strip_array_create_explicit(const int32_t *indices, int 
                                                     int strip_count,
                                                     m3g_triangle_strip_array **out)
 {
+    return m3g_triangle_strip_array_create_explicit_ex(indices, index_count, strip_lengths,
+                                                       strip_count, out, NULL);
+}
+
+m3g_status m3g_triangle_strip_array_create_explicit_ex(const int32_t *indices, int index_count,
+                                                       const int32_t *strip_lengths,
+                                                       int strip_count,
+                                                       m3g_triangle_strip_array **out,
+                                                       m3g_reason *why)
+{
     int64_t total;
     m3g_status st;
     m3g_index_buffer *ib;
     int i;
+    m3g_why_clear(why);
     if (!out)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     *out = NULL;
-    if (!indices || !strip_lengths)
-        return M3G_NULL_POINTER;
-    st = check_lengths(strip_lengths, strip_count, &total);
+    if (!strip_lengths)
+        return m3g_fail(why, M3G_REASON_STRIP_LENGTHS_NULL);
+    if (!indices)
+        return m3g_fail(why, M3G_REASON_STRIP_INDICES_NULL);
+    st = check_lengths(strip_lengths, strip_count, &total, why);
     if (st != M3G_OK)
         return st;
     if (index_count < total)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_STRIP_INDICES_SHORT);
     for (i = 0; i < (int)total; i++)
         if (indices[i] < 0 || indices[i] > 65535)
-            return M3G_INVALID_INDEX;
+            return m3g_fail(why, M3G_REASON_STRIP_INDEX);
     st = make(strip_lengths, strip_count, (int)total, out);
     if (st != M3G_OK)
-        return st;
+        return m3g_fail_status(why, st);
     ib = &(*out)->ib;
     ib->indices = (uint16_t *)m3g_alloc_array((size_t)total, sizeof *ib->indices);
     if (!ib->indices) {
         m3g_object_unref(&ib->base);
         *out = NULL;
-        return M3G_NO_MEMORY;
+        return m3g_fail(why, M3G_REASON_NO_MEMORY);
     }
     for (i = 0; i < (int)total; i++) {
         ib->indices[i] = (uint16_t)indices[i];

@@ -50,23 +50,33 @@ m3g_vertex_array *m3g_as_vertex_array(m3g_object *obj)
 m3g_status m3g_vertex_array_create(int vertex_count, int component_count, int component_size,
                                    m3g_vertex_array **out)
 {
+    return m3g_vertex_array_create_ex(vertex_count, component_count, component_size, out, NULL);
+}
+
+m3g_status m3g_vertex_array_create_ex(int vertex_count, int component_count, int component_size,
+                                      m3g_vertex_array **out, m3g_reason *why)
+{
     m3g_vertex_array *va;
+    m3g_why_clear(why);
     if (!out)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     *out = NULL;
-    if (vertex_count < 1 || vertex_count > M3G_MAX_VERTEX_COUNT || component_count < 2 ||
-        component_count > 4 || (component_size != 1 && component_size != 2))
-        return M3G_INVALID_VALUE;
+    if (vertex_count < 1 || vertex_count > M3G_MAX_VERTEX_COUNT)
+        return m3g_fail(why, M3G_REASON_VERTEX_COUNT);
+    if (component_count < 2 || component_count > 4)
+        return m3g_fail(why, M3G_REASON_VERTEX_COMPONENTS);
+    if (component_size != 1 && component_size != 2)
+        return m3g_fail(why, M3G_REASON_VERTEX_COMPONENT_SIZE);
     va = (m3g_vertex_array *)m3g_object_new(&m3g_class_vertex_array);
     if (!va)
-        return M3G_NO_MEMORY;
+        return m3g_fail(why, M3G_REASON_NO_MEMORY);
     va->vertex_count = vertex_count;
     va->component_count = component_count;
     va->component_size = component_size;
     va->data = m3g_alloc(data_size(va)); /* zero-filled */
     if (!va->data) {
         m3g_object_unref(&va->base);
-        return M3G_NO_MEMORY;
+        return m3g_fail(why, M3G_REASON_NO_MEMORY);
     }
     *out = va;
     return M3G_OK;
@@ -89,25 +99,26 @@ int m3g_vertex_array_get_component_type(const m3g_vertex_array *va)
 
 /* The checks shared by set and get (header order). */
 static m3g_status check_range(const m3g_vertex_array *va, int size, int first, int count,
-                              const void *values, int value_count)
+                              const void *values, int value_count, m3g_reason *why)
 {
+    m3g_why_clear(why);
     if (!values)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_VERTEX_VALUES_NULL);
     if (va->component_size != size)
-        return M3G_INVALID_OPERATION;
+        return m3g_fail(why, M3G_REASON_VERTEX_WRONG_TYPE);
     if (count < 0)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_VERTEX_RANGE_COUNT);
     if (first < 0 || (int64_t)first + count > va->vertex_count)
-        return M3G_INVALID_INDEX;
+        return m3g_fail(why, M3G_REASON_VERTEX_RANGE);
     if ((int64_t)value_count < (int64_t)count * va->component_count)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_VERTEX_VALUES_SHORT);
     return M3G_OK;
 }
 
 static m3g_status set_values(m3g_vertex_array *va, int size, int first, int count,
-                             const void *values, int value_count)
+                             const void *values, int value_count, m3g_reason *why)
 {
-    m3g_status st = check_range(va, size, first, count, values, value_count);
+    m3g_status st = check_range(va, size, first, count, values, value_count, why);
     if (st != M3G_OK)
         return st;
     if (count > 0) {
@@ -119,9 +130,9 @@ static m3g_status set_values(m3g_vertex_array *va, int size, int first, int coun
 }
 
 static m3g_status get_values(const m3g_vertex_array *va, int size, int first, int count,
-                             void *values, int value_count)
+                             void *values, int value_count, m3g_reason *why)
 {
-    m3g_status st = check_range(va, size, first, count, values, value_count);
+    m3g_status st = check_range(va, size, first, count, values, value_count, why);
     if (st != M3G_OK)
         return st;
     if (count > 0) {
@@ -134,25 +145,53 @@ static m3g_status get_values(const m3g_vertex_array *va, int size, int first, in
 m3g_status m3g_vertex_array_set_bytes(m3g_vertex_array *va, int first_vertex, int vertex_count,
                                       const int8_t *values, int value_count)
 {
-    return set_values(va, 1, first_vertex, vertex_count, values, value_count);
+    return set_values(va, 1, first_vertex, vertex_count, values, value_count, NULL);
+}
+
+m3g_status m3g_vertex_array_set_bytes_ex(m3g_vertex_array *va, int first_vertex,
+                                         int vertex_count, const int8_t *values, int value_count,
+                                         m3g_reason *why)
+{
+    return set_values(va, 1, first_vertex, vertex_count, values, value_count, why);
 }
 
 m3g_status m3g_vertex_array_set_shorts(m3g_vertex_array *va, int first_vertex, int vertex_count,
                                        const int16_t *values, int value_count)
 {
-    return set_values(va, 2, first_vertex, vertex_count, values, value_count);
+    return set_values(va, 2, first_vertex, vertex_count, values, value_count, NULL);
+}
+
+m3g_status m3g_vertex_array_set_shorts_ex(m3g_vertex_array *va, int first_vertex,
+                                          int vertex_count, const int16_t *values,
+                                          int value_count, m3g_reason *why)
+{
+    return set_values(va, 2, first_vertex, vertex_count, values, value_count, why);
 }
 
 m3g_status m3g_vertex_array_get_bytes(const m3g_vertex_array *va, int first_vertex,
                                       int vertex_count, int8_t *values, int value_count)
 {
-    return get_values(va, 1, first_vertex, vertex_count, values, value_count);
+    return get_values(va, 1, first_vertex, vertex_count, values, value_count, NULL);
+}
+
+m3g_status m3g_vertex_array_get_bytes_ex(const m3g_vertex_array *va, int first_vertex,
+                                         int vertex_count, int8_t *values, int value_count,
+                                         m3g_reason *why)
+{
+    return get_values(va, 1, first_vertex, vertex_count, values, value_count, why);
 }
 
 m3g_status m3g_vertex_array_get_shorts(const m3g_vertex_array *va, int first_vertex,
                                        int vertex_count, int16_t *values, int value_count)
 {
-    return get_values(va, 2, first_vertex, vertex_count, values, value_count);
+    return get_values(va, 2, first_vertex, vertex_count, values, value_count, NULL);
+}
+
+m3g_status m3g_vertex_array_get_shorts_ex(const m3g_vertex_array *va, int first_vertex,
+                                          int vertex_count, int16_t *values, int value_count,
+                                          m3g_reason *why)
+{
+    return get_values(va, 2, first_vertex, vertex_count, values, value_count, why);
 }
 
 m3g_status m3g_transform_transform_vertex_array(const m3g_transform *t,

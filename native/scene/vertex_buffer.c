@@ -118,7 +118,8 @@ int m3g_vertex_buffer_get_vertex_count(const m3g_vertex_buffer *vb)
 
 /* May `array` go into slot `which`? Checks the vertex count rule only (the
  * class and component checks are the caller's). */
-static m3g_status check_count(m3g_vertex_buffer *vb, int which, const m3g_vertex_array *array)
+static m3g_status check_count(m3g_vertex_buffer *vb, int which, const m3g_vertex_array *array,
+                              m3g_reason *why)
 {
     int i, others = 0;
     if (!array)
@@ -126,7 +127,9 @@ static m3g_status check_count(m3g_vertex_buffer *vb, int which, const m3g_vertex
     for (i = 0; i < SLOT_COUNT; i++)
         if (i != which && *slot(vb, i))
             others++;
-    return others == 0 || array->vertex_count == vb->vertex_count ? M3G_OK : M3G_INVALID_VALUE;
+    return others == 0 || array->vertex_count == vb->vertex_count
+               ? M3G_OK
+               : m3g_fail(why, M3G_REASON_VERTEX_COUNT_DIFFERS);
 }
 
 /* Puts `array` (checked) into slot `which` and updates the vertex count. */
@@ -144,21 +147,33 @@ static void store(m3g_vertex_buffer *vb, int which, m3g_vertex_array *array)
 }
 
 /* The argument as a VertexArray: M3G_INVALID_VALUE for another class. */
-static m3g_status as_array(m3g_vertex_array *a)
+static m3g_status as_array(m3g_vertex_array *a, m3g_reason *why)
 {
-    return !a || m3g_object_is_instance(&a->base, M3G_CLASS_VERTEX_ARRAY) ? M3G_OK
-                                                                          : M3G_INVALID_VALUE;
+    return !a || m3g_object_is_instance(&a->base, M3G_CLASS_VERTEX_ARRAY)
+               ? M3G_OK
+               : m3g_fail(why, M3G_REASON_NOT_VERTEX_ARRAY);
 }
 
 m3g_status m3g_vertex_buffer_set_positions(m3g_vertex_buffer *vb, m3g_vertex_array *positions,
                                            float scale, const float *bias, int bias_count)
 {
-    m3g_status st = as_array(positions);
+    return m3g_vertex_buffer_set_positions_ex(vb, positions, scale, bias, bias_count, NULL);
+}
+
+m3g_status m3g_vertex_buffer_set_positions_ex(m3g_vertex_buffer *vb, m3g_vertex_array *positions,
+                                              float scale, const float *bias, int bias_count,
+                                              m3g_reason *why)
+{
+    m3g_status st;
+    m3g_why_clear(why);
+    st = as_array(positions, why);
     if (st != M3G_OK)
         return st;
-    if (positions && (positions->component_count != 3 || (bias && bias_count < 3)))
-        return M3G_INVALID_VALUE;
-    st = check_count(vb, 0, positions);
+    if (positions && positions->component_count != 3)
+        return m3g_fail(why, M3G_REASON_POSITIONS_COMPONENTS);
+    if (positions && bias && bias_count < 3)
+        return m3g_fail(why, M3G_REASON_POSITIONS_BIAS);
+    st = check_count(vb, 0, positions, why);
     if (st != M3G_OK)
         return st;
     store(vb, 0, positions);
@@ -177,11 +192,19 @@ m3g_status m3g_vertex_buffer_set_positions(m3g_vertex_buffer *vb, m3g_vertex_arr
 m3g_status m3g_vertex_buffer_get_positions(const m3g_vertex_buffer *vb, float *scale_bias,
                                            int count, m3g_vertex_array **positions)
 {
+    return m3g_vertex_buffer_get_positions_ex(vb, scale_bias, count, positions, NULL);
+}
+
+m3g_status m3g_vertex_buffer_get_positions_ex(const m3g_vertex_buffer *vb, float *scale_bias,
+                                              int count, m3g_vertex_array **positions,
+                                              m3g_reason *why)
+{
+    m3g_why_clear(why);
     if (!positions)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     if (vb->positions && scale_bias) {
         if (count < 4)
-            return M3G_INVALID_VALUE;
+            return m3g_fail(why, M3G_REASON_SCALE_BIAS_SHORT);
         scale_bias[0] = vb->position_scale;
         memcpy(scale_bias + 1, vb->position_bias, sizeof vb->position_bias);
     }
@@ -191,12 +214,20 @@ m3g_status m3g_vertex_buffer_get_positions(const m3g_vertex_buffer *vb, float *s
 
 m3g_status m3g_vertex_buffer_set_normals(m3g_vertex_buffer *vb, m3g_vertex_array *normals)
 {
-    m3g_status st = as_array(normals);
+    return m3g_vertex_buffer_set_normals_ex(vb, normals, NULL);
+}
+
+m3g_status m3g_vertex_buffer_set_normals_ex(m3g_vertex_buffer *vb, m3g_vertex_array *normals,
+                                            m3g_reason *why)
+{
+    m3g_status st;
+    m3g_why_clear(why);
+    st = as_array(normals, why);
     if (st != M3G_OK)
         return st;
     if (normals && normals->component_count != 3)
-        return M3G_INVALID_VALUE;
-    st = check_count(vb, 1, normals);
+        return m3g_fail(why, M3G_REASON_NORMALS_COMPONENTS);
+    st = check_count(vb, 1, normals, why);
     if (st == M3G_OK)
         store(vb, 1, normals);
     return st;
@@ -209,13 +240,21 @@ m3g_vertex_array *m3g_vertex_buffer_get_normals(const m3g_vertex_buffer *vb)
 
 m3g_status m3g_vertex_buffer_set_colors(m3g_vertex_buffer *vb, m3g_vertex_array *colors)
 {
-    m3g_status st = as_array(colors);
+    return m3g_vertex_buffer_set_colors_ex(vb, colors, NULL);
+}
+
+m3g_status m3g_vertex_buffer_set_colors_ex(m3g_vertex_buffer *vb, m3g_vertex_array *colors,
+                                           m3g_reason *why)
+{
+    m3g_status st;
+    m3g_why_clear(why);
+    st = as_array(colors, why);
     if (st != M3G_OK)
         return st;
     if (colors && (colors->component_size != 1 ||
                    (colors->component_count != 3 && colors->component_count != 4)))
-        return M3G_INVALID_VALUE;
-    st = check_count(vb, 2, colors);
+        return m3g_fail(why, M3G_REASON_COLORS_FORMAT);
+    st = check_count(vb, 2, colors, why);
     if (st == M3G_OK)
         store(vb, 2, colors);
     return st;
@@ -230,19 +269,31 @@ m3g_status m3g_vertex_buffer_set_tex_coords(m3g_vertex_buffer *vb, int unit,
                                             m3g_vertex_array *tex_coords, float scale,
                                             const float *bias, int bias_count)
 {
+    return m3g_vertex_buffer_set_tex_coords_ex(vb, unit, tex_coords, scale, bias, bias_count,
+                                               NULL);
+}
+
+m3g_status m3g_vertex_buffer_set_tex_coords_ex(m3g_vertex_buffer *vb, int unit,
+                                               m3g_vertex_array *tex_coords, float scale,
+                                               const float *bias, int bias_count,
+                                               m3g_reason *why)
+{
     m3g_status st;
     int c;
+    m3g_why_clear(why);
     if (unit < 0 || unit >= M3G_NUM_TEXTURE_UNITS)
-        return M3G_INVALID_INDEX;
-    st = as_array(tex_coords);
+        return m3g_fail(why, M3G_REASON_TEXTURE_UNIT);
+    st = as_array(tex_coords, why);
     if (st != M3G_OK)
         return st;
     if (tex_coords) {
         c = tex_coords->component_count;
-        if ((c != 2 && c != 3) || (bias && bias_count < c))
-            return M3G_INVALID_VALUE;
+        if (c != 2 && c != 3)
+            return m3g_fail(why, M3G_REASON_TEX_COORDS_COMPONENTS);
+        if (bias && bias_count < c)
+            return m3g_fail(why, M3G_REASON_TEX_COORDS_BIAS);
     }
-    st = check_count(vb, 3 + unit, tex_coords);
+    st = check_count(vb, 3 + unit, tex_coords, why);
     if (st != M3G_OK)
         return st;
     store(vb, 3 + unit, tex_coords);
@@ -261,16 +312,24 @@ m3g_status m3g_vertex_buffer_get_tex_coords(const m3g_vertex_buffer *vb, int uni
                                             float *scale_bias, int count,
                                             m3g_vertex_array **tex_coords)
 {
+    return m3g_vertex_buffer_get_tex_coords_ex(vb, unit, scale_bias, count, tex_coords, NULL);
+}
+
+m3g_status m3g_vertex_buffer_get_tex_coords_ex(const m3g_vertex_buffer *vb, int unit,
+                                               float *scale_bias, int count,
+                                               m3g_vertex_array **tex_coords, m3g_reason *why)
+{
     const m3g_vertex_array *a;
+    m3g_why_clear(why);
     if (!tex_coords)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     if (unit < 0 || unit >= M3G_NUM_TEXTURE_UNITS)
-        return M3G_INVALID_INDEX;
+        return m3g_fail(why, M3G_REASON_TEXTURE_UNIT);
     a = vb->tex_coords[unit];
     if (a && scale_bias) {
         int c;
         if (count < a->component_count + 1)
-            return M3G_INVALID_VALUE;
+            return m3g_fail(why, M3G_REASON_SCALE_BIAS_SHORT);
         scale_bias[0] = vb->tex_coord_scale[unit];
         for (c = 0; c < a->component_count; c++)
             scale_bias[1 + c] = vb->tex_coord_bias[unit][c];

@@ -280,6 +280,13 @@ inline std::vector<float> sample(m3g_keyframe_sequence *s, int32_t t, int32_t *v
     return out;
 }
 
+/* m3g_object_find expected to succeed: the object found, or nullptr. */
+inline m3g_object *find_object(m3g_object *root, int32_t user_id) {
+    m3g_object *found = reinterpret_cast<m3g_object *>(uintptr_t(1)); /* must be overwritten */
+    EXPECT_EQ(m3g_object_find(root, user_id, &found), M3G_OK);
+    return found;
+}
+
 inline std::vector<float> translation(m3g_object *o) {
     std::vector<float> v(3, -12345.0f);
     EXPECT_EQ(m3g_transformable_get_translation(m3g_as_transformable(o), v.data(), 3), M3G_OK);

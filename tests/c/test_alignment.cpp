@@ -136,7 +136,7 @@ TEST_F(AlignmentTest, ReferencesAreNotCountedNorListed) {
     EXPECT_EQ(m3g_object_get_references(n.obj(), nullptr, 0, &count), M3G_OK);
     EXPECT_EQ(count, 0);
     m3g_object_set_user_id(a.obj(), 5);
-    EXPECT_EQ(m3g_object_find(n.obj(), 5), nullptr);
+    EXPECT_EQ(find_object(n.obj(), 5), nullptr);
 }
 
 TEST_F(AlignmentTest, DestroyedReferenceDropsTheAxis) {

@@ -239,13 +239,13 @@ TEST_F(AppearanceTest, FindSearchesComponentsDepthFirst) {
     m3g_object_set_user_id(M3G_OBJECT(img), 40);
     m3g_object_set_user_id(mat.obj(), 20);
     m3g_object_set_user_id(a.obj(), 10);
-    EXPECT_EQ(m3g_object_find(a.obj(), 10), a.obj());
-    EXPECT_EQ(m3g_object_find(a.obj(), 20), mat.obj());
-    EXPECT_EQ(m3g_object_find(a.obj(), 40), M3G_OBJECT(img)); // through the texture
-    EXPECT_EQ(m3g_object_find(a.obj(), 50), nullptr);
+    EXPECT_EQ(find_object(a.obj(), 10), a.obj());
+    EXPECT_EQ(find_object(a.obj(), 20), mat.obj());
+    EXPECT_EQ(find_object(a.obj(), 40), M3G_OBJECT(img)); // through the texture
+    EXPECT_EQ(find_object(a.obj(), 50), nullptr);
     // two objects with one ID: the material comes before the texture's image
     m3g_object_set_user_id(M3G_OBJECT(img), 20);
-    EXPECT_EQ(m3g_object_find(a.obj(), 20), mat.obj());
+    EXPECT_EQ(find_object(a.obj(), 20), mat.obj());
 }
 
 /* ---- duplicate -------------------------------------------------------------- */

@@ -259,7 +259,7 @@ TEST_F(BackgroundTest, ReferencesAndFind) {
     EXPECT_EQ(r[0], t.obj()); // tracks first
     EXPECT_EQ(r[1], img.obj());
     m3g_object_set_user_id(img.obj(), 3);
-    EXPECT_EQ(m3g_object_find(b.obj(), 3), img.obj());
+    EXPECT_EQ(find_object(b.obj(), 3), img.obj());
 }
 
 TEST_F(BackgroundTest, DuplicateSharesTheImage) {

@@ -358,8 +358,8 @@ TEST_F(CameraTest, DuplicateCopiesProjection) {
 TEST_F(CameraTest, FindAndReferences) {
     Ref<m3g_camera> c = make_camera();
     m3g_object_set_user_id(c.obj(), 3);
-    EXPECT_EQ(m3g_object_find(c.obj(), 3), c.obj());
-    EXPECT_EQ(m3g_object_find(c.obj(), 4), nullptr);
+    EXPECT_EQ(find_object(c.obj(), 3), c.obj());
+    EXPECT_EQ(find_object(c.obj(), 4), nullptr);
     int count = -1;
     EXPECT_EQ(m3g_object_get_references(c.obj(), nullptr, 0, &count), M3G_OK);
     EXPECT_EQ(count, 0);

@@ -132,8 +132,8 @@ TEST_F(CompositingModeTest, ReferencesAndFind) {
     Ref<m3g_compositing_mode> cm = make_cm();
     EXPECT_TRUE(references(cm.obj()).empty());
     m3g_object_set_user_id(cm.obj(), 77);
-    EXPECT_EQ(m3g_object_find(cm.obj(), 77), cm.obj());
-    EXPECT_EQ(m3g_object_find(cm.obj(), 78), nullptr);
+    EXPECT_EQ(find_object(cm.obj(), 77), cm.obj());
+    EXPECT_EQ(find_object(cm.obj(), 78), nullptr);
 }
 
 TEST_F(CompositingModeTest, DuplicateCopiesEveryValue) {

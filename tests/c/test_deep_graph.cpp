@@ -215,8 +215,8 @@ TEST_F(DeepGraphTest, FindReturnsTheDeepestUserId) {
     m3g_group *deepest = build_chain(M3G_GROUP(w.get()), kDepth);
     m3g_object *found = nullptr, *missing = M3G_OBJECT(w.get());
     on_small_stack([&] {
-        found = m3g_object_find(M3G_OBJECT(w.get()), kDepth);
-        missing = m3g_object_find(M3G_OBJECT(w.get()), -5);
+        found = find_object(M3G_OBJECT(w.get()), kDepth);
+        missing = find_object(M3G_OBJECT(w.get()), -5);
     });
     EXPECT_EQ(found, M3G_OBJECT(deepest));
     EXPECT_EQ(missing, nullptr);
@@ -237,10 +237,10 @@ TEST_F(DeepGraphTest, FindKeepsDepthFirstReferenceOrderAcrossBranches) {
     ASSERT_EQ(m3g_group_add_child(a, M3G_NODE(a1.get())), M3G_OK);
     ASSERT_EQ(m3g_group_add_child(top, M3G_NODE(a.get())), M3G_OK);
     ASSERT_EQ(m3g_group_add_child(top, M3G_NODE(b.get())), M3G_OK);
-    EXPECT_EQ(m3g_object_find(M3G_OBJECT(top.get()), 9), M3G_OBJECT(a1.get()));
+    EXPECT_EQ(find_object(M3G_OBJECT(top.get()), 9), M3G_OBJECT(a1.get()));
 }
 
-TEST_F(DeepGraphTest, FindOutOfMemoryFindsNothing) {
+TEST_F(DeepGraphTest, FindOutOfMemoryIsNoMemoryNotNotFound) {
     /* A chain keeps one entry on find's stack; 200 children of one Group
      * need 200 at once, more than the inline buffer. */
     Ref<m3g_group> top;
@@ -252,11 +252,14 @@ TEST_F(DeepGraphTest, FindOutOfMemoryFindsNothing) {
         ASSERT_EQ(m3g_group_add_child(top, M3G_NODE(c.get())), M3G_OK);
     }
     fail_allocation_after(0);
-    EXPECT_EQ(m3g_object_find(M3G_OBJECT(top.get()), 200), nullptr);
-    EXPECT_GT(failed_allocations(), 0);
+    m3g_object *found = M3G_OBJECT(top.get());
+    long failed_before = failed_allocations();
+    EXPECT_EQ(m3g_object_find(M3G_OBJECT(top.get()), 200, &found), M3G_NO_MEMORY);
+    EXPECT_EQ(found, nullptr);
+    EXPECT_GT(failed_allocations(), failed_before);
     m3g_node *last = nullptr;
     ASSERT_EQ(m3g_group_get_child(top, 199, &last), M3G_OK);
-    EXPECT_EQ(m3g_object_find(M3G_OBJECT(top.get()), 200), M3G_OBJECT(last));
+    EXPECT_EQ(find_object(M3G_OBJECT(top.get()), 200), M3G_OBJECT(last));
 }
 
 /* ---- duplicate --------------------------------------------------------------------- */

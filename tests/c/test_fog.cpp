@@ -183,7 +183,7 @@ TEST_F(FogTest, ReferencesAndFind) {
     Ref<m3g_fog> f = make_fog();
     EXPECT_TRUE(references(f.obj()).empty());
     m3g_object_set_user_id(f.obj(), 31);
-    EXPECT_EQ(m3g_object_find(f.obj(), 31), f.obj());
+    EXPECT_EQ(find_object(f.obj(), 31), f.obj());
 }
 
 TEST_F(FogTest, DuplicateCopiesValues) {

@@ -299,7 +299,7 @@ TEST_F(Image2DTest, ReferencesAndFind) {
     Ref<m3g_image2d> img = make_mutable(M3G_RGB, 1, 1);
     EXPECT_TRUE(references(img.obj()).empty());
     m3g_object_set_user_id(img.obj(), 8);
-    EXPECT_EQ(m3g_object_find(img.obj(), 8), img.obj());
+    EXPECT_EQ(find_object(img.obj(), 8), img.obj());
 }
 
 TEST_F(Image2DTest, DuplicateCopiesThePixels) {

@@ -246,7 +246,7 @@ TEST_F(LightTest, Find) {
     Ref<m3g_light> l = make_light();
     ASSERT_EQ(m3g_group_add_child(g, nd(l)), M3G_OK);
     m3g_object_set_user_id(l.obj(), 12);
-    EXPECT_EQ(m3g_object_find(g.obj(), 12), l.obj());
+    EXPECT_EQ(find_object(g.obj(), 12), l.obj());
 }
 
 TEST_F(LightTest, OutOfMemoryOnCreate) {

@@ -1375,7 +1375,7 @@ TEST_F(Loader, UserIdsOfRealFiles) {
         load(l, read_bytes("test.m3g"));
         ASSERT_EQ(l.st, M3G_OK) << l.err;
         ASSERT_EQ(l.count, 1);
-        m3g_object *t = m3g_object_find(l.roots[0], 269364576);
+        m3g_object *t = find_object(l.roots[0], 269364576);
         ASSERT_NE(t, nullptr);
         EXPECT_EQ(m3g_object_get_class(t), M3G_CLASS_ANIMATION_TRACK);
     }
@@ -1388,7 +1388,7 @@ TEST_F(Loader, UserIdsOfRealFiles) {
         Loaded l;
         load(l, read_bytes("robot.m3g"), &o);
         ASSERT_EQ(l.st, M3G_OK) << l.err;
-        m3g_object *sm = m3g_object_find(l.roots[0], 1);
+        m3g_object *sm = find_object(l.roots[0], 1);
         ASSERT_NE(sm, nullptr);
         EXPECT_EQ(m3g_object_get_class(sm), M3G_CLASS_SKINNED_MESH);
         EXPECT_EQ(m3g_object_get_user_id(l.roots[0]), 0);

@@ -279,7 +279,7 @@ TEST_F(MaterialTest, ReferencesAreTheTracks) {
     ASSERT_EQ(r.size(), 1u);
     EXPECT_EQ(r[0], t.obj());
     m3g_object_set_user_id(t.obj(), 5);
-    EXPECT_EQ(m3g_object_find(m.obj(), 5), t.obj());
+    EXPECT_EQ(find_object(m.obj(), 5), t.obj());
 }
 
 TEST_F(MaterialTest, DuplicateCopiesValuesAndSharesTracks) {

@@ -198,11 +198,11 @@ TEST_F(MeshTest, ReferencesAndFind) {
     m3g_object_set_user_id(a.obj(), 12);
     m3g_object_set_user_id(p.ib1.obj(), 13);
     m3g_object_set_user_id(m.obj(), 14);
-    EXPECT_EQ(m3g_object_find(m.obj(), 11), p.pos.obj());
-    EXPECT_EQ(m3g_object_find(m.obj(), 12), a.obj());
-    EXPECT_EQ(m3g_object_find(m.obj(), 13), p.ib1.obj());
-    EXPECT_EQ(m3g_object_find(m.obj(), 14), m.obj());
-    EXPECT_EQ(m3g_object_find(m.obj(), 15), nullptr);
+    EXPECT_EQ(find_object(m.obj(), 11), p.pos.obj());
+    EXPECT_EQ(find_object(m.obj(), 12), a.obj());
+    EXPECT_EQ(find_object(m.obj(), 13), p.ib1.obj());
+    EXPECT_EQ(find_object(m.obj(), 14), m.obj());
+    EXPECT_EQ(find_object(m.obj(), 15), nullptr);
 }
 
 TEST_F(MeshTest, DuplicateSharesParts) {

@@ -125,7 +125,7 @@ TEST_F(MorphingMeshTest, ReferencesEndWithTheTargets) {
     EXPECT_EQ(r[2], p.t0.obj());
     EXPECT_EQ(r[3], p.t1.obj());
     m3g_object_set_user_id(p.t1.obj(), 3);
-    EXPECT_EQ(m3g_object_find(m.obj(), 3), p.t1.obj());
+    EXPECT_EQ(find_object(m.obj(), 3), p.t1.obj());
 }
 
 TEST_F(MorphingMeshTest, DuplicateSharesTargetsAndCopiesWeights) {

@@ -273,16 +273,16 @@ TEST_F(Object3DTest, FindSelfChildrenAndTrackReferences) {
     m3g_object_set_user_id(ks.obj(), 5);
     m3g_object_set_user_id(c.obj(), 6);
 
-    EXPECT_EQ(m3g_object_find(root.obj(), 1), root.obj());
-    EXPECT_EQ(m3g_object_find(root.obj(), 2), child.obj());
-    EXPECT_EQ(m3g_object_find(root.obj(), 3), grand.obj());
-    EXPECT_EQ(m3g_object_find(root.obj(), 4), t.obj());
-    EXPECT_EQ(m3g_object_find(root.obj(), 5), ks.obj());
-    EXPECT_EQ(m3g_object_find(root.obj(), 6), c.obj());
-    EXPECT_EQ(m3g_object_find(root.obj(), 7), nullptr);
+    EXPECT_EQ(find_object(root.obj(), 1), root.obj());
+    EXPECT_EQ(find_object(root.obj(), 2), child.obj());
+    EXPECT_EQ(find_object(root.obj(), 3), grand.obj());
+    EXPECT_EQ(find_object(root.obj(), 4), t.obj());
+    EXPECT_EQ(find_object(root.obj(), 5), ks.obj());
+    EXPECT_EQ(find_object(root.obj(), 6), c.obj());
+    EXPECT_EQ(find_object(root.obj(), 7), nullptr);
     // parents are not references
-    EXPECT_EQ(m3g_object_find(grand.obj(), 1), nullptr);
-    EXPECT_EQ(m3g_object_find(t.obj(), 6), c.obj());
+    EXPECT_EQ(find_object(grand.obj(), 1), nullptr);
+    EXPECT_EQ(find_object(t.obj(), 6), c.obj());
     // borrowed: no reference added
     EXPECT_EQ(m3g_object_get_ref_count(grand.obj()), 2);
 }
@@ -299,10 +299,10 @@ TEST_F(Object3DTest, FindIsDepthFirst) {
     ASSERT_EQ(m3g_group_add_child(x, nd(x1)), M3G_OK);
     m3g_object_set_user_id(x1.obj(), 9);
     m3g_object_set_user_id(y.obj(), 9);
-    EXPECT_EQ(m3g_object_find(root.obj(), 9), x1.obj());
+    EXPECT_EQ(find_object(root.obj(), 9), x1.obj());
     // the object itself comes first
     m3g_object_set_user_id(root.obj(), 9);
-    EXPECT_EQ(m3g_object_find(root.obj(), 9), root.obj());
+    EXPECT_EQ(find_object(root.obj(), 9), root.obj());
 }
 
 TEST_F(Object3DTest, FindTracksBeforeChildren) {
@@ -315,7 +315,7 @@ TEST_F(Object3DTest, FindTracksBeforeChildren) {
     ASSERT_EQ(m3g_object_add_animation_track(root.obj(), t), M3G_OK);
     m3g_object_set_user_id(child.obj(), 42);
     m3g_object_set_user_id(t.obj(), 42);
-    EXPECT_EQ(m3g_object_find(root.obj(), 42), t.obj());
+    EXPECT_EQ(find_object(root.obj(), 42), t.obj());
 }
 
 /* ---- getReferences ---------------------------------------------------------- */

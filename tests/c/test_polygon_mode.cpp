@@ -117,8 +117,8 @@ TEST_F(PolygonModeTest, ReferencesAndFind) {
     Ref<m3g_polygon_mode> pm = make_pm();
     EXPECT_TRUE(references(pm.obj()).empty());
     m3g_object_set_user_id(pm.obj(), -4);
-    EXPECT_EQ(m3g_object_find(pm.obj(), -4), pm.obj());
-    EXPECT_EQ(m3g_object_find(pm.obj(), 0), nullptr);
+    EXPECT_EQ(find_object(pm.obj(), -4), pm.obj());
+    EXPECT_EQ(find_object(pm.obj(), 0), nullptr);
 }
 
 TEST_F(PolygonModeTest, DuplicateCopiesEveryValue) {

@@ -329,7 +329,7 @@ TEST_F(SkinnedMeshTest, ReferencesEndWithTheSkeleton) {
     EXPECT_EQ(r[2], s.skeleton.obj());
     Ref<m3g_group> b = s.bone();
     m3g_object_set_user_id(b.obj(), 42);
-    EXPECT_EQ(m3g_object_find(s.mesh.obj(), 42), b.obj());
+    EXPECT_EQ(find_object(s.mesh.obj(), 42), b.obj());
 }
 
 TEST_F(SkinnedMeshTest, AnimateFollowsMeshThenSkeleton) {
@@ -366,7 +366,7 @@ TEST_F(SkinnedMeshTest, DuplicateHasItsOwnSkeletonAndBones) {
     EXPECT_NE(csk, s.skeleton.get());
     EXPECT_EQ((void *)m3g_node_get_parent(M3G_NODE(csk)), (void *)c);
     EXPECT_EQ(m3g_mesh_get_vertex_buffer(M3G_MESH(c)), s.vb.get()); // shared
-    m3g_node *chand = M3G_NODE(m3g_object_find(M3G_OBJECT(csk), 7));
+    m3g_node *chand = M3G_NODE(find_object(M3G_OBJECT(csk), 7));
     ASSERT_NE(chand, nullptr);
     EXPECT_NE((void *)chand, (void *)hand.get());
     // The copy's bones are its own nodes, with the original's at-rest transform.

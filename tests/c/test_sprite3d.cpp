@@ -178,9 +178,9 @@ TEST_F(Sprite3DTest, FindReachesImageAndAppearance) {
     m3g_object_set_user_id(img.obj(), 10);
     m3g_object_set_user_id(app.obj(), 11);
     m3g_object_set_user_id(s.obj(), 12);
-    EXPECT_EQ(m3g_object_find(g.obj(), 10), img.obj());
-    EXPECT_EQ(m3g_object_find(g.obj(), 11), app.obj());
-    EXPECT_EQ(m3g_object_find(g.obj(), 12), s.obj());
+    EXPECT_EQ(find_object(g.obj(), 10), img.obj());
+    EXPECT_EQ(find_object(g.obj(), 11), app.obj());
+    EXPECT_EQ(find_object(g.obj(), 12), s.obj());
 }
 
 TEST_F(Sprite3DTest, DuplicateSharesImageAndAppearance) {

@@ -317,9 +317,9 @@ TEST_F(Texture2DTest, FindReachesTheImage) {
     Ref<m3g_texture2d> t = texture(img);
     m3g_object_set_user_id(img.obj(), 12);
     m3g_object_set_user_id(t.obj(), 11);
-    EXPECT_EQ(m3g_object_find(t.obj(), 11), t.obj());
-    EXPECT_EQ(m3g_object_find(t.obj(), 12), img.obj());
-    EXPECT_EQ(m3g_object_find(t.obj(), 13), nullptr);
+    EXPECT_EQ(find_object(t.obj(), 11), t.obj());
+    EXPECT_EQ(find_object(t.obj(), 12), img.obj());
+    EXPECT_EQ(find_object(t.obj(), 13), nullptr);
 }
 
 TEST_F(Texture2DTest, DuplicateSharesTheImageAndCopiesTheRest) {

@@ -177,8 +177,8 @@ TEST_F(VertexArrayTest, NoReferencesAndFind) {
     Ref<m3g_vertex_array> va = make_va(1, 2, 1);
     EXPECT_TRUE(refs_of(va.obj()).empty());
     m3g_object_set_user_id(va.obj(), 5);
-    EXPECT_EQ(m3g_object_find(va.obj(), 5), va.obj());
-    EXPECT_EQ(m3g_object_find(va.obj(), 6), nullptr);
+    EXPECT_EQ(find_object(va.obj(), 5), va.obj());
+    EXPECT_EQ(find_object(va.obj(), 6), nullptr);
 }
 
 /* ---- Transform.transform(VertexArray, float[], boolean) --------------------- */

@@ -220,7 +220,7 @@ TEST_F(VertexBufferTest, ReferencesInSpecOrder) {
     EXPECT_EQ(r[3], t0.obj());
     EXPECT_EQ(r[4], t1.obj());
     m3g_object_set_user_id(t1.obj(), 31);
-    EXPECT_EQ(m3g_object_find(vb.obj(), 31), t1.obj());
+    EXPECT_EQ(find_object(vb.obj(), 31), t1.obj());
     // Tracks come first.
     Ref<m3g_animation_controller> ctl = make_controller();
     hold(vb.obj(), M3G_ALPHA, {0.5f}, ctl);

@@ -5,6 +5,7 @@ import static org.junit.Assert.assertEquals;
 import static org.junit.Assert.assertTrue;
 
 import java.awt.image.BufferedImage;
+import javax.microedition.m3g.AnimationTrack;
 import javax.microedition.m3g.Appearance;
 import javax.microedition.m3g.Background;
 import javax.microedition.m3g.Graphics3D;
@@ -14,6 +15,7 @@ import javax.microedition.m3g.IndexBuffer;
 import javax.microedition.m3g.KeyframeSequence;
 import javax.microedition.m3g.MorphingMesh;
 import javax.microedition.m3g.SkinnedMesh;
+import javax.microedition.m3g.Texture2D;
 import javax.microedition.m3g.TriangleStripArray;
 import javax.microedition.m3g.VertexArray;
 import javax.microedition.m3g.VertexBuffer;
@@ -172,5 +174,72 @@ public class ExceptionsTest {
         KeyframeSequence ks = new KeyframeSequence(2, 1, KeyframeSequence.LINEAR);
         ks.setKeyframe(1, 7, new float[] {1});
         assertEquals(7, ks.getKeyframe(1, null));
+    }
+
+    // ---- messages: "Class.method: " and the core's reason (m3g_reasons.h) -------------------
+
+    private static void says(Throwable e, String expected) {
+        assertEquals(expected, e.getMessage());
+    }
+
+    @Test
+    public void messagesAreTheCoresReasons() {
+        final Group g = new Group();
+        final KeyframeSequence k1 = new KeyframeSequence(1, 1, KeyframeSequence.LINEAR);
+        final KeyframeSequence k3 = new KeyframeSequence(1, 3, KeyframeSequence.LINEAR);
+        final AnimationTrack scale1 = new AnimationTrack(k1, AnimationTrack.SCALE);
+        // DENSITY is Fog's property, not a Group's.
+        says(expect(IllegalArgumentException.class,
+                    () -> g.addAnimationTrack(new AnimationTrack(k1, AnimationTrack.DENSITY))),
+             "Object3D.addAnimationTrack: the track's target property is not animatable on "
+                 + "this object");
+        g.addAnimationTrack(scale1);
+        says(expect(IllegalArgumentException.class, () -> g.addAnimationTrack(scale1)),
+             "Object3D.addAnimationTrack: the track is already attached to this object");
+        says(expect(IllegalArgumentException.class,
+                    () -> g.addAnimationTrack(new AnimationTrack(k3, AnimationTrack.SCALE))),
+             "Object3D.addAnimationTrack: another track of this object on the same property "
+                 + "has a different component count");
+        says(expect(IndexOutOfBoundsException.class, () -> g.getAnimationTrack(1)),
+             "Object3D.getAnimationTrack: index is outside [0, getAnimationTrackCount())");
+
+        says(expect(IllegalArgumentException.class,
+                    () -> new KeyframeSequence(1, 3, KeyframeSequence.SLERP)),
+             "KeyframeSequence.<init>: SLERP and SQUAD need numComponents 4");
+        says(expect(IllegalArgumentException.class, () -> k3.setKeyframe(0, -1, new float[3])),
+             "KeyframeSequence.setKeyframe: time < 0");
+        says(expect(IllegalArgumentException.class, () -> k3.setKeyframe(0, 0, new float[2])),
+             "KeyframeSequence.setKeyframe: value is shorter than getComponentCount()");
+        says(expect(IndexOutOfBoundsException.class, () -> k3.setValidRange(0, 1)),
+             "KeyframeSequence.setValidRange: first or last is outside [0, getKeyframeCount())");
+
+        says(expect(IllegalArgumentException.class,
+                    () -> new TriangleStripArray(0, new int[] {3, 2})),
+             "TriangleStripArray.<init>: an element of stripLengths is < 3");
+        says(expect(IndexOutOfBoundsException.class,
+                    () -> new TriangleStripArray(new int[] {0, 1, 65536}, new int[] {3})),
+             "TriangleStripArray.<init>: a used element of indices is outside 0..65535");
+
+        final VertexArray bytes = new VertexArray(2, 3, 1);
+        says(expect(IllegalStateException.class, () -> bytes.set(0, 1, new short[3])),
+             "VertexArray.set: the array's component size is not the one of this call (1 for "
+                 + "byte[], 2 for short[])");
+        says(expect(IllegalArgumentException.class, () -> new VertexArray(1, 5, 1)),
+             "VertexArray.<init>: numComponents is outside 2..4");
+        final VertexBuffer vb = new VertexBuffer();
+        vb.setPositions(new VertexArray(2, 3, 2), 1, null);
+        says(expect(IllegalArgumentException.class, () -> vb.setNormals(new VertexArray(3, 3, 1))),
+             "VertexBuffer.setNormals: the array's vertex count differs from the other arrays "
+                 + "of this buffer");
+        says(expect(IllegalArgumentException.class, () -> vb.setColors(new VertexArray(2, 3, 2))),
+             "VertexBuffer.setColors: colors must have 3 or 4 components of 1 byte");
+
+        says(expect(IllegalArgumentException.class,
+                    () -> new Texture2D(new Image2D(Image2D.RGB, 3, 4))),
+             "Texture2D.<init>: the image's width and height must be powers of two up to "
+                 + "maxTextureDimension");
+        final Texture2D t = new Texture2D(new Image2D(Image2D.RGB, 4, 4));
+        says(expect(IllegalArgumentException.class, () -> t.setWrapping(Texture2D.WRAP_CLAMP, 0)),
+             "Texture2D.setWrapping: a wrapping mode is neither WRAP_CLAMP nor WRAP_REPEAT");
     }
 }

@@ -1,0 +1,138 @@
+/*
+ * m3g_reasons.h - why a call failed: one table of named reasons, each with
+ * the status it is reported as and a message.
+ *
+ * The calls that explain their failures have an `_ex` variant that takes a
+ * last argument `m3g_reason *why` (may be NULL). It receives
+ * M3G_REASON_NONE on success and the reason of the failure otherwise; the
+ * call returns m3g_reason_status(*why), so the two never disagree. The
+ * variant without `_ex` is the same call with why = NULL. Nothing is kept
+ * between calls (no "last error" state): the reason travels with the call.
+ *
+ * The messages name the arguments as the Java API does (they are what the
+ * Java exceptions say, after "Class.method: "). Adding a reason appends a
+ * row; the numbers of the existing ones do not change.
+ */
+#ifndef M3G_REASONS_H
+#define M3G_REASONS_H
+
+#include "m3g_types.h"
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* X(name, status, message). The first eight rows are the plain meaning of
+ * each status, used where a call has nothing more specific to say. */
+#define M3G_REASONS(X)                                                                          \
+    X(M3G_REASON_NONE, M3G_OK, "ok")                                                            \
+    X(M3G_REASON_INVALID_VALUE, M3G_INVALID_VALUE, "invalid value")                             \
+    X(M3G_REASON_INVALID_INDEX, M3G_INVALID_INDEX, "index out of bounds")                       \
+    X(M3G_REASON_INVALID_OPERATION, M3G_INVALID_OPERATION, "invalid operation")                 \
+    X(M3G_REASON_NULL_POINTER, M3G_NULL_POINTER, "null pointer")                                \
+    X(M3G_REASON_ARITHMETIC, M3G_ARITHMETIC, "arithmetic error")                                \
+    X(M3G_REASON_IO, M3G_IO, "I/O error")                                                       \
+    X(M3G_REASON_NO_MEMORY, M3G_NO_MEMORY, "out of memory")                                     \
+    /* any call */                                                                              \
+    X(M3G_REASON_OUT_NULL, M3G_NULL_POINTER, "the result pointer is NULL")                      \
+    /* Object3D */                                                                              \
+    X(M3G_REASON_TRACK_NULL, M3G_NULL_POINTER, "track is null")                                 \
+    X(M3G_REASON_TRACK_NOT_ANIMATABLE, M3G_INVALID_VALUE,                                       \
+      "the track's target property is not animatable on this object")                           \
+    X(M3G_REASON_TRACK_ALREADY_ATTACHED, M3G_INVALID_VALUE,                                     \
+      "the track is already attached to this object")                                           \
+    X(M3G_REASON_TRACK_COMPONENTS_DIFFER, M3G_INVALID_VALUE,                                    \
+      "another track of this object on the same property has a different component count")     \
+    X(M3G_REASON_TRACK_INDEX, M3G_INVALID_INDEX,                                                \
+      "index is outside [0, getAnimationTrackCount())")                                         \
+    X(M3G_REASON_REFERENCES_TOO_SHORT, M3G_INVALID_VALUE,                                       \
+      "references is shorter than the number of references")                                    \
+    /* KeyframeSequence */                                                                      \
+    X(M3G_REASON_KEYFRAME_COUNT, M3G_INVALID_VALUE, "numKeyframes < 1")                         \
+    X(M3G_REASON_KEYFRAME_COMPONENTS, M3G_INVALID_VALUE, "numComponents < 1")                   \
+    X(M3G_REASON_KEYFRAME_INTERPOLATION, M3G_INVALID_VALUE,                                     \
+      "interpolation is not LINEAR, SLERP, SPLINE, SQUAD or STEP")                              \
+    X(M3G_REASON_KEYFRAME_QUATERNION, M3G_INVALID_VALUE,                                        \
+      "SLERP and SQUAD need numComponents 4")                                                   \
+    X(M3G_REASON_KEYFRAME_TOO_LARGE, M3G_NO_MEMORY,                                             \
+      "numKeyframes * numComponents does not fit the address space")                            \
+    X(M3G_REASON_KEYFRAME_VALUE_NULL, M3G_NULL_POINTER, "value is null")                        \
+    X(M3G_REASON_KEYFRAME_VALUE_SHORT, M3G_INVALID_VALUE,                                       \
+      "value is shorter than getComponentCount()")                                              \
+    X(M3G_REASON_KEYFRAME_TIME, M3G_INVALID_VALUE, "time < 0")                                  \
+    X(M3G_REASON_KEYFRAME_INDEX, M3G_INVALID_INDEX, "index is outside [0, getKeyframeCount())") \
+    X(M3G_REASON_VALID_RANGE, M3G_INVALID_INDEX,                                                \
+      "first or last is outside [0, getKeyframeCount())")                                       \
+    X(M3G_REASON_DURATION, M3G_INVALID_VALUE, "duration <= 0")                                  \
+    X(M3G_REASON_REPEAT_MODE, M3G_INVALID_VALUE, "mode is neither CONSTANT nor LOOP")           \
+    /* VertexArray */                                                                           \
+    X(M3G_REASON_VERTEX_COUNT, M3G_INVALID_VALUE, "numVertices is outside 1..65535")            \
+    X(M3G_REASON_VERTEX_COMPONENTS, M3G_INVALID_VALUE, "numComponents is outside 2..4")        \
+    X(M3G_REASON_VERTEX_COMPONENT_SIZE, M3G_INVALID_VALUE, "componentSize is neither 1 nor 2")  \
+    X(M3G_REASON_VERTEX_VALUES_NULL, M3G_NULL_POINTER, "values is null")                        \
+    X(M3G_REASON_VERTEX_WRONG_TYPE, M3G_INVALID_OPERATION,                                      \
+      "the array's component size is not the one of this call (1 for byte[], 2 for short[])")   \
+    X(M3G_REASON_VERTEX_RANGE_COUNT, M3G_INVALID_VALUE, "numVertices < 0")                      \
+    X(M3G_REASON_VERTEX_RANGE, M3G_INVALID_INDEX,                                               \
+      "firstVertex < 0 or firstVertex + numVertices > getVertexCount()")                        \
+    X(M3G_REASON_VERTEX_VALUES_SHORT, M3G_INVALID_VALUE,                                        \
+      "values is shorter than numVertices * getComponentCount()")                               \
+    /* VertexBuffer */                                                                          \
+    X(M3G_REASON_NOT_VERTEX_ARRAY, M3G_INVALID_VALUE, "the array is not a VertexArray")         \
+    X(M3G_REASON_POSITIONS_COMPONENTS, M3G_INVALID_VALUE, "positions must have 3 components")   \
+    X(M3G_REASON_POSITIONS_BIAS, M3G_INVALID_VALUE, "bias has fewer than 3 elements")           \
+    X(M3G_REASON_NORMALS_COMPONENTS, M3G_INVALID_VALUE, "normals must have 3 components")       \
+    X(M3G_REASON_COLORS_FORMAT, M3G_INVALID_VALUE,                                              \
+      "colors must have 3 or 4 components of 1 byte")                                           \
+    X(M3G_REASON_TEX_COORDS_COMPONENTS, M3G_INVALID_VALUE,                                      \
+      "texture coordinates must have 2 or 3 components")                                        \
+    X(M3G_REASON_TEX_COORDS_BIAS, M3G_INVALID_VALUE,                                            \
+      "bias has fewer elements than the array has components")                                  \
+    X(M3G_REASON_VERTEX_COUNT_DIFFERS, M3G_INVALID_VALUE,                                       \
+      "the array's vertex count differs from the other arrays of this buffer")                  \
+    X(M3G_REASON_TEXTURE_UNIT, M3G_INVALID_INDEX,                                               \
+      "index is outside [0, numTextureUnits)")                                                  \
+    X(M3G_REASON_SCALE_BIAS_SHORT, M3G_INVALID_VALUE,                                           \
+      "scaleBias is shorter than 1 + the array's component count")                              \
+    /* TriangleStripArray */                                                                    \
+    X(M3G_REASON_STRIP_LENGTHS_NULL, M3G_NULL_POINTER, "stripLengths is null")                  \
+    X(M3G_REASON_STRIP_INDICES_NULL, M3G_NULL_POINTER, "indices is null")                       \
+    X(M3G_REASON_STRIP_LENGTHS_EMPTY, M3G_INVALID_VALUE, "stripLengths is empty")               \
+    X(M3G_REASON_STRIP_TOO_SHORT, M3G_INVALID_VALUE, "an element of stripLengths is < 3")       \
+    X(M3G_REASON_STRIP_FIRST_INDEX, M3G_INVALID_INDEX,                                          \
+      "firstIndex < 0 or firstIndex + the sum of stripLengths > 65536")                         \
+    X(M3G_REASON_STRIP_INDICES_SHORT, M3G_INVALID_VALUE,                                        \
+      "indices is shorter than the sum of stripLengths")                                        \
+    X(M3G_REASON_STRIP_INDEX, M3G_INVALID_INDEX, "a used element of indices is outside 0..65535") \
+    /* Texture2D */                                                                             \
+    X(M3G_REASON_TEXTURE_IMAGE_NULL, M3G_NULL_POINTER, "image is null")                         \
+    X(M3G_REASON_TEXTURE_NOT_IMAGE, M3G_INVALID_VALUE, "image is not an Image2D")               \
+    X(M3G_REASON_TEXTURE_IMAGE_SIZE, M3G_INVALID_VALUE,                                         \
+      "the image's width and height must be powers of two up to maxTextureDimension")           \
+    X(M3G_REASON_TEXTURE_BLENDING, M3G_INVALID_VALUE,                                           \
+      "func is not FUNC_ADD, FUNC_BLEND, FUNC_DECAL, FUNC_MODULATE or FUNC_REPLACE")            \
+    X(M3G_REASON_TEXTURE_WRAPPING, M3G_INVALID_VALUE,                                           \
+      "a wrapping mode is neither WRAP_CLAMP nor WRAP_REPEAT")                                  \
+    X(M3G_REASON_TEXTURE_LEVEL_FILTER, M3G_INVALID_VALUE,                                       \
+      "levelFilter is not FILTER_BASE_LEVEL, FILTER_LINEAR or FILTER_NEAREST")                  \
+    X(M3G_REASON_TEXTURE_IMAGE_FILTER, M3G_INVALID_VALUE,                                       \
+      "imageFilter is neither FILTER_LINEAR nor FILTER_NEAREST")
+
+#define M3G_REASON_ENUM_ROW_(name, status, message) name,
+typedef enum m3g_reason { M3G_REASONS(M3G_REASON_ENUM_ROW_) M3G_REASON_COUNT } m3g_reason;
+#undef M3G_REASON_ENUM_ROW_
+
+/* The message of a reason ("track is null", ...). Never NULL: a value
+ * outside the table gives "unknown reason". */
+M3G_API const char *m3g_reason_string(m3g_reason reason);
+/* The status a reason is reported as. A value outside the table gives
+ * M3G_INVALID_OPERATION (never M3G_OK: it is a failure of some kind). */
+M3G_API m3g_status m3g_reason_status(m3g_reason reason);
+/* The plain reason of a status: one of the first eight rows (M3G_REASON_NONE
+ * for M3G_OK; M3G_REASON_INVALID_OPERATION for a value that is not a status). */
+M3G_API m3g_reason m3g_reason_of_status(m3g_status status);
+
+#ifdef __cplusplus
+}
+#endif
+#endif
