@@ -30,7 +30,7 @@ static inline int m3gjni_peer_array(JNIEnv *env, jobjectArray array, m3g_object 
         return 1;
     }
     jsize n = (*env)->GetArrayLength(env, array);
-    m3g_object **objs = (m3g_object **)malloc((size_t)(n > 0 ? n : 1) * sizeof *objs);
+    m3g_object **objs = (m3g_object **)m3gjni_malloc((size_t)(n > 0 ? n : 1) * sizeof *objs);
     if (objs == NULL) {
         m3gjni_throw_oom(env, where);
         return 0;
@@ -38,7 +38,7 @@ static inline int m3gjni_peer_array(JNIEnv *env, jobjectArray array, m3g_object 
     for (jsize i = 0; i < n; i++) {
         jobject e = (*env)->GetObjectArrayElement(env, array, i);
         if ((*env)->ExceptionCheck(env)) {
-            free(objs);
+            m3gjni_free(objs);
             return 0;
         }
         objs[i] = m3gjni_object(env, e);
@@ -46,7 +46,7 @@ static inline int m3gjni_peer_array(JNIEnv *env, jobjectArray array, m3g_object 
             (*env)->DeleteLocalRef(env, e);
         }
         if ((*env)->ExceptionCheck(env)) {
-            free(objs);
+            m3gjni_free(objs);
             return 0;
         }
     }

@@ -66,7 +66,7 @@ static const m3g_transform *matrix_in(JNIEnv *env, jfloatArray m, m3g_transform 
 /* Frees the native copy of a pixel target and drops the array reference. */
 static void drop_pixels(JNIEnv *env, g3djni *c)
 {
-    free(c->pixels);
+    m3gjni_free(c->pixels);
     c->pixels = NULL;
     if (c->array != NULL) {
         (*env)->DeleteGlobalRef(env, c->array);
@@ -115,7 +115,7 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(graphics3dCreate)(JNIEnv *env, jclass cls, jst
             return 0;
         }
     }
-    g3djni *c = calloc(1, sizeof *c);
+    g3djni *c = m3gjni_calloc(1, sizeof *c);
     if (c == NULL) {
         m3gjni_throw_oom(env, where);
         return 0;
@@ -124,7 +124,7 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(graphics3dCreate)(JNIEnv *env, jclass cls, jst
     m3g_status s = m3g_graphics3d_create_reason((m3g_backend)backend, &c->g, reason,
                                                 sizeof reason);
     if (s != M3G_OK) {
-        free(c);
+        m3gjni_free(c);
         if (s == M3G_INVALID_OPERATION) {
             /* reason: not built in, the library that cannot be opened, or the
              * driver's refusal (for default: each backend tried) */
@@ -308,7 +308,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(graphics3dBindPixels)(JNIEnv *env, jclass cls, 
     size_t esize = geo[GEO_FORMAT] == M3G_PIXELS_RGB565 ? 2 : 4;
     size_t n = (size_t)(x1 - x0) * (size_t)(y1 - y0);
     /* An empty clip binds a one-pixel stand-in: the core draws nothing. */
-    void *buf = malloc(n > 0 ? n * esize : esize);
+    void *buf = m3gjni_malloc(n > 0 ? n * esize : esize);
     if (buf == NULL) {
         m3gjni_throw_oom(env, where);
         return;
@@ -342,7 +342,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(graphics3dBindPixels)(JNIEnv *env, jclass cls, 
                                                                            depth ? 1 : 0, hints);
     c->array = NULL;
     if (failed(env) || s != M3G_OK) {
-        free(buf);
+        m3gjni_free(buf);
         c->pixels = NULL;
         if (s == M3G_INVALID_OPERATION) {
             m3gjni_check(env, s, where, "a target is already bound");
@@ -364,7 +364,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(graphics3dBindPixels)(JNIEnv *env, jclass cls, 
     jarray ref = (jarray)(*env)->NewGlobalRef(env, jpixels);
     if (ref == NULL) {
         m3g_graphics3d_release_target(c->g); /* writes into buf, which is dropped */
-        free(buf);
+        m3gjni_free(buf);
         c->pixels = NULL;
         m3gjni_throw_oom(env, where);
         return;

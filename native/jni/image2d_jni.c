@@ -118,7 +118,7 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(image2dCreateFromArgb)(JNIEnv *env, jclass cls
                      (int)width, (int)height);
         return 0;
     }
-    buf = malloc((size_t)width * (size_t)height * sizeof(uint32_t));
+    buf = m3gjni_malloc((size_t)width * (size_t)height * sizeof(uint32_t));
     if (!buf) {
         m3gjni_check(env, M3G_NO_MEMORY, where, "no memory for %dx%d pixels", (int)width,
                      (int)height);
@@ -133,7 +133,7 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(image2dCreateFromArgb)(JNIEnv *env, jclass cls
             buf[i] |= 0xFF000000u;
     }
     s = m3g_image2d_create_from_argb(format, width, height, buf, width * height, &img);
-    free(buf);
+    m3gjni_free(buf);
     m3gjni_check(env, s, where, "format %d, %dx%d: %s", (int)format, (int)width, (int)height,
                  size_reason(format, width, height));
     return s == M3G_OK ? m3gjni_to_handle(img) : 0;

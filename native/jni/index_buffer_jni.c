@@ -21,7 +21,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(indexBufferGetIndices)(JNIEnv *env, jclass cls,
     jsize len = m3gjni_length(env, indices);
     int32_t *buf = NULL;
     if (indices != NULL && len >= n &&
-        (buf = (int32_t *)malloc((size_t)(n > 0 ? n : 1) * sizeof *buf)) == NULL) {
+        (buf = (int32_t *)m3gjni_malloc((size_t)(n > 0 ? n : 1) * sizeof *buf)) == NULL) {
         m3gjni_throw_oom(env, where);
         return;
     }
@@ -34,5 +34,5 @@ JNIEXPORT void JNICALL M3GJNI_FN(indexBufferGetIndices)(JNIEnv *env, jclass cls,
         n > 0) {
         (*env)->SetIntArrayRegion(env, indices, 0, n, (const jint *)buf);
     }
-    free(buf);
+    m3gjni_free(buf);
 }

@@ -55,14 +55,14 @@ typedef struct value_buf {
 
 static float *value_buf_get(value_buf *b, jsize n)
 {
-    b->p = n <= 16 ? b->small : malloc((size_t)n * sizeof(float));
+    b->p = n <= 16 ? b->small : m3gjni_malloc((size_t)n * sizeof(float));
     return b->p;
 }
 
 static void value_buf_free(value_buf *b)
 {
     if (b->p != b->small) {
-        free(b->p);
+        m3gjni_free(b->p);
     }
 }
 

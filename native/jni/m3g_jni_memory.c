@@ -3,7 +3,7 @@
  * malloc/free plus a count of the native bytes in use, which the Java
  * Reclaimer reads to decide when collected peers are worth looking for (the
  * Java collector sees only the tiny peers, never the native objects behind
- * them).
+ * them), and the same for the glue's own blocks (m3gjni_malloc).
  *
  * The counters are plain integers, not atomics: the core only allocates
  * inside a JNI entry, and every entry holds the one Native lock (64-bit
@@ -11,8 +11,10 @@
  */
 #include "m3g_jni_peer.h"
 
+#include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
+#include <string.h>
 
 static uint64_t g_live;      /* footprint of the blocks not yet released */
 static uint64_t g_allocated; /* footprint of every block ever handed out */
@@ -55,6 +57,46 @@ static void counting_release(void *ctx, void *block, size_t size)
      * hint a collection at every peer. */
     g_live -= f <= g_live ? f : g_live;
     free(block);
+}
+
+/* In front of each glue block: its size, padded so the block keeps the
+ * alignment malloc gives. */
+typedef union glue_header {
+    size_t size;
+    max_align_t align;
+} glue_header;
+
+void *m3gjni_malloc(size_t size)
+{
+    if (size > SIZE_MAX - sizeof(glue_header)) {
+        return NULL;
+    }
+    glue_header *h = counting_alloc(NULL, sizeof *h + size);
+    if (h == NULL) {
+        return NULL;
+    }
+    h->size = sizeof *h + size;
+    return h + 1;
+}
+
+void *m3gjni_calloc(size_t count, size_t size)
+{
+    if (size != 0 && count > SIZE_MAX / size) {
+        return NULL;
+    }
+    void *p = m3gjni_malloc(count * size);
+    if (p != NULL) {
+        memset(p, 0, count * size);
+    }
+    return p;
+}
+
+void m3gjni_free(void *block)
+{
+    if (block != NULL) {
+        glue_header *h = (glue_header *)block - 1;
+        counting_release(NULL, h, h->size);
+    }
 }
 
 void m3gjni_install_allocator(void)

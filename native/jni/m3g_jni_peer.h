@@ -83,6 +83,16 @@ M3GJNI_CAST(sprite3d)
  */
 void m3gjni_install_allocator(void);
 
+/*
+ * The glue's own blocks (copies of Java arrays, scratch, pixel targets) from
+ * that same counting allocator, so that Native.nativeBytesLive sees them too:
+ * drop-in malloc / calloc / free (a size word in front of each block gives
+ * release its size). Never call the C library's malloc in the glue.
+ */
+void *m3gjni_malloc(size_t size);
+void *m3gjni_calloc(size_t count, size_t size);
+void m3gjni_free(void *block);
+
 /* Handle <-> jlong. */
 static inline jlong m3gjni_to_handle(const void *obj)
 {

@@ -62,8 +62,8 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(meshCreate)(JNIEnv *env, jclass cls, jobject j
             m3gjni_mesh_create_failed(env, s, where, vb, jsubmeshes, ibs, nib, jappearances, nap);
         }
     }
-    free(ibs);
-    free(aps);
+    m3gjni_free(ibs);
+    m3gjni_free(aps);
     return m3gjni_to_handle(m);
 }
 

@@ -44,9 +44,9 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(morphingMeshCreate)(JNIEnv *env, jclass cls, j
             m3gjni_mesh_create_failed(env, s, where, vb, jsubmeshes, ibs, nib, jappearances, nap);
         }
     }
-    free(ts);
-    free(ibs);
-    free(aps);
+    m3gjni_free(ts);
+    m3gjni_free(ibs);
+    m3gjni_free(aps);
     return m3gjni_to_handle(m);
 }
 
@@ -90,7 +90,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(morphingMeshSetWeights)(JNIEnv *env, jclass cls
     float *w = NULL;
     if (jw != NULL) {
         jsize copy = m3gjni_min(len, n);
-        w = (float *)malloc((size_t)(copy > 0 ? copy : 1) * sizeof *w);
+        w = (float *)m3gjni_malloc((size_t)(copy > 0 ? copy : 1) * sizeof *w);
         if (w == NULL) {
             m3gjni_throw_oom(env, where);
             return;
@@ -103,7 +103,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(morphingMeshSetWeights)(JNIEnv *env, jclass cls
     m3g_status s = m3g_morphing_mesh_set_weights(m, w, (int)len);
     m3gjni_check(env, s, where, jw == NULL ? "weights is null" : "weights length %d < %d targets",
                  (int)m3gjni_length(env, jw), n);
-    free(w);
+    m3gjni_free(w);
 }
 
 JNIEXPORT void JNICALL M3GJNI_FN(morphingMeshGetWeights)(JNIEnv *env, jclass cls, jobject jm,
@@ -117,7 +117,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(morphingMeshGetWeights)(JNIEnv *env, jclass cls
     }
     int n = m3g_morphing_mesh_get_morph_target_count(m);
     jsize len = m3gjni_length(env, jw);
-    float *w = (float *)malloc((size_t)(n > 0 ? n : 1) * sizeof *w);
+    float *w = (float *)m3gjni_malloc((size_t)(n > 0 ? n : 1) * sizeof *w);
     if (w == NULL) {
         m3gjni_throw_oom(env, where);
         return;
@@ -128,5 +128,5 @@ JNIEXPORT void JNICALL M3GJNI_FN(morphingMeshGetWeights)(JNIEnv *env, jclass cls
                      n)) {
         (*env)->SetFloatArrayRegion(env, jw, 0, n, w);
     }
-    free(w);
+    m3gjni_free(w);
 }

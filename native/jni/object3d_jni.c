@@ -134,7 +134,7 @@ JNIEXPORT jint JNICALL M3GJNI_FN(object3dGetReferences)(JNIEnv *env, jclass cls,
     m3g_object *small[16];
     m3g_object **refs = small;
     if (count > (int)(sizeof small / sizeof small[0])) {
-        refs = malloc((size_t)count * sizeof *refs);
+        refs = m3gjni_malloc((size_t)count * sizeof *refs);
         if (refs == NULL) {
             m3gjni_throw_oom(env, where);
             return 0;
@@ -160,7 +160,7 @@ JNIEXPORT jint JNICALL M3GJNI_FN(object3dGetReferences)(JNIEnv *env, jclass cls,
         }
     }
     if (refs != small) {
-        free(refs);
+        m3gjni_free(refs);
     }
     return (*env)->ExceptionCheck(env) ? 0 : filled;
 }

@@ -38,8 +38,8 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(skinnedMeshCreate)(JNIEnv *env, jclass cls, jo
             m3gjni_mesh_create_failed(env, s, where, vb, jsubmeshes, ibs, nib, jappearances, nap);
         }
     }
-    free(ibs);
-    free(aps);
+    m3gjni_free(ibs);
+    m3gjni_free(aps);
     return m3gjni_to_handle(m);
 }
 
@@ -139,11 +139,11 @@ JNIEXPORT jint JNICALL M3GJNI_FN(skinnedMeshGetBoneVertices)(JNIEnv *env, jclass
     }
     jsize ni = (*env)->GetArrayLength(env, jindices);
     jsize nw = (*env)->GetArrayLength(env, jweights);
-    int32_t *idx = (int32_t *)malloc((size_t)count * sizeof *idx);
-    float *w = (float *)malloc((size_t)count * sizeof *w);
+    int32_t *idx = (int32_t *)m3gjni_malloc((size_t)count * sizeof *idx);
+    float *w = (float *)m3gjni_malloc((size_t)count * sizeof *w);
     if (idx == NULL || w == NULL) {
-        free(idx);
-        free(w);
+        m3gjni_free(idx);
+        m3gjni_free(w);
         m3gjni_throw_oom(env, where);
         return 0;
     }
@@ -153,7 +153,7 @@ JNIEXPORT jint JNICALL M3GJNI_FN(skinnedMeshGetBoneVertices)(JNIEnv *env, jclass
         (*env)->SetIntArrayRegion(env, jindices, 0, count, (const jint *)idx);
         (*env)->SetFloatArrayRegion(env, jweights, 0, count, w);
     }
-    free(idx);
-    free(w);
+    m3gjni_free(idx);
+    m3gjni_free(w);
     return (*env)->ExceptionCheck(env) ? 0 : count;
 }

@@ -247,7 +247,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(transformTransformVertexArray)(JNIEnv *env, jcl
     float dummy[4];
     float *buf = NULL;
     if (in != NULL && out != NULL && len >= n && m3g_vertex_array_get_component_count(in) != 4 &&
-        (buf = (float *)malloc((size_t)n * sizeof *buf)) == NULL) {
+        (buf = (float *)m3gjni_malloc((size_t)n * sizeof *buf)) == NULL) {
         m3gjni_throw_oom(env, where);
         return;
     }
@@ -261,5 +261,5 @@ JNIEXPORT void JNICALL M3GJNI_FN(transformTransformVertexArray)(JNIEnv *env, jcl
                      (int)len, n / 4)) {
         (*env)->SetFloatArrayRegion(env, out, 0, n, buf);
     }
-    free(buf);
+    m3gjni_free(buf);
 }

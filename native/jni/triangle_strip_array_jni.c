@@ -10,7 +10,7 @@ static int load_ints(JNIEnv *env, jintArray a, int32_t **out, jsize *len, const 
     if (a == NULL) {
         return 1;
     }
-    *out = (int32_t *)malloc((size_t)(*len > 0 ? *len : 1) * sizeof **out);
+    *out = (int32_t *)m3gjni_malloc((size_t)(*len > 0 ? *len : 1) * sizeof **out);
     if (*out == NULL) {
         m3gjni_throw_oom(env, where);
         return 0;
@@ -30,7 +30,7 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(triangleStripArrayCreateImplicit)(JNIEnv *env,
     int32_t *lengths;
     jsize count;
     if (!load_ints(env, jlengths, &lengths, &count, where)) {
-        free(lengths);
+        m3gjni_free(lengths);
         return 0;
     }
     m3g_triangle_strip_array *t = NULL;
@@ -38,7 +38,7 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(triangleStripArrayCreateImplicit)(JNIEnv *env,
     m3g_status s =
         m3g_triangle_strip_array_create_implicit_ex(first, lengths, (int)count, &t, &why);
     m3gjni_check_why(env, s, why, where);
-    free(lengths);
+    m3gjni_free(lengths);
     return m3gjni_to_handle(t);
 }
 
@@ -52,8 +52,8 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(triangleStripArrayCreateExplicit)(JNIEnv *env,
     jsize count, index_count;
     if (!load_ints(env, jlengths, &lengths, &count, where) ||
         !load_ints(env, jindices, &indices, &index_count, where)) {
-        free(lengths);
-        free(indices);
+        m3gjni_free(lengths);
+        m3gjni_free(indices);
         return 0;
     }
     m3g_triangle_strip_array *t = NULL;
@@ -61,7 +61,7 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(triangleStripArrayCreateExplicit)(JNIEnv *env,
     m3g_status s = m3g_triangle_strip_array_create_explicit_ex(
         indices, (int)index_count, lengths, (int)count, &t, &why);
     m3gjni_check_why(env, s, why, where);
-    free(lengths);
-    free(indices);
+    m3gjni_free(lengths);
+    m3gjni_free(indices);
     return m3gjni_to_handle(t);
 }

@@ -245,6 +245,30 @@ public class NativeMemoryTest {
     }
 
     /**
+     * The glue's own blocks come from the counting allocator too: getIndices
+     * of one strip of 20 002 indices copies its 20 000 triangles (60 000
+     * indices, 240 000 bytes) through a native block of the glue (the core's
+     * implicit strip allocates nothing to give them), which is counted and
+     * released again.
+     */
+    @Test
+    public void theGluesOwnBlocksAreCounted() throws Exception {
+        TriangleStripArray strip = new TriangleStripArray(5, new int[] {20002});
+        int[] out = new int[60000];
+        long allocatedBefore = nativeAllocated();
+        long liveBefore = nativeLive();
+        strip.getIndices(out);
+        long allocated = nativeAllocated() - allocatedBefore;
+        assertTrue("the copy was counted: " + allocated, allocated >= 240000);
+        assertTrue("and released", nativeLive() - liveBefore < 240000);
+        // first triangle (5, 6, 7); the last (odd, so b and c swap): 20004, 20006, 20005
+        assertEquals(5, out[0]);
+        assertEquals(7, out[2]);
+        assertEquals(20006, out[59998]);
+        assertEquals(20005, out[59999]);
+    }
+
+    /**
      * The reclaimer's records grow with the peers that are reachable and
      * shrink back once those are dropped. Then the test JVM's own (default,
      * large) heap, where young collections are rare enough that, counting
