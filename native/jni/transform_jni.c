@@ -2,6 +2,13 @@
  * transform_jni.c - natives of Transform. The matrix lives in the Java
  * Transform (float[16], the m3g_transform layout); each call copies it in,
  * lets the core operate, and copies it back.
+ *
+ * These natives take no lock (Native.java declares them without
+ * synchronized): they touch only the Java arrays they are given and values
+ * on the C stack, the core's matrix math keeps no state, and they allocate
+ * nothing (so not even the allocator's counters are shared). The exception:
+ * transformTransformVertexArray reads a VertexArray and allocates, and stays
+ * synchronized.
  */
 #include "m3g_jni_errors.h"
 #include "m3g_jni_peer.h"

@@ -6,12 +6,15 @@ import static org.junit.Assert.assertTrue;
 import java.util.ArrayList;
 import java.util.Collections;
 import java.util.List;
+import java.util.concurrent.CountDownLatch;
+import java.util.concurrent.TimeUnit;
 import javax.microedition.m3g.AnimationController;
 import javax.microedition.m3g.AnimationTrack;
 import javax.microedition.m3g.Group;
 import javax.microedition.m3g.KeyframeSequence;
 import javax.microedition.m3g.Node;
 import javax.microedition.m3g.Object3D;
+import javax.microedition.m3g.Transform;
 import javax.microedition.m3g.World;
 import org.junit.Test;
 
@@ -115,5 +118,49 @@ public class ConcurrencyTest {
             assertTrue("thread " + i + " made progress", iterations[i] > 10);
         }
         assertEquals("sequence and controller", 2, sharedTrack.getReferences(null));
+    }
+
+    /**
+     * Transform natives take no lock (a Transform is a plain value): they run
+     * while another thread holds the one Native lock. Before, this call
+     * waited for the lock and the check below timed out.
+     */
+    @Test
+    public void transformMathRunsWhileTheNativeLockIsHeld() throws Exception {
+        final Class<?> nativeClass = Class.forName("javax.microedition.m3g.Native");
+        final CountDownLatch held = new CountDownLatch(1);
+        final CountDownLatch done = new CountDownLatch(1);
+        Thread holder = new Thread(() -> {
+            synchronized (nativeClass) {
+                held.countDown();
+                try {
+                    done.await(10, TimeUnit.SECONDS);
+                } catch (InterruptedException e) {
+                    Thread.currentThread().interrupt();
+                }
+            }
+        });
+        holder.start();
+        try {
+            assertTrue(held.await(10, TimeUnit.SECONDS));
+            final float[] v = {1, 0, 0, 1};
+            Thread worker = new Thread(() -> {
+                Transform t = new Transform();
+                t.postTranslate(2, 3, 4);
+                t.postScale(2, 2, 2);
+                t.transform(v); // (2 * 1 + 2, 3, 4, 1)
+                done.countDown();
+            });
+            worker.start();
+            assertTrue("Transform waited for the Native lock", done.await(5, TimeUnit.SECONDS));
+            worker.join();
+            assertEquals(4f, v[0], 0f);
+            assertEquals(3f, v[1], 0f);
+            assertEquals(4f, v[2], 0f);
+            assertEquals(1f, v[3], 0f);
+        } finally {
+            done.countDown();
+            holder.join();
+        }
     }
 }

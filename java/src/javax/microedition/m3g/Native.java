@@ -1,9 +1,11 @@
 package javax.microedition.m3g;
 
 /**
- * Every JNI entry point of the package. All methods are static synchronized,
- * so this class's monitor is the one lock that serialises every native call
- * from every thread (the C core does no locking of its own).
+ * Every JNI entry point of the package. All methods but the Transform ones
+ * are static synchronized, so this class's monitor is the one lock that
+ * serialises every native call that touches native state, from every thread
+ * (the C core does no locking of its own). The Transform natives touch none
+ * (see below) and take no lock.
  *
  * Receivers are passed as the Java peer, never as a raw handle: the peer then
  * stays reachable for the duration of the call, so the reclaimer cannot free
@@ -53,20 +55,27 @@ final class Native {
     static synchronized native void object3dSetUserObject(Object3D o, Object user);
 
     // Transform (operates on the Transform's float[16]) ----------------------
-    static synchronized native void transformSetIdentity(float[] m);
-    static synchronized native void transformSet(float[] m, float[] src);
-    static synchronized native void transformSetMatrix(float[] m, float[] rowMajor);
-    static synchronized native void transformGet(float[] m, float[] rowMajor);
-    static synchronized native void transformInvert(float[] m);
-    static synchronized native void transformTranspose(float[] m);
-    static synchronized native void transformPostMultiply(float[] m, float[] b);
-    static synchronized native void transformPostScale(float[] m, float sx, float sy, float sz);
-    static synchronized native void transformPostTranslate(float[] m, float tx, float ty, float tz);
-    static synchronized native void transformPostRotate(float[] m, float angle, float ax, float ay,
-                                                        float az);
-    static synchronized native void transformPostRotateQuat(float[] m, float qx, float qy, float qz,
-                                                            float qw);
-    static synchronized native void transformTransform(float[] m, float[] v);
+    // Not synchronized: a Transform is a plain value (its float[16] lives in
+    // Java and no native object ever keeps a pointer to it; the natives that
+    // read one copy it in under the lock). These calls copy the matrix onto
+    // the C stack, run the core's pure matrix math and copy it back, and
+    // allocate nothing (transform(float[]) works in stack-sized chunks), so
+    // they share no state with other threads. transform(VertexArray, ...)
+    // reads a VertexArray and stays below, under the lock.
+    static native void transformSetIdentity(float[] m);
+    static native void transformSet(float[] m, float[] src);
+    static native void transformSetMatrix(float[] m, float[] rowMajor);
+    static native void transformGet(float[] m, float[] rowMajor);
+    static native void transformInvert(float[] m);
+    static native void transformTranspose(float[] m);
+    static native void transformPostMultiply(float[] m, float[] b);
+    static native void transformPostScale(float[] m, float sx, float sy, float sz);
+    static native void transformPostTranslate(float[] m, float tx, float ty, float tz);
+    static native void transformPostRotate(float[] m, float angle, float ax, float ay,
+                                           float az);
+    static native void transformPostRotateQuat(float[] m, float qx, float qy, float qz,
+                                               float qw);
+    static native void transformTransform(float[] m, float[] v);
 
     // Transformable ----------------------------------------------------------
     static synchronized native void transformableSetOrientation(Transformable t, float angle,
