@@ -10,8 +10,9 @@
  * between calls (no "last error" state): the reason travels with the call.
  *
  * The messages name the arguments as the Java API does (they are what the
- * Java exceptions say, after "Class.method: "). Adding a reason appends a
- * row; the numbers of the existing ones do not change.
+ * Java exceptions say, after "Class.method: "). Compare reasons by name:
+ * their numbers follow the table's order, which may change when rows are
+ * added.
  */
 #ifndef M3G_REASONS_H
 #define M3G_REASONS_H

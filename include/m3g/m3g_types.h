@@ -31,7 +31,8 @@ extern "C" {
 
 /*
  * Result of every call that can fail. Each code maps to exactly one Java
- * exception (see native/jni/m3g_jni_errors.c).
+ * exception (see native/jni/m3g_jni_errors.c). Why a call failed, where it
+ * can say more than the status: the _ex calls and m3g_reasons.h.
  */
 typedef enum m3g_status {
     M3G_OK = 0,
