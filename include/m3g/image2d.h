@@ -14,6 +14,7 @@
 #ifndef M3G_IMAGE2D_H
 #define M3G_IMAGE2D_H
 
+#include "m3g_reasons.h"
 #include "m3g_types.h"
 
 #ifdef __cplusplus
@@ -33,20 +34,29 @@ M3G_API int m3g_image2d_format_bytes_per_pixel(int format);
 
 /*
  * New mutable image, every byte 0 (one reference to the caller).
- * Errors: M3G_NULL_POINTER (out NULL); M3G_INVALID_VALUE (unknown format,
- * width or height < 1, too large, see above); M3G_NO_MEMORY.
+ * Errors (reason): M3G_NULL_POINTER (OUT_NULL); M3G_INVALID_VALUE
+ * (IMAGE_FORMAT: unknown format; IMAGE_SIZE: width or height < 1;
+ * IMAGE_TOO_LARGE, see above); M3G_NO_MEMORY. The constructors below check
+ * format and size with the same reasons.
+ * Every call of this header that fails has an _ex variant that also gives
+ * the reason (m3g_reasons.h).
  */
 M3G_API m3g_status m3g_image2d_create(int format, int width, int height, m3g_image2d **out);
+M3G_API m3g_status m3g_image2d_create_ex(int format, int width, int height, m3g_image2d **out,
+                                         m3g_reason *why);
 /*
  * New immutable image from `count` bytes of pixels (copied; bytes past
  * width * height * bytes-per-pixel are ignored).
- * Errors: M3G_NULL_POINTER (out or pixels NULL); M3G_INVALID_VALUE (unknown
- * format, bad size, or count < width * height * bytes-per-pixel);
- * M3G_NO_MEMORY.
+ * Errors: M3G_NULL_POINTER (out; IMAGE_NULL); M3G_INVALID_VALUE
+ * (unknown format, bad size, or IMAGE_PIXELS_SHORT: count < width * height *
+ * bytes-per-pixel); M3G_NO_MEMORY.
  */
 M3G_API m3g_status m3g_image2d_create_from_pixels(int format, int width, int height,
                                                   const uint8_t *pixels, int count,
                                                   m3g_image2d **out);
+M3G_API m3g_status m3g_image2d_create_from_pixels_ex(int format, int width, int height,
+                                                     const uint8_t *pixels, int count,
+                                                     m3g_image2d **out, m3g_reason *why);
 /*
  * New immutable paletted image: `indices` holds width * height one-byte
  * palette indices (extra ones ignored); `palette` holds the entries, each
@@ -56,15 +66,21 @@ M3G_API m3g_status m3g_image2d_create_from_pixels(int format, int width, int hei
  * An RGB or RGBA one is drawn as a texture from its base level only, as the
  * spec lead's core draws paletted images: a Texture2D's level filter
  * LINEAR or NEAREST is treated as BASE_LEVEL for it (texture2d.h).
- * Errors: M3G_NULL_POINTER (out, palette or indices NULL); M3G_INVALID_VALUE
- * (unknown format, bad size, palette_count < 256 * bpp and not a multiple of
- * bpp, index_count < width * height, or an index >= the number of palette
- * entries); M3G_NO_MEMORY.
+ * Errors: M3G_NULL_POINTER (out; IMAGE_PALETTE_NULL; IMAGE_NULL:
+ * indices NULL); M3G_INVALID_VALUE (unknown format, bad size;
+ * IMAGE_PALETTE_LENGTH: palette_count < 256 * bpp and not a multiple of bpp;
+ * IMAGE_INDICES_SHORT: index_count < width * height;
+ * IMAGE_INDEX_PAST_PALETTE: an index >= the number of palette entries);
+ * M3G_NO_MEMORY.
  */
 M3G_API m3g_status m3g_image2d_create_from_palette(int format, int width, int height,
                                                    const uint8_t *palette, int palette_count,
                                                    const uint8_t *indices, int index_count,
                                                    m3g_image2d **out);
+M3G_API m3g_status m3g_image2d_create_from_palette_ex(int format, int width, int height,
+                                                      const uint8_t *palette, int palette_count,
+                                                      const uint8_t *indices, int index_count,
+                                                      m3g_image2d **out, m3g_reason *why);
 /*
  * New immutable image converted from a platform image given as `count`
  * 0xAARRGGBB pixels (row by row, top first; extra ones ignored), as a VM
@@ -72,12 +88,16 @@ M3G_API m3g_status m3g_image2d_create_from_palette(int format, int width, int he
  * LUMINANCE_ALPHA <- L, A; RGB <- R, G, B; RGBA <- R, G, B, A; where
  * L = (299 R + 587 G + 114 B + 500) / 1000 (integer, the ITU-R BT.601 weights;
  * the spec text fixing the weights was not available to us).
- * Errors: M3G_NULL_POINTER (out or argb NULL); M3G_INVALID_VALUE (unknown
- * format, bad size, count < width * height); M3G_NO_MEMORY.
+ * Errors: M3G_NULL_POINTER (out; IMAGE_NULL: argb NULL);
+ * M3G_INVALID_VALUE (unknown format, bad size; IMAGE_ARGB_SHORT: count <
+ * width * height); M3G_NO_MEMORY.
  */
 M3G_API m3g_status m3g_image2d_create_from_argb(int format, int width, int height,
                                                 const uint32_t *argb, int count,
                                                 m3g_image2d **out);
+M3G_API m3g_status m3g_image2d_create_from_argb_ex(int format, int width, int height,
+                                                   const uint32_t *argb, int count,
+                                                   m3g_image2d **out, m3g_reason *why);
 /* NULL when obj is not an Image2D. */
 M3G_API m3g_image2d *m3g_as_image2d(m3g_object *obj);
 
@@ -85,13 +105,16 @@ M3G_API m3g_image2d *m3g_as_image2d(m3g_object *obj);
  * Replaces the pixels of the rectangle (x, y, w, h) with `count` bytes of
  * pixels (w * h pixels in the layout above, rows of w pixels; extra bytes
  * ignored).
- * Errors, in this order: M3G_NULL_POINTER (pixels NULL);
- * M3G_INVALID_OPERATION (the image is immutable); M3G_INVALID_VALUE (x < 0,
- * y < 0, w < 1, h < 1, x + w > width, y + h > height, or
- * count < w * h * bytes-per-pixel). Nothing changes on error.
+ * Errors, in this order (reason): M3G_NULL_POINTER (IMAGE_NULL);
+ * M3G_INVALID_OPERATION (IMAGE_IMMUTABLE); M3G_INVALID_VALUE (IMAGE_REGION:
+ * x < 0, y < 0, w < 1, h < 1, x + w > width, y + h > height;
+ * IMAGE_REGION_SHORT: count < w * h * bytes-per-pixel). Nothing changes on
+ * error.
  */
 M3G_API m3g_status m3g_image2d_set(m3g_image2d *img, int x, int y, int w, int h,
                                    const uint8_t *pixels, int count);
+M3G_API m3g_status m3g_image2d_set_ex(m3g_image2d *img, int x, int y, int w, int h,
+                                      const uint8_t *pixels, int count, m3g_reason *why);
 
 M3G_API int m3g_image2d_get_format(const m3g_image2d *img);
 M3G_API int m3g_image2d_get_width(const m3g_image2d *img);

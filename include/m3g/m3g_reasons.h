@@ -36,6 +36,8 @@ extern "C" {
     X(M3G_REASON_NO_MEMORY, M3G_NO_MEMORY, "out of memory")                                     \
     /* any call */                                                                              \
     X(M3G_REASON_OUT_NULL, M3G_NULL_POINTER, "the result pointer is NULL")                      \
+    /* an argument named image (Texture2D's Image2D, Image2D's pixels) */                       \
+    X(M3G_REASON_IMAGE_NULL, M3G_NULL_POINTER, "image is null")                                 \
     /* Object3D */                                                                              \
     X(M3G_REASON_TRACK_NULL, M3G_NULL_POINTER, "track is null")                                 \
     X(M3G_REASON_TRACK_NOT_ANIMATABLE, M3G_INVALID_VALUE,                                       \
@@ -105,8 +107,28 @@ extern "C" {
     X(M3G_REASON_STRIP_INDICES_SHORT, M3G_INVALID_VALUE,                                        \
       "indices is shorter than the sum of stripLengths")                                        \
     X(M3G_REASON_STRIP_INDEX, M3G_INVALID_INDEX, "a used element of indices is outside 0..65535") \
+    /* Image2D */                                                                               \
+    X(M3G_REASON_IMAGE_FORMAT, M3G_INVALID_VALUE,                                               \
+      "format is not ALPHA, LUMINANCE, LUMINANCE_ALPHA, RGB or RGBA")                           \
+    X(M3G_REASON_IMAGE_SIZE, M3G_INVALID_VALUE, "width or height < 1")                          \
+    X(M3G_REASON_IMAGE_TOO_LARGE, M3G_INVALID_VALUE,                                            \
+      "width * height * bytes per pixel exceeds 2^31 - 1")                                      \
+    X(M3G_REASON_IMAGE_PALETTE_NULL, M3G_NULL_POINTER, "palette is null")                       \
+    X(M3G_REASON_IMAGE_PIXELS_SHORT, M3G_INVALID_VALUE,                                         \
+      "image is shorter than width * height * bytes per pixel")                                 \
+    X(M3G_REASON_IMAGE_ARGB_SHORT, M3G_INVALID_VALUE, "argb has fewer than width * height pixels") \
+    X(M3G_REASON_IMAGE_PALETTE_LENGTH, M3G_INVALID_VALUE,                                       \
+      "palette has fewer than 256 entries and its length is not a whole number of entries")     \
+    X(M3G_REASON_IMAGE_INDICES_SHORT, M3G_INVALID_VALUE,                                        \
+      "image has fewer than width * height indices")                                            \
+    X(M3G_REASON_IMAGE_INDEX_PAST_PALETTE, M3G_INVALID_VALUE,                                   \
+      "an index of image is past the last entry of palette")                                    \
+    X(M3G_REASON_IMAGE_IMMUTABLE, M3G_INVALID_OPERATION, "the image is immutable")              \
+    X(M3G_REASON_IMAGE_REGION, M3G_INVALID_VALUE,                                               \
+      "the region is empty or not inside the image")                                            \
+    X(M3G_REASON_IMAGE_REGION_SHORT, M3G_INVALID_VALUE,                                         \
+      "image is shorter than width * height * bytes per pixel of the region")                   \
     /* Texture2D */                                                                             \
-    X(M3G_REASON_TEXTURE_IMAGE_NULL, M3G_NULL_POINTER, "image is null")                         \
     X(M3G_REASON_TEXTURE_NOT_IMAGE, M3G_INVALID_VALUE, "image is not an Image2D")               \
     X(M3G_REASON_TEXTURE_IMAGE_SIZE, M3G_INVALID_VALUE,                                         \
       "the image's width and height must be powers of two up to maxTextureDimension")           \

@@ -44,7 +44,7 @@ extern "C" {
  * own reference to the image): identity transform, M3G_FUNC_MODULATE,
  * M3G_WRAP_REPEAT in S and T, level filter M3G_FILTER_BASE_LEVEL, image
  * filter M3G_FILTER_NEAREST, blend color 0x00000000.
- * Errors (reason): M3G_NULL_POINTER (OUT_NULL; TEXTURE_IMAGE_NULL);
+ * Errors (reason): M3G_NULL_POINTER (OUT_NULL; IMAGE_NULL);
  * M3G_INVALID_VALUE (TEXTURE_NOT_IMAGE: image is not an Image2D;
  * TEXTURE_IMAGE_SIZE: its width or height is not a power of two or exceeds
  * M3G_MAX_TEXTURE_DIMENSION); M3G_NO_MEMORY.

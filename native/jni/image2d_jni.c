@@ -4,25 +4,6 @@
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
 
-/* Why the core refused a format/size (only called after it did). */
-static const char *size_reason(jint format, jint width, jint height)
-{
-    if (m3g_image2d_format_bytes_per_pixel(format) == 0) {
-        return "format is not one of ALPHA (96) .. RGBA (100)";
-    }
-    if (width < 1 || height < 1) {
-        return "width and height must be positive";
-    }
-    return "width * height * bytes per pixel exceeds 2^31 - 1";
-}
-
-/* Bytes needed for w * h pixels of format (0 for a bad format or size). */
-static jlong needed_bytes(jint format, jint w, jint h)
-{
-    int bpp = m3g_image2d_format_bytes_per_pixel(format);
-    return (w < 1 || h < 1) ? 0 : (jlong)w * h * bpp;
-}
-
 /* A Java byte[] pinned or copied for reading: NULL array -> NULL, length 0. */
 typedef struct bytes_in {
     jbyteArray array;
@@ -56,9 +37,9 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(image2dCreate)(JNIEnv *env, jclass cls, jint f
 {
     (void)cls;
     m3g_image2d *img = NULL;
-    m3g_status s = m3g_image2d_create(format, width, height, &img);
-    if (!m3gjni_check(env, s, "Image2D.<init>", "format %d, %dx%d: %s", (int)format, (int)width,
-                      (int)height, size_reason(format, width, height))) {
+    m3g_reason why;
+    m3g_status s = m3g_image2d_create_ex(format, width, height, &img, &why);
+    if (!m3gjni_check_why(env, s, why, "Image2D.<init>")) {
         return 0;
     }
     return m3gjni_to_handle(img);
@@ -75,21 +56,12 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(image2dCreateFromPixels)(JNIEnv *env, jclass c
         return 0;
     }
     m3g_image2d *img = NULL;
-    m3g_status s = m3g_image2d_create_from_pixels(format, width, height, (const uint8_t *)px.p,
-                                                  (int)px.length, &img);
+    m3g_reason why;
+    m3g_status s = m3g_image2d_create_from_pixels_ex(format, width, height,
+                                                     (const uint8_t *)px.p, (int)px.length, &img,
+                                                     &why);
     bytes_release(env, &px);
-    if (s == M3G_NULL_POINTER) {
-        m3gjni_check(env, s, where, "image is null");
-    } else if (s == M3G_INVALID_VALUE && m3g_image2d_format_bytes_per_pixel(format) != 0 &&
-               needed_bytes(format, width, height) > 0 &&
-               needed_bytes(format, width, height) <= INT32_MAX) {
-        m3gjni_check(env, s, where, "image length %d < %lld bytes", (int)px.length,
-                     (long long)needed_bytes(format, width, height));
-    } else {
-        m3gjni_check(env, s, where, "format %d, %dx%d: %s", (int)format, (int)width, (int)height,
-                     size_reason(format, width, height));
-    }
-    return s == M3G_OK ? m3gjni_to_handle(img) : 0;
+    return m3gjni_check_why(env, s, why, where) ? m3gjni_to_handle(img) : 0;
 }
 
 /* Image2D(int, Object) for a platform image the desktop adapter read as ARGB
@@ -132,11 +104,10 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(image2dCreateFromArgb)(JNIEnv *env, jclass cls
         for (i = 0; i < (size_t)width * (size_t)height; i++)
             buf[i] |= 0xFF000000u;
     }
-    s = m3g_image2d_create_from_argb(format, width, height, buf, width * height, &img);
+    m3g_reason why;
+    s = m3g_image2d_create_from_argb_ex(format, width, height, buf, width * height, &img, &why);
     m3gjni_free(buf);
-    m3gjni_check(env, s, where, "format %d, %dx%d: %s", (int)format, (int)width, (int)height,
-                 size_reason(format, width, height));
-    return s == M3G_OK ? m3gjni_to_handle(img) : 0;
+    return m3gjni_check_why(env, s, why, where) ? m3gjni_to_handle(img) : 0;
 }
 
 JNIEXPORT jlong JNICALL M3GJNI_FN(image2dCreateFromPalette)(JNIEnv *env, jclass cls, jint format,
@@ -154,24 +125,13 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(image2dCreateFromPalette)(JNIEnv *env, jclass 
         return 0;
     }
     m3g_image2d *img = NULL;
-    m3g_status s = m3g_image2d_create_from_palette(
+    m3g_reason why;
+    m3g_status s = m3g_image2d_create_from_palette_ex(
         format, width, height, (const uint8_t *)pal.p, (int)pal.length, (const uint8_t *)idx.p,
-        (int)idx.length, &img);
+        (int)idx.length, &img, &why);
     bytes_release(env, &idx);
     bytes_release(env, &pal);
-    if (s == M3G_NULL_POINTER) {
-        m3gjni_check(env, s, where, palette == NULL ? "palette is null" : "image is null");
-    } else if (s == M3G_INVALID_VALUE && needed_bytes(format, width, height) > 0 &&
-               needed_bytes(format, width, height) <= INT32_MAX) {
-        m3gjni_check(env, s, where,
-                     "palette length %d (a whole number of entries unless >= 256 entries), "
-                     "%d indices for %dx%d pixels, every index below the entry count",
-                     (int)pal.length, (int)idx.length, (int)width, (int)height);
-    } else {
-        m3gjni_check(env, s, where, "format %d, %dx%d: %s", (int)format, (int)width, (int)height,
-                     size_reason(format, width, height));
-    }
-    return s == M3G_OK ? m3gjni_to_handle(img) : 0;
+    return m3gjni_check_why(env, s, why, where) ? m3gjni_to_handle(img) : 0;
 }
 
 JNIEXPORT void JNICALL M3GJNI_FN(image2dSet)(JNIEnv *env, jclass cls, jobject ji, jint x, jint y,
@@ -184,19 +144,11 @@ JNIEXPORT void JNICALL M3GJNI_FN(image2dSet)(JNIEnv *env, jclass cls, jobject ji
     if (img == NULL || !bytes_get(env, pixels, &px)) {
         return;
     }
-    m3g_status s = m3g_image2d_set(img, x, y, width, height, (const uint8_t *)px.p,
-                                   (int)px.length);
+    m3g_reason why;
+    m3g_status s = m3g_image2d_set_ex(img, x, y, width, height, (const uint8_t *)px.p,
+                                      (int)px.length, &why);
     bytes_release(env, &px);
-    if (s == M3G_NULL_POINTER) {
-        m3gjni_check(env, s, where, "image is null");
-    } else if (s == M3G_INVALID_OPERATION) {
-        m3gjni_check(env, s, where, "the image is immutable");
-    } else {
-        m3gjni_check(env, s, where,
-                     "region (%d, %d, %d, %d) in a %dx%d image, %d bytes given", (int)x, (int)y,
-                     (int)width, (int)height, m3g_image2d_get_width(img),
-                     m3g_image2d_get_height(img), (int)px.length);
-    }
+    m3gjni_check_why(env, s, why, where);
 }
 
 JNIEXPORT jint JNICALL M3GJNI_FN(image2dGetFormat)(JNIEnv *env, jclass cls, jobject jo)

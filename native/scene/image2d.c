@@ -53,15 +53,17 @@ int m3g_image2d_format_bytes_per_pixel(int format)
 }
 
 /* *bytes <- width * height * bpp after checking format and size (header rules). */
-static m3g_status check_size(int format, int width, int height, size_t *bytes)
+static m3g_status check_size(int format, int width, int height, size_t *bytes, m3g_reason *why)
 {
     int bpp = m3g_image2d_format_bytes_per_pixel(format);
     int64_t n;
-    if (bpp == 0 || width < 1 || height < 1)
-        return M3G_INVALID_VALUE;
+    if (bpp == 0)
+        return m3g_fail(why, M3G_REASON_IMAGE_FORMAT);
+    if (width < 1 || height < 1)
+        return m3g_fail(why, M3G_REASON_IMAGE_SIZE);
     n = (int64_t)width * height; /* < 2^62: no overflow */
     if (n > INT32_MAX / bpp)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_IMAGE_TOO_LARGE);
     n *= bpp;
     *bytes = (size_t)n;
     return M3G_OK;
@@ -92,36 +94,53 @@ static m3g_status new_image(int format, int width, int height, size_t bytes, int
 
 m3g_status m3g_image2d_create(int format, int width, int height, m3g_image2d **out)
 {
+    return m3g_image2d_create_ex(format, width, height, out, NULL);
+}
+
+m3g_status m3g_image2d_create_ex(int format, int width, int height, m3g_image2d **out,
+                                 m3g_reason *why)
+{
     size_t bytes;
     m3g_status st;
+    m3g_why_clear(why);
     if (!out)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     *out = NULL;
-    st = check_size(format, width, height, &bytes);
+    st = check_size(format, width, height, &bytes, why);
     if (st != M3G_OK)
         return st;
-    return new_image(format, width, height, bytes, 1, out);
+    st = new_image(format, width, height, bytes, 1, out);
+    return st == M3G_OK ? M3G_OK : m3g_fail_status(why, st);
 }
 
 m3g_status m3g_image2d_create_from_pixels(int format, int width, int height,
                                           const uint8_t *pixels, int count, m3g_image2d **out)
 {
+    return m3g_image2d_create_from_pixels_ex(format, width, height, pixels, count, out, NULL);
+}
+
+m3g_status m3g_image2d_create_from_pixels_ex(int format, int width, int height,
+                                             const uint8_t *pixels, int count, m3g_image2d **out,
+                                             m3g_reason *why)
+{
     size_t bytes;
     m3g_status st;
+    m3g_why_clear(why);
     if (!out)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     *out = NULL;
     if (!pixels)
-        return M3G_NULL_POINTER;
-    st = check_size(format, width, height, &bytes);
+        return m3g_fail(why, M3G_REASON_IMAGE_NULL);
+    st = check_size(format, width, height, &bytes, why);
     if (st != M3G_OK)
         return st;
     if (count < 0 || (size_t)count < bytes)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_IMAGE_PIXELS_SHORT);
     st = new_image(format, width, height, bytes, 0, out);
-    if (st == M3G_OK)
-        memcpy((*out)->pixels, pixels, bytes);
-    return st;
+    if (st != M3G_OK)
+        return m3g_fail_status(why, st);
+    memcpy((*out)->pixels, pixels, bytes);
+    return M3G_OK;
 }
 
 m3g_status m3g_image2d_create_from_palette(int format, int width, int height,
@@ -129,32 +148,44 @@ m3g_status m3g_image2d_create_from_palette(int format, int width, int height,
                                            const uint8_t *indices, int index_count,
                                            m3g_image2d **out)
 {
+    return m3g_image2d_create_from_palette_ex(format, width, height, palette, palette_count,
+                                              indices, index_count, out, NULL);
+}
+
+m3g_status m3g_image2d_create_from_palette_ex(int format, int width, int height,
+                                              const uint8_t *palette, int palette_count,
+                                              const uint8_t *indices, int index_count,
+                                              m3g_image2d **out, m3g_reason *why)
+{
     size_t bytes, pixel_count, i;
     int bpp, entries;
     m3g_status st;
+    m3g_why_clear(why);
     if (!out)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     *out = NULL;
-    if (!palette || !indices)
-        return M3G_NULL_POINTER;
-    st = check_size(format, width, height, &bytes);
+    if (!palette)
+        return m3g_fail(why, M3G_REASON_IMAGE_PALETTE_NULL);
+    if (!indices)
+        return m3g_fail(why, M3G_REASON_IMAGE_NULL);
+    st = check_size(format, width, height, &bytes, why);
     if (st != M3G_OK)
         return st;
     bpp = m3g_image2d_format_bytes_per_pixel(format);
     if (palette_count < 0 || (palette_count < 256 * bpp && palette_count % bpp != 0))
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_IMAGE_PALETTE_LENGTH);
     entries = palette_count / bpp;
     if (entries > 256)
         entries = 256;
     pixel_count = (size_t)width * (size_t)height;
     if (index_count < 0 || (size_t)index_count < pixel_count)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_IMAGE_INDICES_SHORT);
     for (i = 0; i < pixel_count; i++)
         if (indices[i] >= entries)
-            return M3G_INVALID_VALUE;
+            return m3g_fail(why, M3G_REASON_IMAGE_INDEX_PAST_PALETTE);
     st = new_image(format, width, height, bytes, 0, out);
     if (st != M3G_OK)
-        return st;
+        return m3g_fail_status(why, st);
     for (i = 0; i < pixel_count; i++)
         memcpy((*out)->pixels + i * (size_t)bpp, palette + (size_t)indices[i] * (size_t)bpp,
                (size_t)bpp);
@@ -167,23 +198,31 @@ m3g_status m3g_image2d_create_from_palette(int format, int width, int height,
 m3g_status m3g_image2d_create_from_argb(int format, int width, int height, const uint32_t *argb,
                                         int count, m3g_image2d **out)
 {
+    return m3g_image2d_create_from_argb_ex(format, width, height, argb, count, out, NULL);
+}
+
+m3g_status m3g_image2d_create_from_argb_ex(int format, int width, int height,
+                                           const uint32_t *argb, int count, m3g_image2d **out,
+                                           m3g_reason *why)
+{
     size_t bytes, pixel_count, i;
     m3g_status st;
     uint8_t *p;
+    m3g_why_clear(why);
     if (!out)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     *out = NULL;
     if (!argb)
-        return M3G_NULL_POINTER;
-    st = check_size(format, width, height, &bytes);
+        return m3g_fail(why, M3G_REASON_IMAGE_NULL);
+    st = check_size(format, width, height, &bytes, why);
     if (st != M3G_OK)
         return st;
     pixel_count = (size_t)width * (size_t)height;
     if (count < 0 || (size_t)count < pixel_count)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_IMAGE_ARGB_SHORT);
     st = new_image(format, width, height, bytes, 0, out);
     if (st != M3G_OK)
-        return st;
+        return m3g_fail_status(why, st);
     p = (*out)->pixels;
     for (i = 0; i < pixel_count; i++) {
         uint32_t c = argb[i];
@@ -220,18 +259,25 @@ m3g_status m3g_image2d_create_from_argb(int format, int width, int height, const
 m3g_status m3g_image2d_set(m3g_image2d *img, int x, int y, int w, int h, const uint8_t *pixels,
                            int count)
 {
+    return m3g_image2d_set_ex(img, x, y, w, h, pixels, count, NULL);
+}
+
+m3g_status m3g_image2d_set_ex(m3g_image2d *img, int x, int y, int w, int h,
+                              const uint8_t *pixels, int count, m3g_reason *why)
+{
     size_t row_bytes;
     int row;
+    m3g_why_clear(why);
     if (!pixels)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_IMAGE_NULL);
     if (!img->is_mutable)
-        return M3G_INVALID_OPERATION;
+        return m3g_fail(why, M3G_REASON_IMAGE_IMMUTABLE);
     if (x < 0 || y < 0 || w < 1 || h < 1 || (int64_t)x + w > img->width ||
         (int64_t)y + h > img->height)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_IMAGE_REGION);
     /* w * h * bpp <= width * height * bpp <= INT32_MAX */
     if (count < 0 || (int64_t)count < (int64_t)w * h * img->bpp)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_IMAGE_REGION_SHORT);
     row_bytes = (size_t)w * (size_t)img->bpp;
     for (row = 0; row < h; row++)
         memcpy(img->pixels + ((size_t)(y + row) * (size_t)img->width + (size_t)x) * img->bpp,

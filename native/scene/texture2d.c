@@ -61,7 +61,7 @@ static int is_power_of_two(int n)
 static m3g_status check_image(m3g_image2d *image, m3g_reason *why)
 {
     if (!image)
-        return m3g_fail(why, M3G_REASON_TEXTURE_IMAGE_NULL);
+        return m3g_fail(why, M3G_REASON_IMAGE_NULL);
     if (!m3g_object_is_instance(&image->base, M3G_CLASS_IMAGE2D))
         return m3g_fail(why, M3G_REASON_TEXTURE_NOT_IMAGE);
     if (!is_power_of_two(image->width) || !is_power_of_two(image->height) ||

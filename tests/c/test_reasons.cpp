@@ -392,7 +392,7 @@ TEST_F(ReasonTest, Texture2DImage) {
     Ref<m3g_texture2d> t;
     expect(m3g_texture2d_create_ex(pow2, nullptr, &why), M3G_NULL_POINTER, M3G_REASON_OUT_NULL);
     expect(m3g_texture2d_create_ex(nullptr, t.out(), &why), M3G_NULL_POINTER,
-           M3G_REASON_TEXTURE_IMAGE_NULL);
+           M3G_REASON_IMAGE_NULL);
     expect(m3g_texture2d_create_ex((m3g_image2d *)g.get(), t.out(), &why), M3G_INVALID_VALUE,
            M3G_REASON_TEXTURE_NOT_IMAGE);
     expect(m3g_texture2d_create_ex(odd, t.out(), &why), M3G_INVALID_VALUE,
@@ -404,7 +404,7 @@ TEST_F(ReasonTest, Texture2DImage) {
     expect(m3g_texture2d_set_image_ex(t, odd, &why), M3G_INVALID_VALUE,
            M3G_REASON_TEXTURE_IMAGE_SIZE);
     expect(m3g_texture2d_set_image_ex(t, nullptr, &why), M3G_NULL_POINTER,
-           M3G_REASON_TEXTURE_IMAGE_NULL);
+           M3G_REASON_IMAGE_NULL);
     EXPECT_EQ(m3g_texture2d_get_image(t), pow2.get());
     expect_ok(m3g_texture2d_set_image_ex(t, pow2, &why));
 }
@@ -425,6 +425,80 @@ TEST_F(ReasonTest, Texture2DModes) {
     expect(m3g_texture2d_set_filtering_ex(t, M3G_FILTER_LINEAR, M3G_FILTER_BASE_LEVEL, &why),
            M3G_INVALID_VALUE, M3G_REASON_TEXTURE_IMAGE_FILTER);
     expect_ok(m3g_texture2d_set_filtering_ex(t, M3G_FILTER_LINEAR, M3G_FILTER_NEAREST, &why));
+}
+
+/* ---- Image2D ------------------------------------------------------------- */
+
+TEST_F(ReasonTest, Image2DConstructors) {
+    Ref<m3g_image2d> img;
+    const uint8_t px[12] = {0};
+    const uint32_t argb[4] = {0};
+    const uint8_t pal[6] = {0};     // 2 RGB entries
+    const uint8_t idx_ok[4] = {0, 1, 1, 0};
+    const uint8_t idx_bad[4] = {0, 2, 1, 0};
+    expect(m3g_image2d_create_ex(M3G_RGB, 2, 2, nullptr, &why), M3G_NULL_POINTER,
+           M3G_REASON_OUT_NULL);
+    expect(m3g_image2d_create_ex(95, 2, 2, img.out(), &why), M3G_INVALID_VALUE,
+           M3G_REASON_IMAGE_FORMAT);
+    expect(m3g_image2d_create_ex(M3G_RGB, 0, 2, img.out(), &why), M3G_INVALID_VALUE,
+           M3G_REASON_IMAGE_SIZE);
+    // 32768^2 RGBA pixels are 2^32 bytes.
+    expect(m3g_image2d_create_ex(M3G_RGBA, 32768, 32768, img.out(), &why), M3G_INVALID_VALUE,
+           M3G_REASON_IMAGE_TOO_LARGE);
+    fail_allocation_after(1); // the object, then the pixels
+    expect(m3g_image2d_create_ex(M3G_RGB, 2, 2, img.out(), &why), M3G_NO_MEMORY,
+           M3G_REASON_NO_MEMORY);
+    stop_failing_allocations();
+    expect_ok(m3g_image2d_create_ex(M3G_RGB, 2, 2, img.out(), &why));
+
+    expect(m3g_image2d_create_from_pixels_ex(M3G_RGB, 2, 2, nullptr, 12, img.out(), &why),
+           M3G_NULL_POINTER, M3G_REASON_IMAGE_NULL);
+    expect(m3g_image2d_create_from_pixels_ex(M3G_RGB, 2, 2, px, 11, img.out(), &why),
+           M3G_INVALID_VALUE, M3G_REASON_IMAGE_PIXELS_SHORT);
+    expect(m3g_image2d_create_from_pixels_ex(99 + 2, 2, 2, px, 12, img.out(), &why),
+           M3G_INVALID_VALUE, M3G_REASON_IMAGE_FORMAT);
+    expect_ok(m3g_image2d_create_from_pixels_ex(M3G_RGB, 2, 2, px, 12, img.out(), &why));
+
+    expect(m3g_image2d_create_from_argb_ex(M3G_RGB, 2, 2, nullptr, 4, img.out(), &why),
+           M3G_NULL_POINTER, M3G_REASON_IMAGE_NULL);
+    expect(m3g_image2d_create_from_argb_ex(M3G_RGB, 2, 2, argb, 3, img.out(), &why),
+           M3G_INVALID_VALUE, M3G_REASON_IMAGE_ARGB_SHORT);
+    expect_ok(m3g_image2d_create_from_argb_ex(M3G_RGB, 2, 2, argb, 4, img.out(), &why));
+
+    expect(m3g_image2d_create_from_palette_ex(M3G_RGB, 2, 2, nullptr, 6, idx_ok, 4, img.out(),
+                                              &why),
+           M3G_NULL_POINTER, M3G_REASON_IMAGE_PALETTE_NULL);
+    expect(m3g_image2d_create_from_palette_ex(M3G_RGB, 2, 2, pal, 6, nullptr, 4, img.out(), &why),
+           M3G_NULL_POINTER, M3G_REASON_IMAGE_NULL);
+    // 5 bytes: fewer than 256 entries and not a whole number of 3-byte ones.
+    expect(m3g_image2d_create_from_palette_ex(M3G_RGB, 2, 2, pal, 5, idx_ok, 4, img.out(), &why),
+           M3G_INVALID_VALUE, M3G_REASON_IMAGE_PALETTE_LENGTH);
+    expect(m3g_image2d_create_from_palette_ex(M3G_RGB, 2, 2, pal, 6, idx_ok, 3, img.out(), &why),
+           M3G_INVALID_VALUE, M3G_REASON_IMAGE_INDICES_SHORT);
+    expect(m3g_image2d_create_from_palette_ex(M3G_RGB, 2, 2, pal, 6, idx_bad, 4, img.out(),
+                                              &why),
+           M3G_INVALID_VALUE, M3G_REASON_IMAGE_INDEX_PAST_PALETTE);
+    expect_ok(m3g_image2d_create_from_palette_ex(M3G_RGB, 2, 2, pal, 6, idx_ok, 4, img.out(),
+                                                 &why));
+}
+
+TEST_F(ReasonTest, Image2DSet) {
+    Ref<m3g_image2d> mut, fixed;
+    const uint8_t px[12] = {0};
+    ASSERT_EQ(m3g_image2d_create(M3G_RGB, 2, 2, mut.out()), M3G_OK);
+    ASSERT_EQ(m3g_image2d_create_from_pixels(M3G_RGB, 2, 2, px, 12, fixed.out()), M3G_OK);
+    expect(m3g_image2d_set_ex(mut, 0, 0, 1, 1, nullptr, 3, &why), M3G_NULL_POINTER,
+           M3G_REASON_IMAGE_NULL);
+    expect(m3g_image2d_set_ex(fixed, 0, 0, 1, 1, px, 3, &why), M3G_INVALID_OPERATION,
+           M3G_REASON_IMAGE_IMMUTABLE);
+    expect(m3g_image2d_set_ex(mut, 1, 0, 2, 1, px, 12, &why), M3G_INVALID_VALUE,
+           M3G_REASON_IMAGE_REGION);
+    expect(m3g_image2d_set_ex(mut, 0, 0, 0, 1, px, 12, &why), M3G_INVALID_VALUE,
+           M3G_REASON_IMAGE_REGION);
+    // 2 x 1 RGB pixels need 6 bytes.
+    expect(m3g_image2d_set_ex(mut, 0, 1, 2, 1, px, 5, &why), M3G_INVALID_VALUE,
+           M3G_REASON_IMAGE_REGION_SHORT);
+    expect_ok(m3g_image2d_set_ex(mut, 0, 1, 2, 1, px, 6, &why));
 }
 
 } // namespace

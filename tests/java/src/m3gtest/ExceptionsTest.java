@@ -234,6 +234,15 @@ public class ExceptionsTest {
         says(expect(IllegalArgumentException.class, () -> vb.setColors(new VertexArray(2, 3, 2))),
              "VertexBuffer.setColors: colors must have 3 or 4 components of 1 byte");
 
+        says(expect(IllegalArgumentException.class, () -> new Image2D(Image2D.RGB, 0, 4)),
+             "Image2D.<init>: width or height < 1");
+        says(expect(IllegalArgumentException.class,
+                    () -> new Image2D(Image2D.RGB, 2, 2, new byte[11])),
+             "Image2D.<init>: image is shorter than width * height * bytes per pixel");
+        says(expect(IllegalStateException.class,
+                    () -> new Image2D(Image2D.RGB, 2, 2, new byte[12]).set(0, 0, 1, 1,
+                                                                          new byte[3])),
+             "Image2D.set: the image is immutable");
         says(expect(IllegalArgumentException.class,
                     () -> new Texture2D(new Image2D(Image2D.RGB, 3, 4))),
              "Texture2D.<init>: the image's width and height must be powers of two up to "
