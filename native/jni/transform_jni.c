@@ -2,6 +2,13 @@
  * transform_jni.c - natives of Transform. The matrix lives in the Java
  * Transform (float[16], the m3g_transform layout); each call copies it in,
  * lets the core operate, and copies it back.
+ *
+ * These natives take no lock (Native.java declares them without
+ * synchronized): they touch only the Java arrays they are given and values
+ * on the C stack, the core's matrix math keeps no state, and they allocate
+ * nothing (so not even the allocator's counters are shared). The exception:
+ * transformTransformVertexArray reads a VertexArray and allocates, and stays
+ * synchronized.
  */
 #include "m3g_jni_errors.h"
 #include "m3g_jni_peer.h"
@@ -247,7 +254,7 @@ JNIEXPORT void JNICALL M3GJNI_FN(transformTransformVertexArray)(JNIEnv *env, jcl
     float dummy[4];
     float *buf = NULL;
     if (in != NULL && out != NULL && len >= n && m3g_vertex_array_get_component_count(in) != 4 &&
-        (buf = (float *)malloc((size_t)n * sizeof *buf)) == NULL) {
+        (buf = (float *)m3gjni_malloc((size_t)n * sizeof *buf)) == NULL) {
         m3gjni_throw_oom(env, where);
         return;
     }
@@ -261,5 +268,5 @@ JNIEXPORT void JNICALL M3GJNI_FN(transformTransformVertexArray)(JNIEnv *env, jcl
                      (int)len, n / 4)) {
         (*env)->SetFloatArrayRegion(env, out, 0, n, buf);
     }
-    free(buf);
+    m3gjni_free(buf);
 }
