@@ -54,6 +54,52 @@ m3g_status m3g_io_load_named(const uint8_t *data, size_t size, const m3g_loader_
                              m3g_object ***roots, int *root_count, char *error,
                              size_t error_size);
 
+/* ---- the file resolver (resolver.c), shared with the glTF importer ------- */
+
+/*
+ * External reference URIs (loader.h, m3g_loader_resolve_fn): `ref` (ref_len
+ * bytes) is joined to the folder part of `base` (NULL: the top file's folder)
+ * and normalised into out (room for strlen(base) + ref_len + 1 bytes).
+ * Returns 0 on success, 1 when ref is not a relative path (empty, absolute,
+ * a scheme or drive letter, a backslash or an empty segment), 2 when a ".."
+ * climbs above the top file's folder, 3 when the result names a folder.
+ */
+int m3g_io_normalise_uri(const char *base, const char *ref, size_t ref_len, char *out);
+
+/* Bytes of a resolver's reason ("no such file", ...), NUL included. */
+#define M3G_IO_WHY_SIZE 160
+
+/* The file resolver of m3g_loader_load_file (its rules are in loader.h):
+ * opens normalised URIs inside the folder of the top file. Fields are
+ * resolver.c's own. */
+typedef struct m3g_io_file_resolver m3g_io_file_resolver;
+struct m3g_io_file_resolver {
+    char *dir; /* the folder of the top file as given, with a trailing '/' (or empty) */
+    size_t dir_size;
+    const m3g_loader_options *user;
+    char *real_dir; /* realpath of the folder (PATH_MAX bytes), NULL until the first reference */
+    size_t real_dir_len;
+    int dir_fd; /* the folder, -1 until the first reference */
+    char why[M3G_IO_WHY_SIZE];
+};
+
+/* Reads the top file `path` (any regular file, links followed; at most
+ * `limit` bytes) into an m3g_alloc'ed block (release with m3g_free(*out,
+ * *out_size ? *out_size : 1)). M3G_IO with the reason in why
+ * (M3G_IO_WHY_SIZE bytes), or M3G_NO_MEMORY. */
+m3g_status m3g_io_read_top_file(const char *path, size_t limit, uint8_t **out, size_t *out_size,
+                                char *why);
+/* Sets fr up for the folder of `path` (opts: its allocation_limit caps each
+ * file; may be NULL). M3G_NO_MEMORY. Release with m3g_io_file_resolver_fini
+ * (also after a failed init). */
+m3g_status m3g_io_file_resolver_init(m3g_io_file_resolver *fr, const char *path,
+                                     const m3g_loader_options *opts);
+/* An m3g_loader_resolve_fn (ctx: the m3g_io_file_resolver). */
+m3g_status m3g_io_file_resolver_resolve(void *ctx, const char *uri, m3g_loader_blob *out);
+/* Why the last resolve failed ("" when it did not say). */
+const char *m3g_io_file_resolver_why(const m3g_io_file_resolver *fr);
+void m3g_io_file_resolver_fini(m3g_io_file_resolver *fr);
+
 /* ---- PNG ---------------------------------------------------------------- */
 
 /* 1 when data starts with the 8-byte PNG signature. */

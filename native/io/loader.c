@@ -1639,7 +1639,7 @@ static m3g_status load_data(shared_state *sh, const uint8_t *data, size_t size, 
  * an empty segment), 2 when a ".." climbs above the top file's folder, 3
  * when the result names a folder (ends in "." or "..", or is empty).
  */
-static int normalise_uri(const char *base, const char *ref, size_t ref_len, char *out)
+int m3g_io_normalise_uri(const char *base, const char *ref, size_t ref_len, char *out)
 {
     size_t o = 0, i = 0;
     const char *slash;
@@ -1705,7 +1705,7 @@ static m3g_status rd_external(file_ctx *fc, rd *r, m3g_object **out)
     if (!key)
         return fail_status(fc, M3G_NO_MEMORY, "URI",
                            "out of memory while resolving external reference \"%s\"", uri);
-    bad = normalise_uri(fc->uri, uri, len, key);
+    bad = m3g_io_normalise_uri(fc->uri, uri, len, key);
     if (bad) {
         m3g_free(key, cap);
         if (bad == 2)

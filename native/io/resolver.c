@@ -46,18 +46,10 @@
 #define FILE_OPEN_FLAGS (O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC)
 
 /* Why the last file could not be read: the loader puts it in its message. */
-#define WHY_SIZE 160
+#define WHY_SIZE M3G_IO_WHY_SIZE
 
-typedef struct file_resolver {
-    char *dir; /* the folder of the top file as given, with a trailing '/' (or empty) */
-    size_t dir_size;
-    const m3g_loader_options *user;
-    /* Set up at the first reference: */
-    char *real_dir; /* realpath of the folder (PATH_MAX bytes), NULL until then */
-    size_t real_dir_len;
-    int dir_fd; /* the folder, -1 until then */
-    char why[WHY_SIZE];
-} file_resolver;
+/* struct m3g_io_file_resolver: io_internal.h */
+typedef struct m3g_io_file_resolver file_resolver;
 
 static void release_buffer(void *ctx, const uint8_t *data, size_t size)
 {
@@ -164,7 +156,7 @@ static m3g_status read_fd(int fd, size_t limit, uint8_t **out, size_t *out_size,
 }
 
 /* The top file: any path the caller gives, links followed. */
-static m3g_status read_top_file(const char *path, size_t limit, uint8_t **out, size_t *out_size,
+m3g_status m3g_io_read_top_file(const char *path, size_t limit, uint8_t **out, size_t *out_size,
                                 char *why)
 {
     struct stat st;
@@ -279,7 +271,7 @@ static int open_below(int dir_fd, char *rel, char *why)
     return fd;
 }
 
-static m3g_status resolve_file(void *ctx, const char *uri, m3g_loader_blob *out)
+m3g_status m3g_io_file_resolver_resolve(void *ctx, const char *uri, m3g_loader_blob *out)
 {
     file_resolver *fr = (file_resolver *)ctx;
     size_t ulen = strlen(uri);
@@ -353,7 +345,6 @@ m3g_status m3g_loader_load_file(const char *path, const m3g_loader_options *opts
     m3g_loader_options o;
     uint8_t *buf;
     size_t size;
-    const char *slash;
     m3g_status st;
     if (error && error_size)
         error[0] = 0;
@@ -369,9 +360,9 @@ m3g_status m3g_loader_load_file(const char *path, const m3g_loader_options *opts
         m3g_loader_options_init(&o);
     memset(&fr, 0, sizeof fr);
     fr.dir_fd = -1;
-    st = read_top_file(path, o.allocation_limit ? o.allocation_limit
-                                                : M3G_LOADER_DEFAULT_ALLOCATION_LIMIT,
-                       &buf, &size, fr.why);
+    st = m3g_io_read_top_file(path, o.allocation_limit ? o.allocation_limit
+                                                       : M3G_LOADER_DEFAULT_ALLOCATION_LIMIT,
+                              &buf, &size, fr.why);
     if (st != M3G_OK) {
         if (error && error_size && st == M3G_NO_MEMORY)
             snprintf(error, error_size, "out of memory while reading \"%s\"", path);
@@ -379,30 +370,52 @@ m3g_status m3g_loader_load_file(const char *path, const m3g_loader_options *opts
             snprintf(error, error_size, "cannot read \"%s\": %s", path, fr.why);
         return st == M3G_NO_MEMORY ? M3G_NO_MEMORY : M3G_IO;
     }
-    slash = strrchr(path, '/');
-    fr.dir_size = slash ? (size_t)(slash - path) + 1 : 0;
-    fr.dir = m3g_alloc(fr.dir_size + 1);
-    fr.user = opts;
-    if (!fr.dir) {
+    if (m3g_io_file_resolver_init(&fr, path, opts) != M3G_OK) {
         m3g_free(buf, size ? size : 1);
         if (error && error_size)
             snprintf(error, error_size, "out of memory while loading \"%s\"", path);
         return M3G_NO_MEMORY;
     }
-    memcpy(fr.dir, path, fr.dir_size);
-    fr.why[0] = 0;
     if (!o.resolve) {
-        o.resolve = resolve_file;
+        o.resolve = m3g_io_file_resolver_resolve;
         o.resolve_ctx = &fr;
     }
     st = m3g_io_load_named(buf, size, &o, path + fr.dir_size,
-                           o.resolve == resolve_file ? fr.why : NULL, roots, root_count, error,
-                           error_size);
-    if (fr.dir_fd >= 0)
-        close(fr.dir_fd);
-    if (fr.real_dir)
-        m3g_free(fr.real_dir, PATH_MAX);
-    m3g_free(fr.dir, fr.dir_size + 1);
+                           o.resolve == m3g_io_file_resolver_resolve ? fr.why : NULL, roots,
+                           root_count, error, error_size);
+    m3g_io_file_resolver_fini(&fr);
     m3g_free(buf, size ? size : 1);
     return st;
+}
+
+m3g_status m3g_io_file_resolver_init(m3g_io_file_resolver *fr, const char *path,
+                                     const m3g_loader_options *opts)
+{
+    const char *slash = strrchr(path, '/');
+    memset(fr, 0, sizeof *fr);
+    fr->dir_fd = -1;
+    fr->dir_size = slash ? (size_t)(slash - path) + 1 : 0;
+    fr->dir = m3g_alloc(fr->dir_size + 1);
+    fr->user = opts;
+    if (!fr->dir)
+        return M3G_NO_MEMORY;
+    memcpy(fr->dir, path, fr->dir_size);
+    return M3G_OK;
+}
+
+const char *m3g_io_file_resolver_why(const m3g_io_file_resolver *fr)
+{
+    return fr->why;
+}
+
+void m3g_io_file_resolver_fini(m3g_io_file_resolver *fr)
+{
+    if (fr->dir_fd >= 0)
+        close(fr->dir_fd);
+    if (fr->real_dir)
+        m3g_free(fr->real_dir, PATH_MAX);
+    if (fr->dir)
+        m3g_free(fr->dir, fr->dir_size + 1);
+    memset(fr, 0, sizeof *fr);
+    fr->dir_fd = -1;
 }
