@@ -12,6 +12,7 @@
  */
 #include "gltf_internal.hpp"
 
+#include <algorithm>
 #include <unordered_map>
 
 namespace gltf {
@@ -51,7 +52,17 @@ void make_strips(const std::vector<uint32_t> &tris, std::vector<int32_t> *indice
         }
         return -1;
     };
-    for (size_t start = 0; start < n; start++) {
+    /* start candidates: fewest neighbours first (in file order among equals) */
+    std::vector<uint32_t> order(n);
+    std::vector<int> neighbours(n, 0);
+    for (size_t t = 0; t < n; t++) {
+        order[t] = (uint32_t)t;
+        for (int k = 0; k < 3; k++)
+            neighbours[t] += (int)edges.count(edge_key(tris[t * 3 + (k + 1) % 3], tris[t * 3 + k]));
+    }
+    std::stable_sort(order.begin(), order.end(),
+                     [&](uint32_t a, uint32_t b) { return neighbours[a] < neighbours[b]; });
+    for (uint32_t start : order) {
         if (used[start])
             continue;
         used[start] = 1;
