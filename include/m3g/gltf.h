@@ -17,9 +17,13 @@
  *
  * Identity: glTF node i becomes an M3G Node with userID i + 1; glTF animation
  * k becomes AnimationController(s) with userID -(k + 1); every imported Node
- * and controller carries its glTF name as user parameter 0 (UTF-8), handed to
- * loader.user_parameters exactly as the .m3g loader hands a file's
- * parameters.
+ * and controller with a (non-empty) glTF name carries it as user parameter 0
+ * (UTF-8), handed to loader.user_parameters exactly as the .m3g loader hands
+ * a file's parameters (after the whole import succeeded; a callback status
+ * other than M3G_OK fails it: M3G_NO_MEMORY as such, others as M3G_IO).
+ *
+ * Images are decoded only when a material uses them, after their declared
+ * size is charged to loader.allocation_limit.
  */
 #ifndef M3G_GLTF_H
 #define M3G_GLTF_H

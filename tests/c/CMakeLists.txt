@@ -2,6 +2,13 @@
 # find_package(GTest) and include(GoogleTest) are done by tests/CMakeLists.txt.
 
 file(GLOB M3G_C_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# The glTF importer's tests need it (and tinygltf's header); without it, its stub's.
+if(M3G_WITH_GLTF)
+  list(FILTER M3G_C_TEST_SOURCES EXCLUDE REGEX "test_gltf_absent[.]cpp$")
+else()
+  list(FILTER M3G_C_TEST_SOURCES EXCLUDE REGEX "test_gltf_[a-z]+[.]cpp$")
+  list(APPEND M3G_C_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_gltf_absent.cpp)
+endif()
 set(M3G_C_TESTS)
 foreach(src ${M3G_C_TEST_SOURCES})
   get_filename_component(t ${src} NAME_WE)

@@ -160,7 +160,7 @@ TEST_P(GltfSkin, JointsKeepTheirPlaceAndVerticesFollowGltfSkinning) {
     m3g_mesh *mesh = mesh_of(im, c.mesh_node);
     ASSERT_NE(m3g_as_skinned_mesh(M3G_OBJECT(mesh)), nullptr);
     EXPECT_GT(im.summary.skin_ranges, 0);
-    EXPECT_LE(im.summary.max_weight_error, 0.5f / 255 + 1e-6f);
+    EXPECT_LT(im.summary.max_weight_error, 1.0f / 255); /* the stated bound */
     /* at import: the joints where glTF puts them */
     for (int j : skin.joints) {
         M4 want = gltf_world(m, j), got = m3g_world(im.world(), im.find(j + 1));
