@@ -226,6 +226,18 @@ void walk(context &ctx, const checked &c, Put put)
 
 } // namespace
 
+const unsigned char *buffer_view_bytes(context &ctx, int index, size_t *size, const std::string &who)
+{
+    size_t stride;
+    if (index < 0 || (size_t)index >= ctx.model.bufferViews.size())
+        fail(who + ": bufferView " + std::to_string(index) + " does not exist");
+    size_t len = ctx.model.bufferViews[index].byteLength;
+    *size = len;
+    if (len == 0)
+        fail(obj_name("bufferViews", index) + ": byteLength 0");
+    return view_span(ctx, who, index, 0, 1, len, &stride);
+}
+
 accessor_floats read_floats(context &ctx, int index, std::initializer_list<int> types,
                             unsigned cts, const std::string &use)
 {

@@ -81,9 +81,11 @@ void add_key(channel_keys &k, int32_t t, const float *v)
     k.values.insert(k.values.end(), v, v + k.comps);
 }
 
-/* CUBICSPLINE: per glTF key interval, samples at 1 ms spacing at most,
- * keeping a key only where the linear (slerp) interpolation between the kept
- * ones would leave the curve by more than the tolerance. */
+/* CUBICSPLINE: per glTF key interval, candidate keys at every millisecond,
+ * a key kept only where the linear (slerp) interpolation between the kept
+ * ones would leave the curve by more than the tolerance at one of the
+ * milliseconds between them (all of them for chords up to 64 ms, else 64
+ * evenly spaced ones). */
 void resample_cubic(const std::vector<float> &in, const std::vector<float> &out, int comps,
                     bool rotation, channel_keys *keys)
 {
@@ -119,7 +121,8 @@ void resample_cubic(const std::vector<float> &in, const std::vector<float> &out,
             bool ok = true;
             std::vector<float> ev((size_t)comps);
             curve(e, ev.data());
-            for (int t = last + 1; t < e && ok; t++) {
+            int step = std::max(1, (e - last) / 64); /* at most ~64 checks per chord */
+            for (int t = last + 1; t < e && ok; t += step) {
                 curve(t, mid.data());
                 double s = (double)(t - last) / (e - last);
                 if (rotation)

@@ -169,11 +169,15 @@ bool cb_read(std::vector<unsigned char> *out, std::string *err, const std::strin
 }
 
 /* Images are kept as they are (decoded later, only when a texture uses them,
- * after their declared size is checked: gltf_material.cpp). */
+ * after their declared size is checked: gltf_material.cpp). tinygltf hands
+ * over a bufferView image without checking the view against its buffer, so
+ * those bytes are not touched here: gltf_material.cpp reads them through
+ * the checked buffer_view_bytes. */
 bool cb_image(tinygltf::Image *image, const int, std::string *, std::string *, int, int,
               const unsigned char *bytes, int size, void *)
 {
-    image->image.assign(bytes, bytes + (size > 0 ? size : 0));
+    if (image->bufferView < 0)
+        image->image.assign(bytes, bytes + (size > 0 ? size : 0));
     image->as_is = true;
     return true;
 }

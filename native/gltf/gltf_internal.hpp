@@ -115,6 +115,9 @@ accessor_floats read_floats(context &ctx, int index, std::initializer_list<int> 
 std::vector<uint32_t> read_uints(context &ctx, int index, std::initializer_list<int> types,
                                  unsigned cts, const std::string &use, int *components);
 
+/* The bytes of bufferViews[index], checked against its buffer. */
+const unsigned char *buffer_view_bytes(context &ctx, int index, size_t *size, const std::string &who);
+
 /* ---- import context ---------------------------------------------------------- */
 
 /* What a glTF mesh became, per primitive group: shared by every node that

@@ -48,17 +48,10 @@ ref<m3g_image2d> decode_image(context &ctx, int index)
 {
     std::string who = obj_name("images", index);
     const tinygltf::Image &im = ctx.model.images[index];
-    std::vector<unsigned char> bytes;
-    const unsigned char *data;
-    size_t size;
-    if (im.bufferView >= 0) {
-        /* tinygltf handed the bufferView's bytes to our image callback */
-        data = im.image.data();
-        size = im.image.size();
-    } else {
-        data = im.image.data();
-        size = im.image.size();
-    }
+    const unsigned char *data = im.image.data();
+    size_t size = im.image.size();
+    if (im.bufferView >= 0)
+        data = buffer_view_bytes(ctx, im.bufferView, &size, who);
     if (size == 0)
         fail(who + ": no image data");
     if (size > 0x7FFFFFFF)

@@ -138,6 +138,17 @@ TEST_F(GltfErrors, BufferViewOverlappingItsBuffersEnd) {
               "bufferViews[0]");
 }
 
+TEST_F(GltfErrors, ImageBufferViewOverlappingItsBuffersEnd) {
+    /* tinygltf hands such an image over unchecked: the importer checks it */
+    std::string json = triangle(embedded(), R"(,"materials":[{"pbrMetallicRoughness":{"baseColorTexture":{"index":0}}}],
+      "textures":[{"source":0}],"images":[{"bufferView":1,"mimeType":"image/png"}])");
+    const std::string view = R"({"buffer":0,"byteLength":36})";
+    json.replace(json.find(view), view.size(), view + R"(,{"buffer":0,"byteOffset":30,"byteLength":100000})");
+    const std::string attrs = R"("attributes":{"POSITION":0})";
+    json.replace(json.find(attrs), attrs.size(), attrs + R"(,"material":0)");
+    expect_io(json, "bufferViews[1]: bytes 30 + 100000 overlap the end of buffers[0]");
+}
+
 TEST_F(GltfErrors, CyclesAndSharedNodes) {
     expect_io(R"({"asset":{"version":"2.0"},"nodes":[{"children":[1]},{"children":[0]}]})", "cycle");
     expect_io(R"({"asset":{"version":"2.0"},"nodes":[{"children":[2]},{"children":[2]},{}]})",
