@@ -365,4 +365,37 @@ TEST_F(GltfMapping, StripsAreRealStrips) {
     EXPECT_EQ(shared, 3);
 }
 
+TEST_F(GltfMapping, PrimitivesOverTheVertexLimitAreSplit) {
+    /* a TRIANGLE_STRIP of 70,002 vertices (i / 2, i % 2, 0): 70,000 triangles */
+    const int n = 70002;
+    std::vector<uint8_t> b;
+    for (int i = 0; i < n; i++) put_floats(&b, {(float)(i / 2), (float)(i % 2), 0});
+    std::string json = R"({"asset":{"version":"2.0"},"nodes":[{"mesh":0}],"meshes":[{"primitives":[{"attributes":{"POSITION":0},"mode":5}]}],
+      "buffers":[{"byteLength":)" + std::to_string(b.size()) + R"(,"uri":")" + data_uri(b) + R"("}],
+      "bufferViews":[{"buffer":0,"byteLength":)" + std::to_string(b.size()) + R"(}],
+      "accessors":[{"bufferView":0,"componentType":5126,"count":70002,"type":"VEC3","min":[0,0,0],"max":[35000,1,0]}]})";
+    Import im;
+    import_text(json, &im);
+    ASSERT_EQ(im.status, M3G_OK) << im.error;
+    m3g_group *g = m3g_as_group(im.find(1));
+    ASSERT_NE(g, nullptr) << "a mesh in two Meshes hangs under the node's Group";
+    ASSERT_EQ(m3g_group_get_child_count(g), 2);
+    int triangles = 0;
+    for (int c = 0; c < 2; c++) {
+        m3g_node *ch;
+        ASSERT_EQ(m3g_group_get_child(g, c, &ch), M3G_OK);
+        m3g_mesh *m = m3g_as_mesh(M3G_OBJECT(ch));
+        ASSERT_NE(m, nullptr);
+        EXPECT_LE(m3g_vertex_buffer_get_vertex_count(m3g_mesh_get_vertex_buffer(m)), 65535);
+        m3g_index_buffer *ib;
+        ASSERT_EQ(m3g_mesh_get_index_buffer(m, 0, &ib), M3G_OK);
+        triangles += m3g_index_buffer_get_index_count(ib) / 3;
+    }
+    EXPECT_EQ(triangles, 70000);
+    /* the first piece takes vertices 0..65534 (65,533 triangles), the second
+     * the rest from 65,533 on: 70,002 - 65,533 = 4,469 */
+    EXPECT_EQ(im.summary.vertices, 65535 + 4469);
+    EXPECT_EQ(im.summary.meshes, 2);
+}
+
 } // namespace
