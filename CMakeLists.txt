@@ -56,6 +56,14 @@ if(M3G_FUZZ AND M3G_BUILD_TESTS)
   message(FATAL_ERROR "M3G_FUZZ=ON builds a loader for fuzzing only; configure it with -DM3G_BUILD_TESTS=OFF")
 endif()
 
+# glTF import (native/gltf, the only C++): on for hosts, off for small cross builds.
+if(CMAKE_CROSSCOMPILING)
+  set(_m3g_gltf_default OFF)
+else()
+  set(_m3g_gltf_default ON)
+endif()
+option(M3G_WITH_GLTF "Build the glTF 2.0 importer (C++17, tinygltf, GLM)" ${_m3g_gltf_default})
+
 # One static library per layer (native/CMakeLists.txt), then the two
 # libraries applications link, made of every layer's objects.
 add_subdirectory(native)
@@ -74,6 +82,9 @@ foreach(t m3g m3g_static)
   # What the layers call outside (zlib, libpng, libdl, libm); not the layer
   # archives themselves: their objects are already in.
   target_link_libraries(${t} PUBLIC ${M3G_EXTERNAL_LIBS})
+  if(M3G_WITH_GLTF) # the C++ runtime, also for whoever links the static library
+    set_target_properties(${t} PROPERTIES LINKER_LANGUAGE CXX)
+  endif()
 endforeach()
 set_target_properties(m3g PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
 

@@ -4,8 +4,8 @@
 # tests/layers checks that no layer's objects call up.
 #
 #   core <- anim <- scene <- render
-#                        <- io
-# (gltf, above scene and io, lives in native/gltf; jni in native/jni.)
+#                        <- io <- gltf
+# (jni, above all, in native/jni.)
 #
 # libm3g (shared) and libm3g.a are made of all the layers' objects.
 
@@ -88,3 +88,27 @@ endif()
 m3g_layer(render DEPENDS scene LIBS ${CMAKE_DL_LIBS} SOURCES ${_m3g_render_sources})
 target_include_directories(m3g_render PRIVATE ${_m3g_render_includes})
 target_compile_definitions(m3g_render PRIVATE ${_m3g_render_definitions})
+
+# glTF 2.0 import (include/m3g/gltf.h): C++17 over tinygltf (Debian's
+# libtinygltf, which parses JSON/GLB and decodes nothing we do not ask for)
+# and GLM, above scene and io. Without M3G_WITH_GLTF a C stub answers every
+# call (M3G_IO, "not built"), so the API is the same in every build.
+if(M3G_WITH_GLTF)
+  find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+  find_library(TINYGLTF_LIBRARY tinygltf REQUIRED)
+  find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
+  # stb_image decodes PNG/JPEG texture images (what tinygltf itself uses);
+  # we call it so that an image's declared size is checked before decoding.
+  find_path(STB_INCLUDE_DIR stb_image.h PATH_SUFFIXES stb REQUIRED)
+  find_library(STB_LIBRARY stb REQUIRED)
+  m3g_layer(gltf DEPENDS io LIBS ${TINYGLTF_LIBRARY} ${STB_LIBRARY} SOURCES
+    gltf_accessor.cpp gltf_animation.cpp gltf_geometry.cpp gltf_import.cpp gltf_material.cpp
+    gltf_scene.cpp gltf_skin.cpp gltf_strips.cpp)
+  set_target_properties(m3g_gltf PROPERTIES CXX_STANDARD 17 CXX_STANDARD_REQUIRED ON
+                                            CXX_EXTENSIONS OFF CXX_VISIBILITY_PRESET hidden)
+  target_include_directories(m3g_gltf PRIVATE ${GLM_INCLUDE_DIR} ${STB_INCLUDE_DIR})
+  target_include_directories(m3g_gltf SYSTEM PRIVATE ${TINYGLTF_INCLUDE_DIR})
+  target_compile_definitions(m3g_gltf PRIVATE GLM_FORCE_XYZW_ONLY)
+else()
+  m3g_layer(gltf DEPENDS io SOURCES gltf_absent.c)
+endif()

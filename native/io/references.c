@@ -5,17 +5,8 @@
  */
 #include "loader_internal.h"
 
-/*
- * External reference URIs (loader.h): `ref` is joined to the folder part of
- * `base` (the normalised URI of the referencing file; NULL for the top file,
- * whose folder is the root "") and normalised: "." segments are dropped and
- * "x/.." pairs folded. out has room for strlen(base) + ref_len + 1 bytes
- * (the result is never longer). Returns 0 on success, 1 when ref is not a
- * relative path (empty, absolute, a scheme or drive letter, a backslash or
- * an empty segment), 2 when a ".." climbs above the top file's folder, 3
- * when the result names a folder (ends in "." or "..", or is empty).
- */
-static int normalise_uri(const char *base, const char *ref, size_t ref_len, char *out)
+/* io_internal.h: the joining and normalising of external reference URIs. */
+int m3g_io_normalise_uri(const char *base, const char *ref, size_t ref_len, char *out)
 {
     size_t o = 0, i = 0;
     const char *slash;
@@ -81,7 +72,7 @@ m3g_status m3g_io_read_external(file_ctx *fc, rd *r, m3g_object **out)
     if (!key)
         return m3g_rd_fail_status(fc, M3G_NO_MEMORY, "URI",
                                   "out of memory while resolving external reference \"%s\"", uri);
-    bad = normalise_uri(fc->uri, uri, len, key);
+    bad = m3g_io_normalise_uri(fc->uri, uri, len, key);
     if (bad) {
         m3g_free(key, cap);
         if (bad == 2)
