@@ -18,6 +18,15 @@ target_link_libraries(bench_load PRIVATE m3g_static)
 target_compile_definitions(bench_load PRIVATE
   M3G_BENCH_DATA_DIR="${CMAKE_SOURCE_DIR}/tests/data/m3g")
 
+# glTF import speed (parse vs mapping) and memory over tests/data/gltf and a
+# synthetic GLB; C++ for its counting operator new (tinygltf's heap).
+if(M3G_WITH_GLTF)
+  add_executable(bench_gltf bench_gltf.cpp)
+  target_link_libraries(bench_gltf PRIVATE m3g_static)
+  target_compile_definitions(bench_gltf PRIVATE
+    M3G_BENCH_GLTF_DIR="${CMAKE_SOURCE_DIR}/tests/data/gltf")
+endif()
+
 # Deep Group chains: build (top-down and bottom-up), animate, find,
 # duplicate, destroy at 100,000 and 1,000,000 levels.
 add_executable(bench_deep bench_deep.c)

@@ -1,7 +1,7 @@
 #!/bin/sh
 # bench/run.sh - Release build in build-bench/ (or $M3G_BENCH_BUILD_DIR), then
-# every benchmark: bench_animate, bench_sequence, bench_deform, bench_load, bench_deep,
-# bench_render and, when the jar is built, the Java AnimateBench. Arguments
+# every benchmark: bench_animate, bench_sequence, bench_deform, bench_load, bench_gltf,
+# bench_deep, bench_render and, when the jar is built, the Java AnimateBench. Arguments
 # go to every benchmark (e.g. --quick, --cell-ms=100, --runs=7). Prints
 # figures only; never fails on speed.
 # About 1.5 minutes on a 2-core machine (build included; 3 x ~16 s of figures, ~30 s of
@@ -33,6 +33,8 @@ fi
 echo "== build"
 cmake --build "$build" -j "$jobs" --target bench_animate bench_sequence bench_deform bench_load bench_render bench_deep >"$log.build.log" 2>&1 || {
     tail -40 "$log.build.log"; exit 1; }
+# bench_gltf exists only when the glTF importer is built (M3G_WITH_GLTF).
+cmake --build "$build" -j "$jobs" --target bench_gltf >>"$log.build.log" 2>&1 || true
 java_ok=0
 if cmake --build "$build" -j "$jobs" --target m3g_bench_java >>"$log.build.log" 2>&1; then
     java_ok=1
@@ -51,6 +53,10 @@ echo
 "$build/bench/bench_deform" "$@" || status=1
 echo
 "$build/bench/bench_load" "$@" || status=1
+if [ -x "$build/bench/bench_gltf" ]; then
+    echo
+    "$build/bench/bench_gltf" "$@" || status=1
+fi
 echo
 "$build/bench/bench_render" "$@" || status=1
 echo

@@ -13,6 +13,10 @@ endif()
 include(GoogleTest)
 add_subdirectory(c)
 add_subdirectory(footprint)
+# The command-line tools' glTF paths.
+if(EXISTS ${CMAKE_SOURCE_DIR}/tools/CMakeLists.txt)
+  add_subdirectory(tools)
+endif()
 # The Java suite needs a JVM that can load the JNI library: not for a cross build.
 if(M3G_BUILD_JNI AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(java)

@@ -1,10 +1,12 @@
-/* m3g_info.c - m3g-info FILE...: loads each file with the library's loader and
- * prints its sections (compression, sizes, external references), the
- * root-level objects as a tree (class, user ID, animation tracks with their
- * property, sequences with interpolation, repeat mode, key count, duration and
- * valid range), then the number of distinct objects per class. Exit status 1
- * on a failed load. */
-#include <m3g/m3g.h>
+/* m3g_info.c - m3g-info FILE...: loads each file with the library's loader
+ * (or, for a glTF 2.0 asset, .gltf/.glb or the GLB magic, with the importer)
+ * and prints its sections (compression, sizes, external references; for
+ * glTF the import summary instead), the root-level objects as a tree (class,
+ * user ID, user parameter 0 as a name when it is text, controllers with
+ * their weight and speed, animation tracks with their property, sequences with interpolation, repeat mode, key count,
+ * duration and valid range), then the number of distinct objects per class.
+ * Exit status 1 on a failed load. */
+#include "tool_input.h"
 
 #include <stdio.h>
 #include <zlib.h>
@@ -70,6 +72,10 @@ static void print_animation(m3g_object *o)
 {
     m3g_animation_track *t = m3g_as_animation_track(o);
     m3g_keyframe_sequence *ks = m3g_as_keyframe_sequence(o);
+    m3g_animation_controller *c = m3g_as_animation_controller(o);
+    if (c)
+        printf(" weight %g speed %g", (double)m3g_animation_controller_get_weight(c),
+               (double)m3g_animation_controller_get_speed(c));
     if (t)
         printf(" %s", property_name(m3g_animation_track_get_target_property(t)));
     if (ks)
@@ -140,6 +146,35 @@ static void print_sections(const char *path)
     fclose(f);
 }
 
+/* User parameter 0 (a glTF name) when it is printable text. */
+static void print_name(const m3g_object *o)
+{
+    const tool_params *p = tool_params_of(o);
+    int i;
+    uint32_t k;
+    for (i = 0; p && i < p->count; i++) {
+        if (p->ids[i] != 0 || p->lengths[i] == 0 || p->lengths[i] > 200)
+            continue;
+        for (k = 0; k < p->lengths[i]; k++)
+            if (p->data[i][k] < 0x20 || p->data[i][k] == 0x7f)
+                return;
+        printf(" name=\"%.*s\"", (int)p->lengths[i], (const char *)p->data[i]);
+    }
+}
+
+static void print_summary(const m3g_gltf_summary *s)
+{
+    printf("glTF import: nodes %d, meshes %d (%d submeshes), vertices %d, keyframes %d in %d "
+           "animation%s, skin ranges %d\n",
+           s->nodes, s->meshes, s->submeshes, s->vertices, s->keyframes, s->animations,
+           s->animations == 1 ? "" : "s", s->skin_ranges);
+    printf("largest quantisation error: position %g, texcoord %g, skin weight %g\n",
+           (double)s->max_position_error, (double)s->max_texcoord_error,
+           (double)s->max_weight_error);
+    if (s->warnings)
+        printf("warnings %d (first: %s)\n", s->warnings, s->warning);
+}
+
 static void print_tree(m3g_object *o, int depth, seen_set *seen, int max_depth)
 {
     int n = 0, i, first;
@@ -149,6 +184,7 @@ static void print_tree(m3g_object *o, int depth, seen_set *seen, int max_depth)
     print_animation(o);
     if (m3g_object_get_user_id(o))
         printf(" id=%d", (int)m3g_object_get_user_id(o));
+    print_name(o);
     if (m3g_object_get_animation_track_count(o))
         printf(" tracks=%d", m3g_object_get_animation_track_count(o));
     if (!first) {
@@ -173,21 +209,27 @@ int main(int argc, char **argv)
 {
     int a, rc = 0;
     if (argc < 2) {
-        fprintf(stderr, "usage: m3g-info FILE.m3g|FILE.png ...\n");
+        fprintf(stderr, "usage: m3g-info FILE.m3g|FILE.png|FILE.gltf|FILE.glb ...\n");
         return 2;
     }
     for (a = 1; a < argc; a++) {
         m3g_object **roots = NULL;
-        int count = 0, i, per_class[23] = {0};
+        int count = 0, i, per_class[23] = {0}, is_gltf = 0;
         char err[512];
         seen_set seen = {NULL, 0, 0};
-        m3g_status st = m3g_loader_load_file(argv[a], NULL, &roots, &count, err, sizeof err);
+        tool_input_options io = {0, 0, -1, "m3g-info"};
+        m3g_gltf_summary summary;
+        m3g_status st = tool_load(argv[a], &io, &roots, &count, &is_gltf, &summary, err,
+                                  sizeof err);
         if (st != M3G_OK) {
             fprintf(stderr, "%s: %s: %s\n", argv[a], m3g_status_string(st), err);
             rc = 1;
             continue;
         }
-        print_sections(argv[a]);
+        if (is_gltf)
+            print_summary(&summary);
+        else
+            print_sections(argv[a]);
         printf("%s: %d root object%s\n", argv[a], count, count == 1 ? "" : "s");
         for (i = 0; i < count; i++)
             print_tree(roots[i], 1, &seen, 64);

@@ -1,10 +1,11 @@
-/* m3g_render.c - m3g-render IN.m3g OUT.png [--size WxH] [--time MS]
+/* m3g_render.c - m3g-render IN OUT.png [--size WxH] [--time MS]
  * [--backend osmesa|egl]: loads a .m3g file (external references beside
- * it), animates its first World to the given time, renders it with its
+ * it) or imports a glTF 2.0 asset (.gltf, .glb or the GLB magic; its first
+ * animation active), animates its first World to the given time, renders it with its
  * active camera and writes the frame as a PNG (libpng). Prints what it drew
  * and how long it took. Exit status 1 on any failure, with the reason. */
 #define _POSIX_C_SOURCE 199309L /* clock_gettime under -std=c11 */
-#include <m3g/m3g.h>
+#include "tool_input.h"
 
 #include <png.h>
 #include <stdio.h>
@@ -47,7 +48,7 @@ static int write_png(const char *path, const uint32_t *argb, int w, int h)
 
 static int usage(void)
 {
-    fprintf(stderr, "usage: m3g-render IN.m3g OUT.png [--size WxH] [--time MS] "
+    fprintf(stderr, "usage: m3g-render IN.m3g|IN.gltf|IN.glb OUT.png [--size WxH] [--time MS] "
                     "[--backend osmesa|egl]\n");
     return 1;
 }
@@ -61,13 +62,14 @@ static int fail(const char *what, m3g_status st)
 int main(int argc, char **argv)
 {
     const char *in = NULL, *out = NULL;
-    int w = 256, h = 256, time_ms = 0, i, root_count = 0, drawn = 0, validity = 0;
+    int w = 256, h = 256, time_ms = 0, i, root_count = 0, drawn = 0, validity = 0, is_gltf = 0;
+    tool_input_options io = {0, 0, -1, "m3g-render"};
     m3g_backend backend = M3G_BACKEND_DEFAULT;
     m3g_object **roots = NULL;
     m3g_world *world = NULL;
     m3g_graphics3d *g = NULL;
     uint32_t *pixels, first;
-    char error[256];
+    char error[512];
     double t0, t1, t2;
     m3g_status st;
 
@@ -97,7 +99,7 @@ int main(int argc, char **argv)
     if (!in || !out)
         return usage();
 
-    st = m3g_loader_load_file(in, NULL, &roots, &root_count, error, sizeof error);
+    st = tool_load(in, &io, &roots, &root_count, &is_gltf, NULL, error, sizeof error);
     if (st != M3G_OK) {
         fprintf(stderr, "m3g-render: %s: %s\n", in, error);
         return 1;

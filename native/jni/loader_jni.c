@@ -1,5 +1,6 @@
-/* loader_jni.c - natives of Loader: the native loader, root peers, and each
- * object's user parameters as a Hashtable<Integer, byte[]> user object. */
+/* loader_jni.c - natives of Loader: the native loader (or the glTF importer,
+ * which takes the same resolver and user-parameter callback), root peers, and
+ * each object's user parameters as a Hashtable<Integer, byte[]> user object. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -7,6 +8,8 @@
 #include "m3g_jni_errors.h"
 #include "m3g_jni_peer.h"
 #include "m3g_jni_util.h"
+
+#include <m3g/gltf.h>
 
 /* Builds the Hashtable and sets it as obj's user object (a global ref the
  * core owns, as Object3D.setUserObject does). Every local reference it makes
@@ -236,7 +239,7 @@ static jobjectArray finish(JNIEnv *env, m3g_status st, m3g_object **roots, int c
 JNIEXPORT jobjectArray JNICALL M3GJNI_FN(loaderLoadBytes)(JNIEnv *env, jclass cls,
                                                           jbyteArray data, jint offset,
                                                           jstring resource_folder,
-                                                          jobject opener)
+                                                          jobject opener, jboolean gltf)
 {
     (void)cls;
     const char *where = "Loader.load";
@@ -306,8 +309,18 @@ JNIEXPORT jobjectArray JNICALL M3GJNI_FN(loaderLoadBytes)(JNIEnv *env, jclass cl
         opts.resolve_ctx = &rr;
     }
     error[0] = 0;
-    st = m3g_loader_load((const uint8_t *)bytes, (size_t)(len - offset), &opts, &roots, &count,
-                         error, sizeof error);
+    if (gltf) {
+        /* the same resolver and parameter callback; a build without the
+         * importer fails here with M3G_IO naming the missing feature */
+        m3g_gltf_options go;
+        m3g_gltf_options_init(&go);
+        go.loader = opts;
+        st = m3g_gltf_import((const uint8_t *)bytes, (size_t)(len - offset), &go, &roots, &count,
+                             NULL, error, sizeof error);
+    } else {
+        st = m3g_loader_load((const uint8_t *)bytes, (size_t)(len - offset), &opts, &roots,
+                             &count, error, sizeof error);
+    }
     free(bytes);
     if (st != M3G_OK && rr.thrown[0]) {
         size_t n = strlen(error);

@@ -5,6 +5,8 @@
 #   ./tests/fuzz/make_seeds seeds
 #   ./tests/fuzz/fuzz_loader -dict=${CMAKE_SOURCE_DIR}/tests/fuzz/m3g.dict -max_len=65536 \
 #     corpus seeds ${CMAKE_SOURCE_DIR}/tests/data/m3g
+#   ./tests/fuzz/fuzz_gltf -dict=${CMAKE_SOURCE_DIR}/tests/fuzz/gltf.dict -max_len=65536 \
+#     corpus-gltf seeds-gltf
 if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
   message(STATUS "tests/fuzz: libFuzzer needs clang; fuzz targets skipped")
   return()
@@ -17,3 +19,16 @@ target_link_libraries(fuzz_loader PRIVATE m3g_static ZLIB::ZLIB)
 # The writer's output of every class, as corpus seeds.
 add_executable(make_seeds make_seeds.c)
 target_link_libraries(make_seeds PRIVATE m3g_static)
+
+# The glTF importer's target, seeded with the .gltf test files and GLBs
+# packed from them by make_glb (tests/tools/make_glb.c).
+if(TARGET m3g_gltf AND M3G_WITH_GLTF)
+  # coverage feedback from the importer too, as from the core
+  target_compile_options(m3g_gltf PRIVATE -fsanitize=fuzzer-no-link)
+  add_executable(fuzz_gltf fuzz_gltf.c)
+  target_compile_options(fuzz_gltf PRIVATE -fsanitize=fuzzer)
+  target_link_options(fuzz_gltf PRIVATE -fsanitize=fuzzer)
+  target_link_libraries(fuzz_gltf PRIVATE m3g_static)
+  set_target_properties(fuzz_gltf PROPERTIES LINKER_LANGUAGE CXX)
+  add_executable(make_glb ${CMAKE_SOURCE_DIR}/tests/tools/make_glb.c)
+endif()

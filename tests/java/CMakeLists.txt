@@ -24,12 +24,27 @@ get_target_property(_tests_jar m3g_java_tests JAR_FILE)
 # resources/ is on the classpath too: LoaderTest loads /m3gtest/res/*.m3g as
 # resources (Loader.load(String) falls back to Class.getResourceAsStream).
 set(_cp "${_m3g_jar}:${_tests_jar}:${CMAKE_CURRENT_SOURCE_DIR}/resources:${JUNIT4_JAR}:${HAMCREST_JAR}")
+# GltfAnimationTest writes its imports to .m3g with the m3g-convert tool (the
+# writer) for the round trip: -Dm3g.convert names it.
+set(_m3g_convert "")
+if(EXISTS ${CMAKE_SOURCE_DIR}/tools/CMakeLists.txt)
+  set(_m3g_convert "$<TARGET_FILE:m3g-convert>")
+endif()
+# The glTF tests need the importer; GltfAbsentTest checks a build without it.
 foreach(src IN LISTS M3G_JAVA_TEST_SOURCES)
   get_filename_component(cls ${src} NAME_WE)
-  if(cls MATCHES "Test$")
+  set(_skip OFF)
+  if(cls STREQUAL "GltfAbsentTest")
+    if(M3G_WITH_GLTF)
+      set(_skip ON)
+    endif()
+  elseif(cls MATCHES "^Gltf" AND NOT M3G_WITH_GLTF)
+    set(_skip ON)
+  endif()
+  if(cls MATCHES "Test$" AND NOT _skip)
     add_test(NAME java_${cls}
              COMMAND ${CMAKE_COMMAND} -DJAVA=${Java_JAVA_EXECUTABLE} -DCLASSPATH=${_cp}
-                     -DCLASS=m3gtest.${cls}
+                     -DCLASS=m3gtest.${cls} -DM3G_CONVERT=${_m3g_convert}
                      -DM3G_API=${CMAKE_CURRENT_SOURCE_DIR}/resources/api.txt -P ${CMAKE_CURRENT_SOURCE_DIR}/run_junit.cmake)
     set_tests_properties(java_${cls} PROPERTIES TIMEOUT 300 LABELS java)
   endif()

@@ -5,9 +5,29 @@ import java.io.InputStream;
 import java.util.Hashtable;
 
 /**
- * Loads .m3g files and PNG images (semantics.md section 8). The whole load is
- * done by the native loader; any error in the data, in a referenced file or a
- * reference loop is one IOException.
+ * Loads .m3g files and PNG images (semantics.md section 8), and, as an
+ * extension to JSR 184, glTF 2.0 assets. The whole load is done natively
+ * (the .m3g loader, or the glTF importer of include/m3g/gltf.h); any error in
+ * the data, in a referenced file or a reference loop is one IOException.
+ *
+ * <p><b>glTF 2.0 (an extension to JSR 184).</b> A name that ends in
+ * {@code .gltf} or {@code .glb} (any case), and any data that starts with the
+ * GLB magic {@code "glTF"}, is imported as glTF 2.0 instead (see
+ * docs/GLTF.md for the mapping): the roots are the imported World first;
+ * glTF node i is the Node with user ID i + 1 ({@code world.find(i + 1)}),
+ * glTF animation k the AnimationController(s) with user ID -(k + 1), the
+ * first animation active (weight 1) and the others at weight 0. Each
+ * imported Node and controller carries its glTF name as user parameter 0,
+ * so {@code getUserObject()} is a Hashtable mapping Integer 0 to the name's
+ * UTF-8 bytes, exactly as for a .m3g file's user parameters. External
+ * buffers and images of a .gltf are read beside it through the same opener
+ * and with the same rules as a .m3g file's external references (relative
+ * URIs that stay inside the file's folder; {@code data:} URIs are read from
+ * the file itself). A glTF error (malformed JSON, a truncated GLB, an
+ * accessor out of range, a missing buffer, ...) is an IOException with the
+ * importer's message naming the glTF object ("accessors[3]: ..."); a library
+ * built without the importer throws an IOException saying that glTF import
+ * is not built in.
  */
 public class Loader {
 
@@ -36,7 +56,23 @@ public class Loader {
         String path = resourcePath(name);
         Hashtable opener = Platform.resources();
         byte[] data = readResource(opener, path);
-        return Native.loaderLoadBytes(data, 0, folderOf(path), opener);
+        return Native.loaderLoadBytes(data, 0, folderOf(path), opener, isGltf(path, data, 0));
+    }
+
+    /**
+     * glTF, not .m3g: GLB bytes (magic "glTF"), or a name ending in .gltf or
+     * .glb (a JSON .gltf has no magic of its own).
+     */
+    private static boolean isGltf(String name, byte[] data, int offset) {
+        if (data.length - offset >= 4 && data[offset] == 'g' && data[offset + 1] == 'l'
+            && data[offset + 2] == 'T' && data[offset + 3] == 'F') {
+            return true;
+        }
+        if (name == null) {
+            return false;
+        }
+        String n = name.toLowerCase();
+        return n.endsWith(".gltf") || n.endsWith(".glb");
     }
 
     /** A URI (it has a scheme) as it is, any other name absolute from the root. */
@@ -68,10 +104,13 @@ public class Loader {
     }
 
     /**
-     * Loads from {@code data[offset..]}. External references fail the load,
-     * unless the call comes from org.openm3g.embed.Resources.load(data,
-     * offset, baseName or resolver), the embedding extension that resolves
-     * them.
+     * Loads from {@code data[offset..]}: a .m3g file, a PNG image, or (the
+     * glTF extension, see above) GLB bytes, recognised by their magic
+     * "glTF". External references (and a glTF's external buffers and
+     * images) fail the load, unless the call comes from
+     * org.openm3g.embed.Resources.load(data, offset, baseName or resolver),
+     * the embedding extension that resolves them; there a base name ending
+     * in .gltf also makes JSON glTF bytes load.
      */
     public static Object3D[] load(byte[] data, int offset) throws IOException {
         Object[] resolver = Platform.pendingResolver(); // taken even when the arguments are bad
@@ -85,13 +124,13 @@ public class Loader {
                 .toString());
         }
         if (resolver == null) {
-            return Native.loaderLoadBytes(data, offset, null, null);
+            return Native.loaderLoadBytes(data, offset, null, null, isGltf(null, data, offset));
         }
         // {opener, base name}: references beside the base name, or (no name)
         // handed to the opener as the normalised URIs they are
         String base = (String) resolver[1];
         return Native.loaderLoadBytes(data, offset, base == null ? "" : folderOf(resourcePath(base)),
-                                      (Hashtable) resolver[0]);
+                                      (Hashtable) resolver[0], isGltf(base, data, offset));
     }
 
     /**

@@ -435,10 +435,13 @@ final class Native {
      * The root objects of data[offset..]; user parameters become Hashtable user objects.
      * resourceFolder null: external references fail the load; else each one is read by
      * Loader.readResource(opener, resourceFolder + the loader's normalised URI).
+     * gltf: import data as glTF 2.0 (include/m3g/gltf.h) instead, with the same resolver
+     * and user parameters.
      */
     static synchronized native Object3D[] loaderLoadBytes(byte[] data, int offset,
                                                           String resourceFolder,
-                                                          java.util.Hashtable opener)
+                                                          java.util.Hashtable opener,
+                                                          boolean gltf)
             throws java.io.IOException;
     // (end of loader section)
 
