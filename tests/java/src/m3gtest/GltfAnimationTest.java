@@ -61,14 +61,22 @@ import org.junit.runners.Parameterized.Parameters;
  * <li>CUBICSPLINE: M3G's SPLINE cannot hold glTF's tangents, so the importer
  * resamples the cubic into LINEAR keys until the error is below its stated
  * bound (docs/GLTF.md): that bound is added.</li>
- * <li>Rotations are compared as quaternions up to sign (q and -q are one
- * rotation; getOrientation gives angle and axis).</li>
+ * <li>Rotations are compared as unit quaternions up to sign (q and -q are one
+ * rotation; getOrientation gives an angle and a unit axis). A reference quaternion is
+ * normalised first: glTF requires unit rotations, but SimpleSkin's keys are written
+ * as (0, 0, 0.707, 0.707), a rounded 1/sqrt(2) of norm 0.99985, which three.js keeps
+ * as it is (its samples at the keys read 0.707); the rotation they stand for is
+ * q / |q|.</li>
  * </ul>
  */
 @RunWith(Parameterized.class)
 public class GltfAnimationTest {
 
-    /** docs/GLTF.md: the importer resamples CUBICSPLINE until its error is below this. */
+    /**
+     * docs/GLTF.md: the importer resamples CUBICSPLINE until its error is below 1e-3
+     * times the channel's value extent (at least 1); the one cubic file's channel spans
+     * 0..1.
+     */
     static final double CUBIC_RESAMPLE_BOUND = 1e-3;
 
     enum Kind { LINEAR, STEP, CUBIC }
@@ -145,6 +153,14 @@ public class GltfAnimationTest {
                 row.v = new double[v.size()];
                 for (int i = 0; i < row.v.length; i++) {
                     row.v[i] = v.get(i).doubleValue();
+                }
+                if (row.path.equals("rotation")) {
+                    double n = Math.sqrt(dot(row.v, row.v));
+                    assertTrue("line " + line + ": a rotation of norm " + n,
+                               Math.abs(n - 1) < 1e-3);
+                    for (int i = 0; i < row.v.length; i++) {
+                        row.v[i] /= n;
+                    }
                 }
                 rows.add(row);
             }

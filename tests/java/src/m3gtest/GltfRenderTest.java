@@ -25,9 +25,10 @@ import org.junit.Test;
  * The frame is drawn by Mesa (llvmpipe through EGL, or OSMesa), whose versions may round
  * lighting by a level or two and place edge pixels of a triangle differently (coverage
  * rules, vertex rounding of the 16-bit positions after skinning); both touch only the
- * outline, a few hundred of the 16384 pixels here. A wrong pose, a missing part or wrong
- * lighting changes thousands. (EGL and OSMesa frames of these files measured here differ
- * by far less than this: see the test output.)
+ * outline, a few hundred of the 16384 pixels here (the skinned cylinder's outline is
+ * about 300). A wrong pose or morph, a missing part or wrong lighting changes more: the
+ * frames 500 ms apart differ in 1,200 (cylinder) to 4,700 (cube) pixels. On this
+ * machine the EGL and OSMesa frames are identical to the goldens (0 pixels differ).
  * Every frame is written to java.io.tmpdir/m3g-gltf-render/ for a look.
  */
 public class GltfRenderTest {

@@ -12,7 +12,9 @@ import java.util.Hashtable;
  *
  * <p><b>glTF 2.0 (an extension to JSR 184).</b> A name that ends in
  * {@code .gltf} or {@code .glb} (any case), and any data that starts with the
- * GLB magic {@code "glTF"}, is imported as glTF 2.0 instead (see
+ * GLB magic {@code "glTF"} or is JSON (its first byte after blanks is
+ * <code>'{'</code>, which no .m3g file or PNG image starts with), is imported
+ * as glTF 2.0 instead (see
  * docs/GLTF.md for the mapping): the roots are the imported World first;
  * glTF node i is the Node with user ID i + 1 ({@code world.find(i + 1)}),
  * glTF animation k the AnimationController(s) with user ID -(k + 1), the
@@ -56,23 +58,39 @@ public class Loader {
         String path = resourcePath(name);
         Hashtable opener = Platform.resources();
         byte[] data = readResource(opener, path);
+        if (data.length == 0) {
+            throw new IOException(new StringBuffer(path).append(": the resource is empty")
+                                  .toString());
+        }
         return Native.loaderLoadBytes(data, 0, folderOf(path), opener, isGltf(path, data, 0));
     }
 
     /**
-     * glTF, not .m3g: GLB bytes (magic "glTF"), or a name ending in .gltf or
-     * .glb (a JSON .gltf has no magic of its own).
+     * glTF, not .m3g: a name ending in .gltf or .glb, GLB bytes (magic
+     * "glTF"), or JSON (the first byte after blanks and a UTF-8 byte order
+     * mark is '{'; a .m3g file starts with 0xAB, a PNG image with 0x89).
      */
     private static boolean isGltf(String name, byte[] data, int offset) {
-        if (data.length - offset >= 4 && data[offset] == 'g' && data[offset + 1] == 'l'
-            && data[offset + 2] == 'T' && data[offset + 3] == 'F') {
+        if (name != null) {
+            String n = name.toLowerCase();
+            if (n.endsWith(".gltf") || n.endsWith(".glb")) {
+                return true;
+            }
+        }
+        int i = offset;
+        if (data.length - i >= 4 && data[i] == 'g' && data[i + 1] == 'l' && data[i + 2] == 'T'
+            && data[i + 3] == 'F') {
             return true;
         }
-        if (name == null) {
-            return false;
+        if (data.length - i >= 3 && data[i] == (byte) 0xEF && data[i + 1] == (byte) 0xBB
+            && data[i + 2] == (byte) 0xBF) {
+            i += 3;
         }
-        String n = name.toLowerCase();
-        return n.endsWith(".gltf") || n.endsWith(".glb");
+        while (i < data.length && (data[i] == ' ' || data[i] == '\t' || data[i] == '\n'
+                                   || data[i] == '\r')) {
+            i++;
+        }
+        return i < data.length && data[i] == '{';
     }
 
     /** A URI (it has a scheme) as it is, any other name absolute from the root. */
@@ -106,11 +124,10 @@ public class Loader {
     /**
      * Loads from {@code data[offset..]}: a .m3g file, a PNG image, or (the
      * glTF extension, see above) GLB bytes, recognised by their magic
-     * "glTF". External references (and a glTF's external buffers and
-     * images) fail the load, unless the call comes from
+     * "glTF", or glTF JSON. External references (and a glTF's external
+     * buffers and images) fail the load, unless the call comes from
      * org.openm3g.embed.Resources.load(data, offset, baseName or resolver),
-     * the embedding extension that resolves them; there a base name ending
-     * in .gltf also makes JSON glTF bytes load.
+     * the embedding extension that resolves them.
      */
     public static Object3D[] load(byte[] data, int offset) throws IOException {
         Object[] resolver = Platform.pendingResolver(); // taken even when the arguments are bad
