@@ -37,6 +37,12 @@ function(tool_test)
   endforeach()
   add_test(NAME ${T_NAME} COMMAND ${CMAKE_COMMAND} ${args} ${T_EXTRA} -P ${_run})
   set_tests_properties(${T_NAME} PROPERTIES LABELS "tools" TIMEOUT 120)
+  # m3g-render opens Mesa, whose drivers leak per context (see tests/c): under
+  # ASan its leaks go unreported, ASan's other checks stay on
+  if(M3G_SANITIZE AND T_CMD MATCHES "m3g-render")
+    set_tests_properties(${T_NAME} PROPERTIES ENVIRONMENT
+                         "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
   if(T_SETUP)
     set_tests_properties(${T_NAME} PROPERTIES FIXTURES_SETUP ${T_SETUP})
   endif()
