@@ -45,14 +45,16 @@ import org.junit.runners.Parameterized.Parameters;
  * taken at round(1000 t) ms (off by at most 0.5 ms), and the importer rounds
  * every key time to a millisecond (each off by at most 0.5 ms). Inside a key
  * interval [t0, t1] at fraction s, the value then moves by at most
- * slope * (|dt| + (1 - s)|d0| + s|d1|) <= slope * 1 ms. The slope is the
- * largest |dv/dt| of the reference's own consecutive rows around the row
- * (rows sit at every key, the 1/2 and 3/4 points of each interval and a
- * 1/24 s grid, so each chord lies inside one key interval and, for LINEAR,
- * is the interval's exact slope); it is taken over 1.25 ms, since a SLERP
- * component's derivative exceeds its chord by at most 1/sinc of the
- * interval's half angle (under 3% at the 40 degrees per key these files
- * reach at most). STEP channels get no time term: their keys sit on whole
+ * slope * (|dt| + (1 - s)|d0| + s|d1|) <= slope * 1 ms. The slope is read
+ * from the reference itself, over its consecutive rows around the row (pairs
+ * j, j + 1 for j = i-2 .. i+1, which also cover a sample that the rounding
+ * moves past a neighbouring key): rows sit at every key, the 1/2 and 3/4
+ * points of each interval and on a 1/24 s grid, so each pair lies inside
+ * one key interval. For LINEAR values the pair's |dv/dt| is the interval's
+ * exact slope. For a SLERP rotation the quaternion turns at a constant
+ * angular speed w = 2 asin(|q1 - q0| / 2) / (t1 - t0) inside an interval,
+ * and no component changes faster than |dq/dt| = w: w bounds every
+ * component. STEP channels get no time term: their keys sit on whole
  * milliseconds (0 s and 1 s) and no row lies within 1 ms of a key but the key's
  * own, which both runtimes hold alike.</li>
  * <li>Floats: both runtimes keep keys as float32 (three.js in Float32Arrays);
@@ -351,7 +353,7 @@ public class GltfAnimationTest {
                 for (int c = 0; c < r.v.length; c++) {
                     double tol = 2e-5 * Math.max(1, Math.abs(r.v[c]));
                     if (kind != Kind.STEP) {
-                        tol += slope[c] * 1.25e-3;
+                        tol += slope[c] * 1e-3;
                     }
                     if (kind == Kind.CUBIC) {
                         tol += CUBIC_RESAMPLE_BOUND;
@@ -380,9 +382,11 @@ public class GltfAnimationTest {
     }
 
     /**
-     * Per component, the largest |dv/dt| over the consecutive reference rows
-     * around row i (pairs (j, j + 1) for j in i-2 .. i+1), quaternion rows
-     * aligned in sign first.
+     * Per component, the largest rate of change over the consecutive
+     * reference rows around row i (pairs (j, j + 1) for j in i-2 .. i+1):
+     * |dv/dt| of each component, or for a rotation the quaternion's angular
+     * speed 2 asin(|q1 - q0| / 2) / dt (signs aligned first), which bounds
+     * every component's rate along the SLERP arc.
      */
     static double[] slopes(List<Row> ch, int i, boolean rotation) {
         double[] s = new double[ch.get(i).v.length];
@@ -393,8 +397,13 @@ public class GltfAnimationTest {
                 continue;
             }
             double[] bv = align(a.v, b.v, rotation);
+            double chord = 0;
             for (int c = 0; c < s.length; c++) {
-                s[c] = Math.max(s[c], Math.abs(bv[c] - a.v[c]) / dt);
+                chord += (bv[c] - a.v[c]) * (bv[c] - a.v[c]);
+            }
+            double w = 2 * Math.asin(Math.min(1, Math.sqrt(chord) / 2)) / dt;
+            for (int c = 0; c < s.length; c++) {
+                s[c] = Math.max(s[c], rotation ? w : Math.abs(bv[c] - a.v[c]) / dt);
             }
         }
         return s;
