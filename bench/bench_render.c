@@ -22,7 +22,8 @@ static const char *const files[] = {
     "kitune-miko.m3g", /* skinned, textured */
     "test.m3g",        /* skinned */
     "scene.m3g",       /* lit, several meshes */
-    "m3x_teapot.m3g"   /* one small mesh */
+    "m3x_teapot.m3g",  /* one small mesh */
+    "robot.m3g"        /* textured, many meshes */
 };
 #define FILE_COUNT ((int)(sizeof files / sizeof files[0]))
 

@@ -142,34 +142,31 @@ static void begin_2d(m3g_graphics3d *g)
     gl->glColor4f(1, 1, 1, 1);
 }
 
-m3g_status m3g_gl_draw_pixels(m3g_graphics3d *g, const uint8_t *rgba, int x, int y, int w,
-                              int h)
+/* Power-of-two storage (ES 1.1 has no NPOT) for a w x h texture, the RGBA
+ * pixels in its corner, into the bound texture; nearest sampling at texel
+ * centres copies them exactly. */
+static void upload_pixels(const m3g_gl *gl, const uint8_t *rgba, int w, int h)
 {
-    const m3g_gl *gl = &g->gl;
-    int tw = pot(w), th = pot(h);
-    GLfloat s1 = (GLfloat)w / (GLfloat)tw, t1 = (GLfloat)h / (GLfloat)th;
-    GLfloat verts[8], tex[8];
-    GLuint name = 0;
-    verts[0] = (GLfloat)x;       verts[1] = (GLfloat)y;       tex[0] = 0;  tex[1] = 0;
-    verts[2] = (GLfloat)(x + w); verts[3] = (GLfloat)y;       tex[2] = s1; tex[3] = 0;
-    verts[4] = (GLfloat)x;       verts[5] = (GLfloat)(y + h); tex[4] = 0;  tex[5] = t1;
-    verts[6] = (GLfloat)(x + w); verts[7] = (GLfloat)(y + h); tex[6] = s1; tex[7] = t1;
-
-    begin_2d(g);
-    gl->glGenTextures(1, &name);
-    if (!name) {
-        m3g_gl_set_viewport(g);
-        return M3G_NO_MEMORY;
-    }
-    gl->glBindTexture(GL_TEXTURE_2D, name);
-    /* Power-of-two storage (ES 1.1 has no NPOT), the pixels in its corner;
-     * nearest sampling at texel centres copies them exactly. */
-    gl->glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, tw, th, 0, GL_RGBA, GL_UNSIGNED_BYTE, NULL);
+    gl->glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, pot(w), pot(h), 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                     NULL);
     gl->glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
     gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
     gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+}
+
+/* Draws the w x h corner of the bound texture (made by upload_pixels) over
+ * the surface rectangle (x, y, w, h); begin_2d must have been called. */
+static void draw_pixels_quad(m3g_graphics3d *g, int x, int y, int w, int h)
+{
+    const m3g_gl *gl = &g->gl;
+    GLfloat s1 = (GLfloat)w / (GLfloat)pot(w), t1 = (GLfloat)h / (GLfloat)pot(h);
+    GLfloat verts[8], tex[8];
+    verts[0] = (GLfloat)x;       verts[1] = (GLfloat)y;       tex[0] = 0;  tex[1] = 0;
+    verts[2] = (GLfloat)(x + w); verts[3] = (GLfloat)y;       tex[2] = s1; tex[3] = 0;
+    verts[4] = (GLfloat)x;       verts[5] = (GLfloat)(y + h); tex[4] = 0;  tex[5] = t1;
+    verts[6] = (GLfloat)(x + w); verts[7] = (GLfloat)(y + h); tex[6] = s1; tex[7] = t1;
     gl->glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
     gl->glEnable(GL_TEXTURE_2D);
     gl->glEnableClientState(GL_TEXTURE_COORD_ARRAY);
@@ -179,6 +176,22 @@ m3g_status m3g_gl_draw_pixels(m3g_graphics3d *g, const uint8_t *rgba, int x, int
     gl->glDisableClientState(GL_TEXTURE_COORD_ARRAY);
     gl->glDisable(GL_TEXTURE_2D);
     gl->glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+m3g_status m3g_gl_draw_pixels(m3g_graphics3d *g, const uint8_t *rgba, int x, int y, int w,
+                              int h)
+{
+    const m3g_gl *gl = &g->gl;
+    GLuint name = 0;
+    begin_2d(g);
+    gl->glGenTextures(1, &name);
+    if (!name) {
+        m3g_gl_set_viewport(g);
+        return M3G_NO_MEMORY;
+    }
+    gl->glBindTexture(GL_TEXTURE_2D, name);
+    upload_pixels(gl, rgba, w, h);
+    draw_pixels_quad(g, x, y, w, h);
     gl->glDeleteTextures(1, &name);
     m3g_gl_set_viewport(g);
     return M3G_OK;
@@ -190,6 +203,43 @@ m3g_status m3g_gl_read_surface(m3g_graphics3d *g)
     g->gl.glReadPixels(0, 0, g->clip_width, g->clip_height, GL_RGBA, GL_UNSIGNED_BYTE,
                        g->readback);
     return g->gl.glGetError() == GL_OUT_OF_MEMORY ? M3G_NO_MEMORY : M3G_OK;
+}
+
+/* --- texture slots ------------------------------------------------------------------ */
+
+/* The slot of `kind` for img, NULL when there is none. */
+static m3g_texture_slot *find_slot(m3g_graphics3d *g, const m3g_image2d *img, int kind)
+{
+    int i;
+    for (i = 0; i < g->texture_count; i++)
+        if (g->textures[i].image == img && g->textures[i].kind == kind)
+            return &g->textures[i];
+    return NULL;
+}
+
+/* A new slot of `kind` for img with a GL texture name, its version one
+ * behind the image's (so the caller uploads). The slot keeps a reference,
+ * so the image's address cannot be reused while it is cached. */
+static m3g_status new_slot(m3g_graphics3d *g, m3g_image2d *img, int kind,
+                           m3g_texture_slot **out)
+{
+    m3g_texture_slot *slot;
+    m3g_texture_slot *slots = (m3g_texture_slot *)m3g_array_grow(
+        g->textures, &g->texture_capacity, g->texture_count, sizeof *slots);
+    if (!slots)
+        return M3G_NO_MEMORY;
+    g->textures = slots;
+    slot = &g->textures[g->texture_count];
+    memset(slot, 0, sizeof *slot);
+    g->gl.glGenTextures(1, &slot->name);
+    if (!slot->name)
+        return M3G_NO_MEMORY;
+    g->texture_count++;
+    slot->image = (m3g_image2d *)m3g_object_ref((m3g_object *)img);
+    slot->version = img->version - 1;
+    slot->kind = kind;
+    *out = slot;
+    return M3G_OK;
 }
 
 /* --- clear and background ---------------------------------------------------------- */
@@ -209,21 +259,19 @@ static int wrap(int v, int n)
     return r < 0 ? r + n : r;
 }
 
-/* The background image over the viewport, composed on the CPU: the crop
- * rectangle is scaled to the viewport, nearest texel per pixel centre; in
- * BORDER mode pixels outside the image keep the clear colour. */
-static m3g_status draw_background_image(m3g_graphics3d *g, const m3g_background *b)
+/* The background image's composition over the drawn rectangle [x0, x1) x
+ * [y0, y1) into g->pixels, on the CPU: the crop rectangle is scaled to the
+ * viewport, nearest texel per pixel centre; in BORDER mode pixels outside
+ * the image keep the clear colour. */
+static m3g_status compose_background(m3g_graphics3d *g, const m3g_background *b, int x0,
+                                     int y0, int x1, int y1)
 {
     const m3g_image2d *img = b->image;
     int vx = g->viewport[0] - g->surface_x, vy = g->viewport[1] - g->surface_y;
     int vw = g->viewport[2], vh = g->viewport[3];
-    int x0, y0, x1, y1;
     size_t need;
     int px, py;
     uint8_t bg[4];
-    visible_rect(g, &x0, &y0, &x1, &y1); /* only the part that is drawn */
-    if (x1 <= x0 || y1 <= y0 || b->crop_width <= 0 || b->crop_height <= 0)
-        return M3G_OK;
     need = (size_t)(x1 - x0) * (size_t)(y1 - y0) * 4;
     {
         uint8_t *p = (uint8_t *)m3g_scratch_reserve(g->pixels, &g->pixels_size, need);
@@ -260,7 +308,57 @@ static m3g_status draw_background_image(m3g_graphics3d *g, const m3g_background 
             out[3] = img->format == M3G_RGBA ? s[3] : 255;
         }
     }
-    return m3g_gl_draw_pixels(g, g->pixels, x0, y0, x1 - x0, y1 - y0);
+    return M3G_OK;
+}
+
+/* The background image over the viewport. The composition is cached in a
+ * texture slot of the image and composed and uploaded again only when the
+ * image's pixels (its version) or anything else it depends on changed:
+ * a still background costs one textured quad a frame. */
+static m3g_status draw_background_image(m3g_graphics3d *g, const m3g_background *b)
+{
+    const m3g_gl *gl = &g->gl;
+    m3g_texture_slot *slot;
+    int x0, y0, x1, y1;
+    m3g_status st;
+    visible_rect(g, &x0, &y0, &x1, &y1); /* only the part that is drawn */
+    if (x1 <= x0 || y1 <= y0 || b->crop_width <= 0 || b->crop_height <= 0)
+        return M3G_OK;
+    {
+        const int key[M3G_BACKGROUND_KEY] = {
+            b->crop_x, b->crop_y, b->crop_width, b->crop_height, b->mode_x, b->mode_y,
+            (int)b->color, g->viewport[0] - g->surface_x, g->viewport[1] - g->surface_y,
+            g->viewport[2], g->viewport[3], x0, y0, x1, y1};
+        slot = find_slot(g, b->image, M3G_SLOT_BACKGROUND);
+        if (!slot) {
+            st = new_slot(g, b->image, M3G_SLOT_BACKGROUND, &slot);
+            if (st != M3G_OK)
+                return st;
+        }
+        begin_2d(g);
+        gl->glBindTexture(GL_TEXTURE_2D, slot->name);
+        if (slot->version != b->image->version || memcmp(slot->key, key, sizeof key) != 0) {
+            st = compose_background(g, b, x0, y0, x1, y1);
+            if (st == M3G_OK) {
+                upload_pixels(gl, g->pixels, x1 - x0, y1 - y0);
+                if (gl->glGetError() == GL_OUT_OF_MEMORY)
+                    st = M3G_NO_MEMORY;
+            }
+            if (st != M3G_OK) {
+                slot->version = b->image->version - 1; /* not uploaded */
+                gl->glBindTexture(GL_TEXTURE_2D, 0);
+                m3g_gl_set_viewport(g);
+                return st;
+            }
+            slot->version = b->image->version;
+            memcpy(slot->key, key, sizeof key);
+            slot->width = pot(x1 - x0);
+            slot->height = pot(y1 - y0);
+        }
+    }
+    draw_pixels_quad(g, x0, y0, x1 - x0, y1 - y0);
+    m3g_gl_set_viewport(g);
+    return M3G_OK;
 }
 
 m3g_status m3g_gl_clear(m3g_graphics3d *g, m3g_background *b)
@@ -308,25 +406,12 @@ static GLenum image_format(int format)
 static m3g_status texture_for(m3g_graphics3d *g, m3g_image2d *img, const m3g_texture_slot **out)
 {
     const m3g_gl *gl = &g->gl;
-    m3g_texture_slot *slot = NULL;
+    m3g_texture_slot *slot = find_slot(g, img, M3G_SLOT_IMAGE);
     GLenum fmt = image_format(img->format);
-    int i;
-    for (i = 0; i < g->texture_count; i++)
-        if (g->textures[i].image == img)
-            slot = &g->textures[i];
     if (!slot) {
-        m3g_texture_slot *slots = (m3g_texture_slot *)m3g_array_grow(
-            g->textures, &g->texture_capacity, g->texture_count, sizeof *slots);
-        if (!slots)
-            return M3G_NO_MEMORY;
-        g->textures = slots;
-        slot = &g->textures[g->texture_count];
-        gl->glGenTextures(1, &slot->name);
-        if (!slot->name)
-            return M3G_NO_MEMORY;
-        g->texture_count++;
-        slot->image = (m3g_image2d *)m3g_object_ref((m3g_object *)img);
-        slot->version = img->version - 1; /* forces the upload */
+        m3g_status st = new_slot(g, img, M3G_SLOT_IMAGE, &slot);
+        if (st != M3G_OK)
+            return st;
     }
     gl->glBindTexture(GL_TEXTURE_2D, slot->name);
     if (slot->version != img->version) {
@@ -603,14 +688,35 @@ static void set_material(m3g_graphics3d *g, const m3g_material *m, float alpha)
 
 /* --- drawing -------------------------------------------------------------------------- */
 
+/* One draw call per submesh: a single strip as it is, several as the index
+ * buffer's cached triangle list (the same pixels, see
+ * m3g_index_buffer_draw_list). Without memory for the list, strip by strip:
+ * slower, never wrong. */
+static void draw_strips(const m3g_gl *gl, m3g_index_buffer *ib)
+{
+    const uint16_t *list = NULL;
+    int s, offset;
+    if (ib->strip_count > 1 && m3g_index_buffer_draw_list(ib, &list) == M3G_OK) {
+        gl->glDrawElements(GL_TRIANGLES, 3 * ib->triangle_count, GL_UNSIGNED_SHORT, list);
+        return;
+    }
+    for (s = 0, offset = 0; s < ib->strip_count; offset += ib->strip_lengths[s++]) {
+        if (ib->indices)
+            gl->glDrawElements(GL_TRIANGLE_STRIP, ib->strip_lengths[s], GL_UNSIGNED_SHORT,
+                               ib->indices + offset);
+        else
+            gl->glDrawArrays(GL_TRIANGLE_STRIP, ib->first_index + offset, ib->strip_lengths[s]);
+    }
+}
+
 m3g_status m3g_gl_draw_submesh(m3g_graphics3d *g, const m3g_render_view *view,
-                               const m3g_mesh_vertices *v, const m3g_index_buffer *ib, const m3g_appearance *ap,
+                               const m3g_mesh_vertices *v, m3g_index_buffer *ib, const m3g_appearance *ap,
                                const m3g_transform *model, float alpha, int32_t scope)
 {
     const m3g_gl *gl = &g->gl;
     m3g_transform mv;
     m3g_status st;
-    int u, s, offset;
+    int u;
 
     if (!v->positions)
         return M3G_INVALID_OPERATION; /* nothing to draw with */
@@ -668,13 +774,7 @@ m3g_status m3g_gl_draw_submesh(m3g_graphics3d *g, const m3g_render_view *view,
             return st;
     }
 
-    for (s = 0, offset = 0; s < ib->strip_count; offset += ib->strip_lengths[s++]) {
-        if (ib->indices)
-            gl->glDrawElements(GL_TRIANGLE_STRIP, ib->strip_lengths[s], GL_UNSIGNED_SHORT,
-                               ib->indices + offset);
-        else
-            gl->glDrawArrays(GL_TRIANGLE_STRIP, ib->first_index + offset, ib->strip_lengths[s]);
-    }
+    draw_strips(gl, ib);
     return gl->glGetError() == GL_OUT_OF_MEMORY ? M3G_NO_MEMORY : M3G_OK;
 }
 

@@ -115,11 +115,21 @@ typedef struct m3g_render_light {
 
 /* --- context ----------------------------------------------------------------- */
 
+/* What a texture slot holds: the image itself (a Texture2D's or a sprite's),
+ * or a Background's composition of it over the viewport. */
+enum { M3G_SLOT_IMAGE, M3G_SLOT_BACKGROUND };
+/* What a background composition depends on besides the image's pixels:
+ * crop x, y, w, h, modes x, y, colour, viewport x, y, w, h and the drawn
+ * rectangle x0, y0, x1, y1. */
+#define M3G_BACKGROUND_KEY 15
+
 typedef struct m3g_texture_slot {
     m3g_image2d *image; /* counted */
     uint32_t version;   /* of the image when uploaded */
     GLuint name;
     int width, height;  /* of the GL storage (powers of two >= the image's) */
+    int kind;           /* M3G_SLOT_* */
+    int key[M3G_BACKGROUND_KEY]; /* M3G_SLOT_BACKGROUND: what was composed */
 } m3g_texture_slot;
 
 /* EGL: a caller's EGL surface, drawn into directly (no read-back) */
@@ -170,8 +180,6 @@ struct m3g_graphics3d {
     m3g_vertex_cache immediate; /* render_vertices' float arrays */
     float *colors;              /* vertex colours with the alpha factor applied */
     int colors_cap;
-    uint16_t *indices;          /* triangle list of the submesh being drawn */
-    int indices_cap;
     uint8_t *pixels;            /* RGBA staging for target loads and backgrounds */
     size_t pixels_size;
 
@@ -226,9 +234,10 @@ m3g_status m3g_gl_clear(m3g_graphics3d *g, m3g_background *background);
 m3g_status m3g_gl_draw_item(m3g_graphics3d *g, const m3g_render_view *view,
                             const m3g_render_item *item);
 /* Draws a submesh from explicit float vertex data (immediate mode and
- * meshes alike). */
+ * meshes alike), one GL draw call; builds ib's triangle list on first use
+ * (m3g_index_buffer_draw_list). */
 m3g_status m3g_gl_draw_submesh(m3g_graphics3d *g, const m3g_render_view *view,
-                               const m3g_mesh_vertices *v, const m3g_index_buffer *ib, const m3g_appearance *ap,
+                               const m3g_mesh_vertices *v, m3g_index_buffer *ib, const m3g_appearance *ap,
                                const m3g_transform *model, float alpha, int32_t scope);
 /* Which uploaded textures m3g_gl_release_textures drops. */
 enum {

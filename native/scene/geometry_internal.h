@@ -79,6 +79,10 @@ struct m3g_index_buffer {
     int first_index;         /* implicit: strip index k is first_index + k */
     int triangle_count;      /* sum of (length - 2) */
     int max_index;           /* largest index used */
+    /* m3g_index_buffer_draw_list's cache: NULL until first asked for, rebuilt
+     * when the object's generation moved on since */
+    uint16_t *draw_list;       /* 3 * triangle_count indices */
+    uint32_t draw_list_generation;
 };
 
 struct m3g_triangle_strip_array {
@@ -148,6 +152,19 @@ static inline int m3g_index_buffer_next_triangle(m3g_triangle_iter *it, int32_t 
     it->strip_triangle = j;
     return 1;
 }
+
+/*
+ * The strips as one indexed triangle list, so that a renderer draws a
+ * submesh with one call however many strips it has. Triangle j of a strip s[]
+ * is (s[j], s[j+1], s[j+2]) for even j and (s[j+1], s[j], s[j+2]) for odd j:
+ * the vertex order OpenGL gives a strip's triangles (same winding, and the
+ * last vertex, the provoking one of flat shading, is s[j+2] in both), so the
+ * list draws exactly the pixels of the strips. (getIndices' order differs in
+ * the odd triangles' provoking vertex; see the iterator above.) Built on the
+ * first call and kept, owned by ib, until ib changes (its generation).
+ * M3G_NO_MEMORY: nothing built, *out is NULL.
+ */
+m3g_status m3g_index_buffer_draw_list(m3g_index_buffer *ib, const uint16_t **out);
 
 /* --- Mesh ------------------------------------------------------------------- */
 

@@ -38,3 +38,32 @@ m3g_status m3g_index_buffer_get_indices(const m3g_index_buffer *ib, int32_t *ind
         p += 3;
     return M3G_OK;
 }
+
+m3g_status m3g_index_buffer_draw_list(m3g_index_buffer *ib, const uint16_t **out)
+{
+    size_t n = 3 * (size_t)ib->triangle_count;
+    uint16_t *p;
+    int s, start, j;
+    *out = NULL;
+    if (ib->draw_list && ib->draw_list_generation == ib->base.generation) {
+        *out = ib->draw_list;
+        return M3G_OK;
+    }
+    if (!ib->draw_list) {
+        ib->draw_list = (uint16_t *)m3g_alloc_array(n, sizeof *ib->draw_list);
+        if (!ib->draw_list)
+            return M3G_NO_MEMORY;
+    }
+    p = ib->draw_list;
+    for (s = 0, start = 0; s < ib->strip_count; start += ib->strip_lengths[s++]) {
+        for (j = 0; j < ib->strip_lengths[s] - 2; j++, p += 3) {
+            int odd = j & 1;
+            p[0] = (uint16_t)m3g_index_buffer_strip_index(ib, start + j + odd);
+            p[1] = (uint16_t)m3g_index_buffer_strip_index(ib, start + j + 1 - odd);
+            p[2] = (uint16_t)m3g_index_buffer_strip_index(ib, start + j + 2);
+        }
+    }
+    ib->draw_list_generation = ib->base.generation;
+    *out = ib->draw_list;
+    return M3G_OK;
+}

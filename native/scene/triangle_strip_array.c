@@ -7,6 +7,7 @@ static void tsa_destroy(m3g_object *obj)
     m3g_index_buffer *ib = (m3g_index_buffer *)obj;
     m3g_free_array(ib->strip_lengths, (size_t)ib->strip_count, sizeof *ib->strip_lengths);
     m3g_free_array(ib->indices, (size_t)ib->strip_index_count, sizeof *ib->indices);
+    m3g_free_array(ib->draw_list, 3 * (size_t)ib->triangle_count, sizeof *ib->draw_list);
 }
 
 static m3g_status tsa_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
@@ -16,6 +17,7 @@ static m3g_status tsa_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
     int had_indices = src->indices != NULL;
     dst->strip_lengths = NULL;
     dst->indices = NULL;
+    dst->draw_list = NULL; /* the copy builds its own when drawn */
     dst->strip_lengths =
         (int32_t *)m3g_alloc_array((size_t)src->strip_count, sizeof *dst->strip_lengths);
     if (!dst->strip_lengths)

@@ -1201,6 +1201,267 @@ TEST_P(Graphics3DTest, ScaledSpriteIsOneUnitSquare) {
     EXPECT_EQ(px(10, 8), 0xFF000000u);
 }
 
+/* --- several strips in one submesh ------------------------------------------------ */
+
+/* Vertices on the pixel grid of the 16 x 16 target seen by the test camera:
+ * grid point (gx, gy), gx from the left edge, gy down from the top edge, is
+ * world (gx - 8, 8 - gy) / 8 (the camera's view is 2 units high). */
+Ref<m3g_vertex_buffer> grid_vb(std::initializer_list<int> grid_xy, uint32_t color) {
+    std::vector<int> xyz;
+    for (auto it = grid_xy.begin(); it != grid_xy.end(); it += 2) {
+        xyz.push_back(it[0] - 8);
+        xyz.push_back(8 - it[1]);
+        xyz.push_back(0);
+    }
+    Ref<m3g_vertex_array> pos;
+    EXPECT_EQ(m3g_vertex_array_create((int)xyz.size() / 3, 3, 2, pos.out()), M3G_OK);
+    std::vector<int16_t> v(xyz.begin(), xyz.end());
+    EXPECT_EQ(m3g_vertex_array_set_shorts(pos, 0, (int)xyz.size() / 3, v.data(), (int)v.size()),
+              M3G_OK);
+    Ref<m3g_vertex_buffer> vb;
+    EXPECT_EQ(m3g_vertex_buffer_create(vb.out()), M3G_OK);
+    EXPECT_EQ(m3g_vertex_buffer_set_positions(vb, pos, 0.125f, nullptr, 3), M3G_OK);
+    m3g_vertex_buffer_set_default_color(vb, color);
+    return vb;
+}
+
+Ref<m3g_index_buffer> explicit_strips(std::vector<int32_t> indices, std::vector<int32_t> lengths) {
+    Ref<m3g_triangle_strip_array> t;
+    EXPECT_EQ(m3g_triangle_strip_array_create_explicit(indices.data(), (int)indices.size(),
+                                                       lengths.data(), (int)lengths.size(),
+                                                       t.out()),
+              M3G_OK);
+    return Ref<m3g_index_buffer>(M3G_INDEX_BUFFER(t.release()));
+}
+
+/* Edge function of (a, b) at p, grid coordinates (y down): > 0 when p is on
+ * the inner side of a triangle listed clockwise on screen, which is
+ * counter-clockwise in the camera's y-up view. */
+double edge(const double a[2], const double b[2], double px, double py) {
+    return (b[0] - a[0]) * (py - a[1]) - (b[1] - a[1]) * (px - a[0]);
+}
+
+/* 1: the centre of pixel (x, y) is strictly inside triangle t (3 grid points,
+ * counter-clockwise in the view); 0: strictly outside; -1: on an edge. */
+int classify(const double t[3][2], int x, int y) {
+    double cx = x + 0.5, cy = y + 0.5;
+    double e[3] = {edge(t[0], t[1], cx, cy), edge(t[1], t[2], cx, cy), edge(t[2], t[0], cx, cy)};
+    /* counter-clockwise in y-up is clockwise in y-down: inside means all <= 0 */
+    if (e[0] < 0 && e[1] < 0 && e[2] < 0) return 1;
+    if (e[0] > 0 || e[1] > 0 || e[2] > 0) return 0;
+    return -1;
+}
+
+/*
+ * One submesh of three strips, each with a triangle whose pixels are known:
+ *   strip A (4 vertices, 2 triangles): the square (1..5, 1..5), pixels
+ *     1..4 x 1..4, its second (odd) triangle wound the other way in the list;
+ *   strip B (3 vertices): the triangle (8,5) (12,5) (8,2);
+ *   strip C (5 vertices, 3 triangles): the square (1..5, 10..14) and the
+ *     triangle (5,10) (5,14) (8,10), again with an odd triangle between;
+ *   strip D (3 vertices): a triangle wound clockwise, culled (back face).
+ * With back-face culling on (the default), a wrong winding of the odd
+ * triangles would leave half of each square at the background colour; the
+ * strips run together would join A, B, C by extra triangles.
+ */
+TEST_P(Graphics3DTest, SubmeshOfManyStripsDrawsEachStripsPixels) {
+    Ref<m3g_camera> cam = test_camera();
+    m3g_transform cam_t = translation(0, 0, 5);
+    ASSERT_EQ(m3g_graphics3d_set_camera(g, cam, &cam_t), M3G_OK);
+    /* A: 0..3   B: 4..6   C: 7..11   D: 12..14 */
+    Ref<m3g_vertex_buffer> vb = grid_vb({1, 5, 5, 5, 1, 1, 5, 1,
+                                         8, 5, 12, 5, 8, 2,
+                                         1, 10, 1, 14, 5, 10, 5, 14, 8, 10,
+                                         10, 10, 14, 14, 10, 14},
+                                        0xFFFFFFFFu);
+    Ref<m3g_index_buffer> ib = explicit_strips({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14},
+                                               {4, 3, 5, 3});
+    Ref<m3g_appearance> ap = plain_appearance();
+    Ref<m3g_background> b = background(0xFF000000u);
+    bind();
+    ASSERT_EQ(m3g_graphics3d_clear(g, b), M3G_OK);
+    ASSERT_EQ(m3g_graphics3d_render_vertices(g, vb, ib, ap, nullptr, -1), M3G_OK);
+    release();
+    /* the front-facing triangles in grid coordinates, counter-clockwise in the view */
+    const double tris[][3][2] = {
+        {{1, 5}, {5, 5}, {1, 1}},    {{5, 5}, {5, 1}, {1, 1}},    /* A */
+        {{8, 5}, {12, 5}, {8, 2}},                                /* B */
+        {{1, 10}, {1, 14}, {5, 10}}, {{1, 14}, {5, 14}, {5, 10}}, /* C */
+        {{5, 10}, {5, 14}, {8, 10}}};
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++) {
+            int in = 0, on_edge = 0;
+            for (const auto &t : tris) {
+                int c = classify(t, x, y);
+                in |= c == 1;
+                on_edge |= c == -1;
+            }
+            /* a centre on the edge two triangles share is drawn by one of
+             * them; the outer edges above pass through no pixel centre */
+            uint32_t want = in || on_edge ? 0xFFFFFFFFu : 0xFF000000u;
+            ASSERT_EQ(px(x, y), want) << x << "," << y;
+        }
+}
+
+/* Flat shading takes each triangle's colour from its last vertex, which in a
+ * strip is vertex j + 2 for triangle j (odd ones too): strip C above with
+ * the colours red, green, blue on its vertices 2, 3, 4. */
+TEST_P(Graphics3DTest, FlatShadedStripsTakeTheColourOfVertexJPlus2) {
+    Ref<m3g_camera> cam = test_camera();
+    m3g_transform cam_t = translation(0, 0, 5);
+    ASSERT_EQ(m3g_graphics3d_set_camera(g, cam, &cam_t), M3G_OK);
+    /* two strips so that the submesh is drawn as one list: a lone triangle
+     * at (10..14, 1..5), then strip C */
+    Ref<m3g_vertex_buffer> vb =
+        grid_vb({10, 5, 14, 5, 10, 1, 1, 10, 1, 14, 5, 10, 5, 14, 8, 10}, 0xFFFFFFFFu);
+    Ref<m3g_vertex_array> col = bytes(3, {255, 255, 255, 255, 255, 255, 255, 0, 255,
+                                          255, 255, 255, 255, 255, 255, 255, 0, 0,
+                                          0, 255, 0, 0, 0, 255});
+    ASSERT_EQ(m3g_vertex_buffer_set_colors(vb, col), M3G_OK);
+    Ref<m3g_index_buffer> ib = explicit_strips({0, 1, 2, 3, 4, 5, 6, 7}, {3, 5});
+    Ref<m3g_appearance> ap = plain_appearance();
+    Ref<m3g_polygon_mode> pm;
+    ASSERT_EQ(m3g_polygon_mode_create(pm.out()), M3G_OK);
+    ASSERT_EQ(m3g_polygon_mode_set_shading(pm, M3G_SHADE_FLAT), M3G_OK);
+    ASSERT_EQ(m3g_appearance_set_polygon_mode(ap, pm), M3G_OK);
+    Ref<m3g_background> b = background(0xFF000000u);
+    bind();
+    ASSERT_EQ(m3g_graphics3d_clear(g, b), M3G_OK);
+    ASSERT_EQ(m3g_graphics3d_render_vertices(g, vb, ib, ap, nullptr, -1), M3G_OK);
+    release();
+    const double tris[][3][2] = {{{10, 5}, {14, 5}, {10, 1}},
+                                 {{1, 10}, {1, 14}, {5, 10}},
+                                 {{1, 14}, {5, 14}, {5, 10}},
+                                 {{5, 10}, {5, 14}, {8, 10}}};
+    const uint32_t want[] = {0xFFFF00FFu, 0xFFFF0000u, 0xFF00FF00u, 0xFF0000FFu};
+    int checked[4] = {0, 0, 0, 0};
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++)
+            for (int t = 0; t < 4; t++)
+                if (classify(tris[t], x, y) == 1) {
+                    ASSERT_EQ(px(x, y), want[t]) << "triangle " << t << " at " << x << "," << y;
+                    checked[t]++;
+                }
+    for (int t = 0; t < 4; t++)
+        EXPECT_GT(checked[t], 0) << "triangle " << t << " covers a pixel centre";
+}
+
+/* Each index buffer draws its own triangles, however the renderer keeps
+ * them: two buffers over one VertexBuffer drawn in turn, and a duplicate
+ * drawn after its original is gone. */
+TEST_P(Graphics3DTest, EachIndexBufferDrawsItsOwnStrips) {
+    Ref<m3g_camera> cam = test_camera();
+    m3g_transform cam_t = translation(0, 0, 5);
+    ASSERT_EQ(m3g_graphics3d_set_camera(g, cam, &cam_t), M3G_OK);
+    /* two squares as two one-quad strips each: left (0..4, 0..4), right (8..12, 0..4) */
+    Ref<m3g_vertex_buffer> vb = grid_vb({0, 4, 4, 4, 0, 0, 4, 0, 8, 4, 12, 4, 8, 0, 12, 0},
+                                        0xFFFFFFFFu);
+    Ref<m3g_index_buffer> left = explicit_strips({0, 1, 2, 1, 3, 2}, {3, 3});
+    Ref<m3g_index_buffer> right = explicit_strips({4, 5, 6, 5, 7, 6}, {3, 3});
+    Ref<m3g_appearance> ap = plain_appearance();
+    Ref<m3g_background> b = background(0xFF000000u);
+    auto draw = [&](m3g_index_buffer *ib) {
+        bind();
+        ASSERT_EQ(m3g_graphics3d_clear(g, b), M3G_OK);
+        ASSERT_EQ(m3g_graphics3d_render_vertices(g, vb, ib, ap, nullptr, -1), M3G_OK);
+        release();
+    };
+    for (int round = 0; round < 2; round++) {
+        draw(left);
+        EXPECT_EQ(px(1, 1), 0xFFFFFFFFu) << round;
+        EXPECT_EQ(px(3, 2), 0xFFFFFFFFu) << round;
+        EXPECT_EQ(px(9, 1), 0xFF000000u) << round;
+        draw(right);
+        EXPECT_EQ(px(1, 1), 0xFF000000u) << round;
+        EXPECT_EQ(px(9, 1), 0xFFFFFFFFu) << round;
+        EXPECT_EQ(px(11, 2), 0xFFFFFFFFu) << round;
+    }
+    Ref<m3g_object> copy;
+    ASSERT_EQ(m3g_object_duplicate(left.obj(), copy.out()), M3G_OK);
+    left.reset();
+    draw(M3G_INDEX_BUFFER(copy.get()));
+    EXPECT_EQ(px(1, 1), 0xFFFFFFFFu);
+    EXPECT_EQ(px(3, 2), 0xFFFFFFFFu);
+    EXPECT_EQ(px(9, 1), 0xFF000000u);
+}
+
+/* Without memory for the joined list a submesh is still drawn (strip by
+ * strip): the same pixels and M3G_OK. */
+TEST_P(Graphics3DTest, ManyStripsAreDrawnWithoutMemoryForTheirList) {
+    Ref<m3g_camera> cam = test_camera();
+    m3g_transform cam_t = translation(0, 0, 5);
+    ASSERT_EQ(m3g_graphics3d_set_camera(g, cam, &cam_t), M3G_OK);
+    Ref<m3g_vertex_buffer> vb = grid_vb({0, 4, 4, 4, 0, 0, 4, 0}, 0xFFFFFFFFu);
+    Ref<m3g_index_buffer> one = explicit_strips({0, 1, 2, 3}, {4});
+    Ref<m3g_index_buffer> two = explicit_strips({0, 1, 2, 1, 3, 2}, {3, 3});
+    Ref<m3g_appearance> ap = plain_appearance();
+    Ref<m3g_background> b = background(0xFF000000u);
+    bind();
+    ASSERT_EQ(m3g_graphics3d_clear(g, b), M3G_OK);
+    /* the one-strip buffer sizes the vertex caches; it needs no list */
+    ASSERT_EQ(m3g_graphics3d_render_vertices(g, vb, one, ap, nullptr, -1), M3G_OK);
+    ASSERT_EQ(m3g_graphics3d_clear(g, b), M3G_OK);
+    fail_allocation_after(0);
+    m3g_status st = m3g_graphics3d_render_vertices(g, vb, two, ap, nullptr, -1);
+    stop_failing_allocations();
+    EXPECT_EQ(st, M3G_OK);
+    release();
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++)
+            ASSERT_EQ(px(x, y), x < 4 && y < 4 ? 0xFFFFFFFFu : 0xFF000000u) << x << "," << y;
+}
+
+/* The background's texture is reused between frames, and a change to its
+ * image's pixels, the crop or the colour shows in the next frame. */
+TEST_P(Graphics3DTest, BackgroundImageChangesShowInTheNextFrame) {
+    const uint8_t rgb[12] = {255, 0, 0, 0, 255, 0, 0, 0, 255, 255, 255, 255};
+    Ref<m3g_image2d> img;
+    ASSERT_EQ(m3g_image2d_create(M3G_RGB, 2, 2, img.out()), M3G_OK); /* mutable */
+    ASSERT_EQ(m3g_image2d_set(img, 0, 0, 2, 2, rgb, 12), M3G_OK);
+    Ref<m3g_background> b = background(0xFF123456u);
+    ASSERT_EQ(m3g_background_set_image(b, img), M3G_OK);
+    auto frame = [&]() {
+        bind();
+        ASSERT_EQ(m3g_graphics3d_clear(g, b), M3G_OK);
+        release();
+    };
+    frame();
+    frame(); /* unchanged: the same pixels */
+    EXPECT_EQ(px(0, 0), 0xFFFF0000u);
+    EXPECT_EQ(px(15, 15), 0xFFFFFFFFu);
+    const uint8_t yellow[3] = {255, 255, 0};
+    ASSERT_EQ(m3g_image2d_set(img, 0, 0, 1, 1, yellow, 3), M3G_OK);
+    frame();
+    EXPECT_EQ(px(0, 0), 0xFFFFFF00u);
+    EXPECT_EQ(px(7, 7), 0xFFFFFF00u);
+    EXPECT_EQ(px(15, 0), 0xFF00FF00u);
+    /* crop one texel right: BORDER shows the colour over the right half */
+    ASSERT_EQ(m3g_background_set_crop(b, 1, 0, 2, 2), M3G_OK);
+    frame();
+    EXPECT_EQ(px(3, 3), 0xFF00FF00u);
+    EXPECT_EQ(px(12, 3), 0xFF123456u);
+    m3g_background_set_color(b, 0xFF654321u);
+    frame();
+    EXPECT_EQ(px(12, 3), 0xFF654321u);
+    /* another image of the same size */
+    Ref<m3g_image2d> other;
+    const uint8_t grey[12] = {9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9, 9};
+    ASSERT_EQ(m3g_image2d_create_from_pixels(M3G_RGB, 2, 2, grey, 12, other.out()), M3G_OK);
+    ASSERT_EQ(m3g_background_set_image(b, other), M3G_OK); /* crop reset to 0, 0, 2, 2 */
+    frame();
+    EXPECT_EQ(px(0, 0), 0xFF090909u);
+    EXPECT_EQ(px(15, 15), 0xFF090909u);
+    /* a smaller viewport: the image is scaled to it */
+    ASSERT_EQ(m3g_background_set_image(b, img), M3G_OK);
+    bind();
+    ASSERT_EQ(m3g_graphics3d_set_viewport(g, 0, 0, 8, 8), M3G_OK);
+    ASSERT_EQ(m3g_graphics3d_clear(g, b), M3G_OK);
+    release();
+    EXPECT_EQ(px(0, 0), 0xFFFFFF00u);
+    EXPECT_EQ(px(4, 0), 0xFF00FF00u);
+    EXPECT_EQ(px(7, 7), 0xFFFFFFFFu);
+}
+
 TEST_P(Graphics3DTest, OutOfMemoryLeavesNoLeak) {
     Ref<m3g_world> w = test_world(0xFF000000u);
     Ref<m3g_appearance> ap = plain_appearance();
