@@ -2,9 +2,9 @@
  * bench_render.c - Graphics3D frame cost on each backend that starts here
  * (OSMesa, EGL): render_world on real files at two sizes, the parts of a
  * frame that can be timed from outside (animate, the core's vertex data,
- * bind + release, clear), and the per-draw overhead on a World of N unlit
- * quads. Figures only; exits non-zero on a core error, a blank frame or a
- * leak of our own blocks.
+ * bind + release, clear), the per-draw overhead on a World of N unlit
+ * quads, and clear() with a Background image. Figures only; exits non-zero
+ * on a core error, a blank frame or a leak of our own blocks.
  */
 #include "bench_util.h"
 
@@ -505,6 +505,74 @@ static void bench_quads(const bench_options *o, m3g_graphics3d *g, const char *b
     free(pixels);
 }
 
+/* --- synthetic: a Background image ------------------------------------------------------- */
+
+typedef struct background_ctx {
+    frame_ctx frame;
+    m3g_background *background;
+} background_ctx;
+
+static m3g_status do_bind_image_clear_release(frame_ctx *c)
+{
+    const background_ctx *bc = (const background_ctx *)c;
+    m3g_status st = m3g_graphics3d_bind_pixels(c->g, c->pixels, c->w, c->h, c->w, 0, 0, c->w,
+                                               c->h, 1, M3G_OVERWRITE), rst;
+    if (st != M3G_OK)
+        return st;
+    st = m3g_graphics3d_clear(c->g, bc->background);
+    rst = m3g_graphics3d_release_target(c->g);
+    return st != M3G_OK ? st : rst;
+}
+
+/* clear() with a still 128x128 RGB Background image scaled over the whole
+ * target, less bind + release: the cost of the image per frame. */
+static void bench_background(const bench_options *o, m3g_graphics3d *g, const char *backend)
+{
+    enum { IMG = 128 };
+    uint8_t *rgb = malloc(IMG * IMG * 3);
+    m3g_image2d *img = NULL;
+    background_ctx bc;
+    int s, i;
+    memset(&bc, 0, sizeof bc);
+    if (!rgb) {
+        check(M3G_NO_MEMORY, "image pixels");
+        return;
+    }
+    for (i = 0; i < IMG * IMG * 3; i++)
+        rgb[i] = (uint8_t)(i * 7);
+    if (!check(m3g_image2d_create_from_pixels(M3G_RGB, IMG, IMG, rgb, IMG * IMG * 3, &img),
+               "background image") ||
+        !check(m3g_background_create(&bc.background), "background") ||
+        !check(m3g_background_set_image(bc.background, img), "set_image"))
+        goto done;
+    printf("\n[%s] Background with a still %dx%d RGB image, clear = (bind + clear + release) - "
+           "(bind + release)\n", backend, IMG, IMG);
+    printf("%-8s %10s %10s\n", "size", "clear ms", "best ms");
+    for (s = 0; s < SIZE_COUNT; s++) {
+        cell_result with, without;
+        bc.frame.g = g;
+        bc.frame.w = sizes[s][0];
+        bc.frame.h = sizes[s][1];
+        bc.frame.pixels = calloc((size_t)bc.frame.w * (size_t)bc.frame.h, sizeof(uint32_t));
+        if (!bc.frame.pixels) {
+            check(M3G_NO_MEMORY, "pixels");
+            break;
+        }
+        without = time_cell(o, do_bind_release, &bc.frame);
+        with = time_cell(o, do_bind_image_clear_release, &bc.frame);
+        free(bc.frame.pixels);
+        if (!check(without.status, "bind + release") ||
+            !check(with.status, "bind + clear + release"))
+            break;
+        printf("%4dx%-3d %10.3f %10.3f\n", sizes[s][0], sizes[s][1],
+               (with.median_ns - without.median_ns) / 1e6, (with.best_ns - without.best_ns) / 1e6);
+    }
+done:
+    m3g_object_unref(M3G_OBJECT(bc.background));
+    m3g_object_unref(M3G_OBJECT(img));
+    free(rgb);
+}
+
 /* --- main ------------------------------------------------------------------------------------- */
 
 int main(int argc, char **argv)
@@ -570,6 +638,7 @@ int main(int argc, char **argv)
         bench_files(&o, g, backends[b].name, worlds, drawn);
         if (quad_worlds[0] && quad_worlds[1] && quad_worlds[QUAD_CASES - 1])
             bench_quads(&o, g, backends[b].name, quad_worlds);
+        bench_background(&o, g, backends[b].name);
         m3g_graphics3d_destroy(g);
     }
 
