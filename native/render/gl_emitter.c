@@ -689,15 +689,16 @@ static void set_material(m3g_graphics3d *g, const m3g_material *m, float alpha)
 /* --- drawing -------------------------------------------------------------------------- */
 
 /* One draw call per submesh: a single strip as it is, several as the index
- * buffer's cached triangle list (the same pixels, see
+ * buffer's cached joined strip or triangle list (the same pixels, see
  * m3g_index_buffer_draw_list). Without memory for the list, strip by strip:
  * slower, never wrong. */
 static void draw_strips(const m3g_gl *gl, m3g_index_buffer *ib)
 {
-    const uint16_t *list = NULL;
+    m3g_draw_list list;
     int s, offset;
     if (ib->strip_count > 1 && m3g_index_buffer_draw_list(ib, &list) == M3G_OK) {
-        gl->glDrawElements(GL_TRIANGLES, 3 * ib->triangle_count, GL_UNSIGNED_SHORT, list);
+        gl->glDrawElements(list.strip ? GL_TRIANGLE_STRIP : GL_TRIANGLES, list.count,
+                           GL_UNSIGNED_SHORT, list.indices);
         return;
     }
     for (s = 0, offset = 0; s < ib->strip_count; offset += ib->strip_lengths[s++]) {

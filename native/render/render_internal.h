@@ -234,7 +234,7 @@ m3g_status m3g_gl_clear(m3g_graphics3d *g, m3g_background *background);
 m3g_status m3g_gl_draw_item(m3g_graphics3d *g, const m3g_render_view *view,
                             const m3g_render_item *item);
 /* Draws a submesh from explicit float vertex data (immediate mode and
- * meshes alike), one GL draw call; builds ib's triangle list on first use
+ * meshes alike), one GL draw call; builds ib's joined index array on first use
  * (m3g_index_buffer_draw_list). */
 m3g_status m3g_gl_draw_submesh(m3g_graphics3d *g, const m3g_render_view *view,
                                const m3g_mesh_vertices *v, m3g_index_buffer *ib, const m3g_appearance *ap,

@@ -81,7 +81,9 @@ struct m3g_index_buffer {
     int max_index;           /* largest index used */
     /* m3g_index_buffer_draw_list's cache: NULL until first asked for, rebuilt
      * when the object's generation moved on since */
-    uint16_t *draw_list;       /* 3 * triangle_count indices */
+    uint16_t *draw_list;       /* draw_list_count indices */
+    int draw_list_count;
+    int draw_list_strip;       /* 1: one joined strip, 0: a triangle list */
     uint32_t draw_list_generation;
 };
 
@@ -154,17 +156,27 @@ static inline int m3g_index_buffer_next_triangle(m3g_triangle_iter *it, int32_t 
 }
 
 /*
- * The strips as one indexed triangle list, so that a renderer draws a
- * submesh with one call however many strips it has. Triangle j of a strip s[]
- * is (s[j], s[j+1], s[j+2]) for even j and (s[j+1], s[j], s[j+2]) for odd j:
- * the vertex order OpenGL gives a strip's triangles (same winding, and the
- * last vertex, the provoking one of flat shading, is s[j+2] in both), so the
- * list draws exactly the pixels of the strips. (getIndices' order differs in
- * the odd triangles' provoking vertex; see the iterator above.) Built on the
- * first call and kept, owned by ib, until ib changes (its generation).
- * M3G_NO_MEMORY: nothing built, *out is NULL.
+ * The strips as one index array, so that a renderer draws a submesh with one
+ * call however many strips it has: whichever is shorter of
+ *   - a triangle list: triangle j of a strip s[] is (s[j], s[j+1], s[j+2])
+ *     for even j and (s[j+1], s[j], s[j+2]) for odd j, the vertex order
+ *     OpenGL gives a strip's triangles (same winding, and the last vertex,
+ *     the provoking one of flat shading, is s[j+2] in both). (getIndices'
+ *     order differs in the odd triangles' provoking vertex, see the
+ *     iterator above.)
+ *   - one strip: the strips joined by triangles with a repeated index (no
+ *     area, no pixels), each strip starting at an even position so that
+ *     its triangles keep their parity.
+ * Either draws exactly the pixels of the strips. Built on the first call and
+ * kept, owned by ib, until ib changes (its generation).
+ * M3G_NO_MEMORY: nothing built, *out untouched.
  */
-m3g_status m3g_index_buffer_draw_list(m3g_index_buffer *ib, const uint16_t **out);
+typedef struct m3g_draw_list {
+    const uint16_t *indices;
+    int count;
+    int strip; /* 1: one triangle strip, 0: a triangle list */
+} m3g_draw_list;
+m3g_status m3g_index_buffer_draw_list(m3g_index_buffer *ib, m3g_draw_list *out);
 
 /* --- Mesh ------------------------------------------------------------------- */
 

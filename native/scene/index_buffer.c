@@ -39,22 +39,44 @@ m3g_status m3g_index_buffer_get_indices(const m3g_index_buffer *ib, int32_t *ind
     return M3G_OK;
 }
 
-m3g_status m3g_index_buffer_draw_list(m3g_index_buffer *ib, const uint16_t **out)
+/* Length of the strips joined into one: between two strips the last index
+ * of the one and the first of the next, once more when needed so that
+ * every strip starts at an even position (its triangles keep their parity,
+ * so their winding and last vertex; the joining triangles have a repeated
+ * index, no area and no pixels). */
+static int joined_length(const m3g_index_buffer *ib)
 {
-    size_t n = 3 * (size_t)ib->triangle_count;
-    uint16_t *p;
+    int s, n = 0;
+    for (s = 0; s < ib->strip_count; s++) {
+        if (s > 0) {
+            n += 2;
+            n += n & 1;
+        }
+        n += ib->strip_lengths[s];
+    }
+    return n;
+}
+
+static void build_joined(const m3g_index_buffer *ib, uint16_t *p)
+{
+    int s, k, start = 0, n = 0;
+    for (s = 0; s < ib->strip_count; start += ib->strip_lengths[s++]) {
+        if (s > 0) {
+            uint16_t first = (uint16_t)m3g_index_buffer_strip_index(ib, start);
+            p[n] = p[n - 1];
+            n++;
+            p[n++] = first;
+            if (n & 1)
+                p[n++] = first;
+        }
+        for (k = 0; k < ib->strip_lengths[s]; k++)
+            p[n++] = (uint16_t)m3g_index_buffer_strip_index(ib, start + k);
+    }
+}
+
+static void build_list(const m3g_index_buffer *ib, uint16_t *p)
+{
     int s, start, j;
-    *out = NULL;
-    if (ib->draw_list && ib->draw_list_generation == ib->base.generation) {
-        *out = ib->draw_list;
-        return M3G_OK;
-    }
-    if (!ib->draw_list) {
-        ib->draw_list = (uint16_t *)m3g_alloc_array(n, sizeof *ib->draw_list);
-        if (!ib->draw_list)
-            return M3G_NO_MEMORY;
-    }
-    p = ib->draw_list;
     for (s = 0, start = 0; s < ib->strip_count; start += ib->strip_lengths[s++]) {
         for (j = 0; j < ib->strip_lengths[s] - 2; j++, p += 3) {
             int odd = j & 1;
@@ -63,7 +85,33 @@ m3g_status m3g_index_buffer_draw_list(m3g_index_buffer *ib, const uint16_t **out
             p[2] = (uint16_t)m3g_index_buffer_strip_index(ib, start + j + 2);
         }
     }
-    ib->draw_list_generation = ib->base.generation;
-    *out = ib->draw_list;
+}
+
+m3g_status m3g_index_buffer_draw_list(m3g_index_buffer *ib, m3g_draw_list *out)
+{
+    if (!ib->draw_list || ib->draw_list_generation != ib->base.generation) {
+        int joined = joined_length(ib), list = 3 * ib->triangle_count;
+        int strip = joined < list; /* fewer indices for the rasteriser */
+        int n = strip ? joined : list;
+        if (ib->draw_list && n != ib->draw_list_count) {
+            m3g_free_array(ib->draw_list, (size_t)ib->draw_list_count, sizeof *ib->draw_list);
+            ib->draw_list = NULL;
+        }
+        if (!ib->draw_list) {
+            ib->draw_list = (uint16_t *)m3g_alloc_array((size_t)n, sizeof *ib->draw_list);
+            if (!ib->draw_list)
+                return M3G_NO_MEMORY;
+            ib->draw_list_count = n;
+        }
+        if (strip)
+            build_joined(ib, ib->draw_list);
+        else
+            build_list(ib, ib->draw_list);
+        ib->draw_list_strip = strip;
+        ib->draw_list_generation = ib->base.generation;
+    }
+    out->indices = ib->draw_list;
+    out->count = ib->draw_list_count;
+    out->strip = ib->draw_list_strip;
     return M3G_OK;
 }

@@ -7,7 +7,7 @@ static void tsa_destroy(m3g_object *obj)
     m3g_index_buffer *ib = (m3g_index_buffer *)obj;
     m3g_free_array(ib->strip_lengths, (size_t)ib->strip_count, sizeof *ib->strip_lengths);
     m3g_free_array(ib->indices, (size_t)ib->strip_index_count, sizeof *ib->indices);
-    m3g_free_array(ib->draw_list, 3 * (size_t)ib->triangle_count, sizeof *ib->draw_list);
+    m3g_free_array(ib->draw_list, (size_t)ib->draw_list_count, sizeof *ib->draw_list);
 }
 
 static m3g_status tsa_duplicate(m3g_object *src_obj, m3g_object *dst_obj)
