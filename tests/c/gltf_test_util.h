@@ -52,7 +52,7 @@ struct Import {
     Import &operator=(const Import &) = delete;
     ~Import() { m3g_loader_free_roots(roots, count); }
     m3g_object *world() const { return count > 0 ? roots[0] : nullptr; }
-    m3g_object *find(int32_t id) const { return world() ? m3g_object_find(world(), id) : nullptr; }
+    m3g_object *find(int32_t id) const { return world() ? find_object(world(), id) : nullptr; }
 };
 
 inline m3g_status collect_names(void *ctx, m3g_object *obj, int count, const uint32_t *ids,
