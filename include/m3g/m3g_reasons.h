@@ -107,6 +107,19 @@ extern "C" {
     X(M3G_REASON_STRIP_INDICES_SHORT, M3G_INVALID_VALUE,                                        \
       "indices is shorter than the sum of stripLengths")                                        \
     X(M3G_REASON_STRIP_INDEX, M3G_INVALID_INDEX, "a used element of indices is outside 0..65535") \
+    /* Mesh, SkinnedMesh, MorphingMesh */                                                       \
+    X(M3G_REASON_MESH_VERTICES_NULL, M3G_NULL_POINTER, "vertices is null")                      \
+    X(M3G_REASON_MESH_SUBMESHES_NULL, M3G_NULL_POINTER, "submeshes is null")                    \
+    X(M3G_REASON_MESH_SUBMESH_NULL, M3G_NULL_POINTER, "a submesh is null")                      \
+    X(M3G_REASON_MESH_SUBMESHES_EMPTY, M3G_INVALID_VALUE, "submeshes is empty")                 \
+    X(M3G_REASON_MESH_APPEARANCES_SHORT, M3G_INVALID_VALUE,                                     \
+      "appearances is shorter than submeshes")                                                  \
+    X(M3G_REASON_SKELETON_NULL, M3G_NULL_POINTER, "skeleton is null")                           \
+    X(M3G_REASON_SKELETON_WORLD, M3G_INVALID_VALUE, "the skeleton is a World")                  \
+    X(M3G_REASON_SKELETON_HAS_PARENT, M3G_INVALID_VALUE, "the skeleton already has a parent")   \
+    X(M3G_REASON_MORPH_TARGETS_NULL, M3G_NULL_POINTER, "targets is null")                       \
+    X(M3G_REASON_MORPH_TARGET_NULL, M3G_NULL_POINTER, "a target is null")                       \
+    X(M3G_REASON_MORPH_TARGETS_EMPTY, M3G_INVALID_VALUE, "targets is empty")                    \
     /* Image2D */                                                                               \
     X(M3G_REASON_IMAGE_FORMAT, M3G_INVALID_VALUE,                                               \
       "format is not ALPHA, LUMINANCE, LUMINANCE_ALPHA, RGB or RGBA")                           \

@@ -17,6 +17,7 @@
 #ifndef M3G_MESH_H
 #define M3G_MESH_H
 
+#include "m3g_reasons.h"
 #include "m3g_types.h"
 #include "transform.h"
 
@@ -29,14 +30,19 @@ extern "C" {
  * Mesh(VertexBuffer, IndexBuffer, Appearance). appearances NULL gives every
  * submesh a NULL appearance; otherwise appearance_count must be at least
  * submesh_count (extra appearances are ignored) and any element may be NULL.
- * Errors (in this order, nothing kept): M3G_NULL_POINTER (out, vb or
- * submeshes NULL, or a submeshes[i] NULL); M3G_INVALID_VALUE (submesh_count <
- * 1, appearances non-NULL with appearance_count < submesh_count, or an
- * object of the wrong class); M3G_NO_MEMORY.
+ * Errors (in this order, nothing kept; reason): M3G_NULL_POINTER (OUT_NULL;
+ * MESH_VERTICES_NULL: vb NULL; MESH_SUBMESHES_NULL; MESH_SUBMESH_NULL: a
+ * submeshes[i] NULL); M3G_INVALID_VALUE (MESH_SUBMESHES_EMPTY: submesh_count
+ * < 1; MESH_APPEARANCES_SHORT: appearances non-NULL with appearance_count <
+ * submesh_count; INVALID_VALUE: an object of the wrong class); M3G_NO_MEMORY.
+ * The _ex variant also gives the reason (m3g_reasons.h).
  */
 M3G_API m3g_status m3g_mesh_create(m3g_vertex_buffer *vb, m3g_index_buffer *const *submeshes,
                                    int submesh_count, m3g_appearance *const *appearances,
                                    int appearance_count, m3g_mesh **out);
+M3G_API m3g_status m3g_mesh_create_ex(m3g_vertex_buffer *vb, m3g_index_buffer *const *submeshes,
+                                      int submesh_count, m3g_appearance *const *appearances,
+                                      int appearance_count, m3g_mesh **out, m3g_reason *why);
 /* NULL when obj is not a Mesh (SkinnedMesh and MorphingMesh are Meshes). */
 M3G_API m3g_mesh *m3g_as_mesh(m3g_object *obj);
 

@@ -18,6 +18,7 @@
 #ifndef M3G_MORPHING_MESH_H
 #define M3G_MORPHING_MESH_H
 
+#include "m3g_reasons.h"
 #include "m3g_types.h"
 
 #ifdef __cplusplus
@@ -30,9 +31,11 @@ extern "C" {
  * appearances as m3g_mesh_create. Weights start at 0. Target compatibility
  * is checked when the mesh is morphed (m3g_mesh_get_vertices), since arrays
  * can change afterwards.
- * Errors (in this order, nothing kept): M3G_NULL_POINTER (as Mesh, targets
- * NULL or a targets[i] NULL); M3G_INVALID_VALUE (as Mesh, target_count < 1,
- * or a target that is not a VertexBuffer); M3G_NO_MEMORY.
+ * Errors (in this order, nothing kept; reason): M3G_NULL_POINTER (OUT_NULL;
+ * MORPH_TARGETS_NULL; MORPH_TARGET_NULL: a targets[i] NULL; then as Mesh);
+ * M3G_INVALID_VALUE (as Mesh; then MORPH_TARGETS_EMPTY: target_count < 1;
+ * INVALID_VALUE: a target that is not a VertexBuffer); M3G_NO_MEMORY.
+ * The _ex variant also gives the reason (m3g_reasons.h).
  */
 M3G_API m3g_status m3g_morphing_mesh_create(m3g_vertex_buffer *base,
                                             m3g_vertex_buffer *const *targets, int target_count,
@@ -40,6 +43,14 @@ M3G_API m3g_status m3g_morphing_mesh_create(m3g_vertex_buffer *base,
                                             int submesh_count,
                                             m3g_appearance *const *appearances,
                                             int appearance_count, m3g_morphing_mesh **out);
+M3G_API m3g_status m3g_morphing_mesh_create_ex(m3g_vertex_buffer *base,
+                                               m3g_vertex_buffer *const *targets,
+                                               int target_count,
+                                               m3g_index_buffer *const *submeshes,
+                                               int submesh_count,
+                                               m3g_appearance *const *appearances,
+                                               int appearance_count, m3g_morphing_mesh **out,
+                                               m3g_reason *why);
 /* NULL when obj is not a MorphingMesh. */
 M3G_API m3g_morphing_mesh *m3g_as_morphing_mesh(m3g_object *obj);
 

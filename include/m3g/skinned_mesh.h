@@ -25,6 +25,7 @@
 #ifndef M3G_SKINNED_MESH_H
 #define M3G_SKINNED_MESH_H
 
+#include "m3g_reasons.h"
 #include "m3g_types.h"
 #include "transform.h"
 
@@ -36,15 +37,23 @@ extern "C" {
  * SkinnedMesh(VertexBuffer, IndexBuffer[] / IndexBuffer, Appearance[] /
  * Appearance, Group skeleton): the vertex buffer, submeshes and appearances
  * as m3g_mesh_create.
- * Errors (in this order, nothing kept): M3G_NULL_POINTER (as Mesh, or
- * skeleton NULL); M3G_INVALID_VALUE (as Mesh, or the skeleton is not a Group,
- * is a World, or has a parent); M3G_NO_MEMORY.
+ * Errors (in this order, nothing kept; reason): M3G_NULL_POINTER (OUT_NULL;
+ * SKELETON_NULL; then as Mesh); M3G_INVALID_VALUE (as Mesh; then
+ * INVALID_VALUE: the skeleton is not a Group; SKELETON_WORLD;
+ * SKELETON_HAS_PARENT); M3G_NO_MEMORY.
+ * The _ex variant also gives the reason (m3g_reasons.h).
  */
 M3G_API m3g_status m3g_skinned_mesh_create(m3g_vertex_buffer *vb,
                                            m3g_index_buffer *const *submeshes, int submesh_count,
                                            m3g_appearance *const *appearances,
                                            int appearance_count, m3g_group *skeleton,
                                            m3g_skinned_mesh **out);
+M3G_API m3g_status m3g_skinned_mesh_create_ex(m3g_vertex_buffer *vb,
+                                              m3g_index_buffer *const *submeshes,
+                                              int submesh_count,
+                                              m3g_appearance *const *appearances,
+                                              int appearance_count, m3g_group *skeleton,
+                                              m3g_skinned_mesh **out, m3g_reason *why);
 /* The most distinct bones one SkinnedMesh takes (bones are numbered in 16
  * bits): m3g_skinned_mesh_add_transform of a further bone fails with
  * M3G_NO_MEMORY. */

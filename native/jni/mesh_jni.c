@@ -1,47 +1,6 @@
 /* mesh_jni.c - natives of Mesh (and the Mesh part of the derived constructors). */
 #include "geometry_jni.h"
 
-/* Explains a refused Mesh (or derived) constructor from its arguments; only
- * runs after the core said no. */
-void m3gjni_mesh_create_failed(JNIEnv *env, m3g_status s, const char *where,
-                               m3g_vertex_buffer *vb, jobjectArray jsubmeshes,
-                               m3g_object **submeshes, int submesh_count,
-                               jobjectArray jappearances, int appearance_count);
-
-void m3gjni_mesh_create_failed(JNIEnv *env, m3g_status s, const char *where,
-                               m3g_vertex_buffer *vb, jobjectArray jsubmeshes,
-                               m3g_object **submeshes, int submesh_count,
-                               jobjectArray jappearances, int appearance_count)
-{
-    if (s == M3G_NULL_POINTER) {
-        if (vb == NULL) {
-            m3gjni_check(env, s, where, "vertices is null");
-            return;
-        }
-        if (jsubmeshes == NULL) {
-            m3gjni_check(env, s, where, "submeshes is null");
-            return;
-        }
-        for (int i = 0; i < submesh_count; i++) {
-            if (submeshes[i] == NULL) {
-                m3gjni_check(env, s, where, "submeshes[%d] is null", i);
-                return;
-            }
-        }
-    } else if (s == M3G_INVALID_VALUE) {
-        if (submesh_count < 1) {
-            m3gjni_check(env, s, where, "submeshes is empty");
-            return;
-        }
-        if (jappearances != NULL && appearance_count < submesh_count) {
-            m3gjni_check(env, s, where, "appearances length %d < submeshes length %d",
-                         appearance_count, submesh_count);
-            return;
-        }
-    }
-    m3gjni_check(env, s, where, NULL);
-}
-
 JNIEXPORT jlong JNICALL M3GJNI_FN(meshCreate)(JNIEnv *env, jclass cls, jobject jvb,
                                               jobjectArray jsubmeshes, jobjectArray jappearances)
 {
@@ -56,11 +15,10 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(meshCreate)(JNIEnv *env, jclass cls, jobject j
     m3g_mesh *m = NULL;
     if (m3gjni_peer_array(env, jsubmeshes, &ibs, &nib, where) &&
         m3gjni_peer_array(env, jappearances, &aps, &nap, where)) {
-        m3g_status s = m3g_mesh_create(vb, (m3g_index_buffer *const *)ibs, nib,
-                                       (m3g_appearance *const *)aps, nap, &m);
-        if (s != M3G_OK) {
-            m3gjni_mesh_create_failed(env, s, where, vb, jsubmeshes, ibs, nib, jappearances, nap);
-        }
+        m3g_reason why;
+        m3g_status s = m3g_mesh_create_ex(vb, (m3g_index_buffer *const *)ibs, nib,
+                                          (m3g_appearance *const *)aps, nap, &m, &why);
+        m3gjni_check_why(env, s, why, where);
     }
     m3gjni_free(ibs);
     m3gjni_free(aps);

@@ -1,12 +1,6 @@
 /* morphing_mesh_jni.c - natives of MorphingMesh. */
 #include "geometry_jni.h"
 
-/* mesh_jni.c */
-void m3gjni_mesh_create_failed(JNIEnv *env, m3g_status s, const char *where,
-                               m3g_vertex_buffer *vb, jobjectArray jsubmeshes,
-                               m3g_object **submeshes, int submesh_count,
-                               jobjectArray jappearances, int appearance_count);
-
 JNIEXPORT jlong JNICALL M3GJNI_FN(morphingMeshCreate)(JNIEnv *env, jclass cls, jobject jvb,
                                                       jobjectArray jtargets,
                                                       jobjectArray jsubmeshes,
@@ -24,25 +18,11 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(morphingMeshCreate)(JNIEnv *env, jclass cls, j
     if (m3gjni_peer_array(env, jtargets, &ts, &nt, where) &&
         m3gjni_peer_array(env, jsubmeshes, &ibs, &nib, where) &&
         m3gjni_peer_array(env, jappearances, &aps, &nap, where)) {
-        m3g_status s = m3g_morphing_mesh_create(vb, (m3g_vertex_buffer *const *)ts, nt,
-                                                (m3g_index_buffer *const *)ibs, nib,
-                                                (m3g_appearance *const *)aps, nap, &m);
-        int null_target = -1;
-        for (int i = 0; ts != NULL && i < nt; i++) {
-            if (ts[i] == NULL) {
-                null_target = i;
-                break;
-            }
-        }
-        if (s == M3G_NULL_POINTER && jtargets == NULL) {
-            m3gjni_check(env, s, where, "targets is null");
-        } else if (s == M3G_NULL_POINTER && null_target >= 0) {
-            m3gjni_check(env, s, where, "targets[%d] is null", null_target);
-        } else if (s == M3G_INVALID_VALUE && nt < 1 && nib >= 1) {
-            m3gjni_check(env, s, where, "targets is empty");
-        } else if (s != M3G_OK) {
-            m3gjni_mesh_create_failed(env, s, where, vb, jsubmeshes, ibs, nib, jappearances, nap);
-        }
+        m3g_reason why;
+        m3g_status s = m3g_morphing_mesh_create_ex(vb, (m3g_vertex_buffer *const *)ts, nt,
+                                                   (m3g_index_buffer *const *)ibs, nib,
+                                                   (m3g_appearance *const *)aps, nap, &m, &why);
+        m3gjni_check_why(env, s, why, where);
     }
     m3gjni_free(ts);
     m3gjni_free(ibs);

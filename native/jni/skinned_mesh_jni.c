@@ -1,12 +1,6 @@
 /* skinned_mesh_jni.c - natives of SkinnedMesh. */
 #include "geometry_jni.h"
 
-/* mesh_jni.c */
-void m3gjni_mesh_create_failed(JNIEnv *env, m3g_status s, const char *where,
-                               m3g_vertex_buffer *vb, jobjectArray jsubmeshes,
-                               m3g_object **submeshes, int submesh_count,
-                               jobjectArray jappearances, int appearance_count);
-
 JNIEXPORT jlong JNICALL M3GJNI_FN(skinnedMeshCreate)(JNIEnv *env, jclass cls, jobject jvb,
                                                      jobjectArray jsubmeshes,
                                                      jobjectArray jappearances,
@@ -24,19 +18,11 @@ JNIEXPORT jlong JNICALL M3GJNI_FN(skinnedMeshCreate)(JNIEnv *env, jclass cls, jo
     m3g_skinned_mesh *m = NULL;
     if (m3gjni_peer_array(env, jsubmeshes, &ibs, &nib, where) &&
         m3gjni_peer_array(env, jappearances, &aps, &nap, where)) {
-        m3g_status s = m3g_skinned_mesh_create(vb, (m3g_index_buffer *const *)ibs, nib,
-                                               (m3g_appearance *const *)aps, nap, skeleton, &m);
-        if (s == M3G_NULL_POINTER && skeleton == NULL) {
-            m3gjni_check(env, s, where, "skeleton is null");
-        } else if (s == M3G_INVALID_VALUE && skeleton != NULL &&
-                   m3g_as_world((m3g_object *)skeleton) != NULL) {
-            m3gjni_check(env, s, where, "the skeleton is a World");
-        } else if (s == M3G_INVALID_VALUE && skeleton != NULL &&
-                   m3g_node_get_parent(M3G_NODE(skeleton)) != NULL) {
-            m3gjni_check(env, s, where, "the skeleton already has a parent");
-        } else if (s != M3G_OK) {
-            m3gjni_mesh_create_failed(env, s, where, vb, jsubmeshes, ibs, nib, jappearances, nap);
-        }
+        m3g_reason why;
+        m3g_status s =
+            m3g_skinned_mesh_create_ex(vb, (m3g_index_buffer *const *)ibs, nib,
+                                       (m3g_appearance *const *)aps, nap, skeleton, &m, &why);
+        m3gjni_check_why(env, s, why, where);
     }
     m3gjni_free(ibs);
     m3gjni_free(aps);

@@ -239,7 +239,7 @@ extern const m3g_mesh_class m3g_class_morphing_mesh;
  * Errors as m3g_mesh_create. */
 m3g_status m3g_mesh_init(m3g_mesh *m, m3g_vertex_buffer *vb, m3g_index_buffer *const *submeshes,
                          int submesh_count, m3g_appearance *const *appearances,
-                         int appearance_count);
+                         int appearance_count, m3g_reason *why);
 void m3g_mesh_destroy(m3g_object *obj);
 int m3g_mesh_references(m3g_object *obj, m3g_object **refs);
 m3g_status m3g_mesh_duplicate(m3g_object *src, m3g_object *dst);

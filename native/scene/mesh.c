@@ -31,25 +31,30 @@ m3g_mesh *m3g_as_mesh(m3g_object *obj)
 
 m3g_status m3g_mesh_init(m3g_mesh *m, m3g_vertex_buffer *vb, m3g_index_buffer *const *submeshes,
                          int submesh_count, m3g_appearance *const *appearances,
-                         int appearance_count)
+                         int appearance_count, m3g_reason *why)
 {
     int i;
     m3g_node_init(&m->node);
-    if (!vb || !submeshes)
-        return M3G_NULL_POINTER;
+    if (!vb)
+        return m3g_fail(why, M3G_REASON_MESH_VERTICES_NULL);
+    if (!submeshes)
+        return m3g_fail(why, M3G_REASON_MESH_SUBMESHES_NULL);
     for (i = 0; i < submesh_count; i++)
         if (!submeshes[i])
-            return M3G_NULL_POINTER;
-    if (submesh_count < 1 || (appearances && appearance_count < submesh_count))
-        return M3G_INVALID_VALUE;
+            return m3g_fail(why, M3G_REASON_MESH_SUBMESH_NULL);
+    if (submesh_count < 1)
+        return m3g_fail(why, M3G_REASON_MESH_SUBMESHES_EMPTY);
+    if (appearances && appearance_count < submesh_count)
+        return m3g_fail(why, M3G_REASON_MESH_APPEARANCES_SHORT);
+    /* The wrong class cannot come from Java (the peers are typed). */
     if (!m3g_object_is_instance((m3g_object *)vb, M3G_CLASS_VERTEX_BUFFER))
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_INVALID_VALUE);
     for (i = 0; i < submesh_count; i++) {
         if (!m3g_object_is_instance((m3g_object *)submeshes[i], M3G_CLASS_INDEX_BUFFER))
-            return M3G_INVALID_VALUE;
+            return m3g_fail(why, M3G_REASON_INVALID_VALUE);
         if (appearances && appearances[i] &&
             !m3g_object_is_instance((m3g_object *)appearances[i], M3G_CLASS_APPEARANCE))
-            return M3G_INVALID_VALUE;
+            return m3g_fail(why, M3G_REASON_INVALID_VALUE);
     }
     m->submeshes = (m3g_index_buffer **)m3g_alloc_array((size_t)submesh_count,
                                                         sizeof *m->submeshes);
@@ -61,7 +66,7 @@ m3g_status m3g_mesh_init(m3g_mesh *m, m3g_vertex_buffer *vb, m3g_index_buffer *c
         m3g_free_array(m->appearances, (size_t)submesh_count, sizeof *m->appearances);
         m->submeshes = NULL;
         m->appearances = NULL;
-        return M3G_NO_MEMORY;
+        return m3g_fail(why, M3G_REASON_NO_MEMORY);
     }
     m->submesh_count = submesh_count;
     m->vertex_buffer = (m3g_vertex_buffer *)m3g_object_ref((m3g_object *)vb);
@@ -165,15 +170,24 @@ m3g_status m3g_mesh_create(m3g_vertex_buffer *vb, m3g_index_buffer *const *subme
                            int submesh_count, m3g_appearance *const *appearances,
                            int appearance_count, m3g_mesh **out)
 {
+    return m3g_mesh_create_ex(vb, submeshes, submesh_count, appearances, appearance_count, out,
+                              NULL);
+}
+
+m3g_status m3g_mesh_create_ex(m3g_vertex_buffer *vb, m3g_index_buffer *const *submeshes,
+                              int submesh_count, m3g_appearance *const *appearances,
+                              int appearance_count, m3g_mesh **out, m3g_reason *why)
+{
     m3g_mesh *m;
     m3g_status st;
+    m3g_why_clear(why);
     if (!out)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     *out = NULL;
     m = (m3g_mesh *)m3g_object_new(&m3g_class_mesh.node.transformable.cls);
     if (!m)
-        return M3G_NO_MEMORY;
-    st = m3g_mesh_init(m, vb, submeshes, submesh_count, appearances, appearance_count);
+        return m3g_fail(why, M3G_REASON_NO_MEMORY);
+    st = m3g_mesh_init(m, vb, submeshes, submesh_count, appearances, appearance_count, why);
     if (st != M3G_OK) {
         m3g_object_unref(obj_of(m));
         return st;

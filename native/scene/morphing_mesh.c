@@ -130,28 +130,40 @@ m3g_status m3g_morphing_mesh_create(m3g_vertex_buffer *base, m3g_vertex_buffer *
                                     int submesh_count, m3g_appearance *const *appearances,
                                     int appearance_count, m3g_morphing_mesh **out)
 {
+    return m3g_morphing_mesh_create_ex(base, targets, target_count, submeshes, submesh_count,
+                                       appearances, appearance_count, out, NULL);
+}
+
+m3g_status m3g_morphing_mesh_create_ex(m3g_vertex_buffer *base,
+                                       m3g_vertex_buffer *const *targets, int target_count,
+                                       m3g_index_buffer *const *submeshes, int submesh_count,
+                                       m3g_appearance *const *appearances, int appearance_count,
+                                       m3g_morphing_mesh **out, m3g_reason *why)
+{
     m3g_morphing_mesh *mm;
     m3g_status st;
     int i;
+    m3g_why_clear(why);
     if (!out)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     *out = NULL;
     if (!targets)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_MORPH_TARGETS_NULL);
     for (i = 0; i < target_count; i++)
         if (!targets[i])
-            return M3G_NULL_POINTER;
+            return m3g_fail(why, M3G_REASON_MORPH_TARGET_NULL);
     mm = (m3g_morphing_mesh *)m3g_object_new(&m3g_class_morphing_mesh.node.transformable.cls);
     if (!mm)
-        return M3G_NO_MEMORY;
-    st = m3g_mesh_init(&mm->mesh, base, submeshes, submesh_count, appearances, appearance_count);
+        return m3g_fail(why, M3G_REASON_NO_MEMORY);
+    st = m3g_mesh_init(&mm->mesh, base, submeshes, submesh_count, appearances, appearance_count,
+                       why);
     if (st == M3G_OK && target_count < 1)
-        st = M3G_INVALID_VALUE;
+        st = m3g_fail(why, M3G_REASON_MORPH_TARGETS_EMPTY);
     for (i = 0; st == M3G_OK && i < target_count; i++)
         if (!m3g_object_is_instance((m3g_object *)targets[i], M3G_CLASS_VERTEX_BUFFER))
-            st = M3G_INVALID_VALUE;
-    if (st == M3G_OK)
-        st = alloc_targets(mm, target_count);
+            st = m3g_fail(why, M3G_REASON_INVALID_VALUE);
+    if (st == M3G_OK && (st = alloc_targets(mm, target_count)) != M3G_OK)
+        m3g_fail_status(why, st);
     if (st != M3G_OK) {
         m3g_object_unref(obj_of(mm));
         return st;

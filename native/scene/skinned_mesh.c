@@ -260,23 +260,38 @@ m3g_status m3g_skinned_mesh_create(m3g_vertex_buffer *vb, m3g_index_buffer *cons
                                    int appearance_count, m3g_group *skeleton,
                                    m3g_skinned_mesh **out)
 {
+    return m3g_skinned_mesh_create_ex(vb, submeshes, submesh_count, appearances,
+                                      appearance_count, skeleton, out, NULL);
+}
+
+m3g_status m3g_skinned_mesh_create_ex(m3g_vertex_buffer *vb, m3g_index_buffer *const *submeshes,
+                                      int submesh_count, m3g_appearance *const *appearances,
+                                      int appearance_count, m3g_group *skeleton,
+                                      m3g_skinned_mesh **out, m3g_reason *why)
+{
     m3g_skinned_mesh *sm;
     m3g_object *sk = (m3g_object *)skeleton;
     m3g_status st;
+    m3g_why_clear(why);
     if (!out)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_OUT_NULL);
     *out = NULL;
     if (!skeleton)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_SKELETON_NULL);
     sm = (m3g_skinned_mesh *)m3g_object_new(&m3g_class_skinned_mesh.node.transformable.cls);
     if (!sm)
-        return M3G_NO_MEMORY;
+        return m3g_fail(why, M3G_REASON_NO_MEMORY);
     sm->weights_dirty = 1;
-    st = m3g_mesh_init(&sm->mesh, vb, submeshes, submesh_count, appearances, appearance_count);
-    if (st == M3G_OK &&
-        (!m3g_object_is_instance(sk, M3G_CLASS_GROUP) ||
-         m3g_node_class_of(&skeleton->node)->root_only || skeleton->node.parent))
-        st = M3G_INVALID_VALUE;
+    st = m3g_mesh_init(&sm->mesh, vb, submeshes, submesh_count, appearances, appearance_count,
+                       why);
+    if (st == M3G_OK) {
+        if (!m3g_object_is_instance(sk, M3G_CLASS_GROUP))
+            st = m3g_fail(why, M3G_REASON_INVALID_VALUE);
+        else if (m3g_node_class_of(&skeleton->node)->root_only)
+            st = m3g_fail(why, M3G_REASON_SKELETON_WORLD);
+        else if (skeleton->node.parent)
+            st = m3g_fail(why, M3G_REASON_SKELETON_HAS_PARENT);
+    }
     if (st != M3G_OK) {
         m3g_object_unref(obj_of(sm));
         return st;

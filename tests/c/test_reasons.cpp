@@ -382,6 +382,117 @@ TEST_F(ReasonTest, TriangleStripArrayExplicit) {
     expect_ok(m3g_triangle_strip_array_create_explicit_ex(idx, 3, len, 1, t.out(), &why));
 }
 
+/* ---- Mesh, SkinnedMesh, MorphingMesh ------------------------------------- */
+
+class MeshReasonTest : public ReasonTest {
+protected:
+    void SetUp() override {
+        ReasonTest::SetUp();
+        const int32_t len[] = {3};
+        ASSERT_EQ(m3g_vertex_buffer_create(vb.out()), M3G_OK);
+        ASSERT_EQ(m3g_triangle_strip_array_create_implicit(0, len, 1, strip.out()), M3G_OK);
+        ASSERT_EQ(m3g_appearance_create(ap.out()), M3G_OK);
+        ib[0] = ib[1] = (m3g_index_buffer *)strip.get();
+        aps[0] = ap.get();
+    }
+    // Released before the base class counts the live blocks.
+    void TearDown() override {
+        vb.reset();
+        strip.reset();
+        ap.reset();
+        ReasonTest::TearDown();
+    }
+    Ref<m3g_vertex_buffer> vb;
+    Ref<m3g_triangle_strip_array> strip;
+    Ref<m3g_appearance> ap;
+    m3g_index_buffer *ib[2] = {};
+    m3g_appearance *aps[1] = {};
+};
+
+TEST_F(MeshReasonTest, Mesh) {
+    Ref<m3g_mesh> m;
+    m3g_index_buffer *with_null[2] = {ib[0], nullptr};
+    expect(m3g_mesh_create_ex(vb, ib, 1, nullptr, 0, nullptr, &why), M3G_NULL_POINTER,
+           M3G_REASON_OUT_NULL);
+    expect(m3g_mesh_create_ex(nullptr, ib, 1, nullptr, 0, m.out(), &why), M3G_NULL_POINTER,
+           M3G_REASON_MESH_VERTICES_NULL);
+    expect(m3g_mesh_create_ex(vb, nullptr, 1, nullptr, 0, m.out(), &why), M3G_NULL_POINTER,
+           M3G_REASON_MESH_SUBMESHES_NULL);
+    expect(m3g_mesh_create_ex(vb, with_null, 2, nullptr, 0, m.out(), &why), M3G_NULL_POINTER,
+           M3G_REASON_MESH_SUBMESH_NULL);
+    expect(m3g_mesh_create_ex(vb, ib, 0, nullptr, 0, m.out(), &why), M3G_INVALID_VALUE,
+           M3G_REASON_MESH_SUBMESHES_EMPTY);
+    // Two submeshes, one appearance.
+    expect(m3g_mesh_create_ex(vb, ib, 2, aps, 1, m.out(), &why), M3G_INVALID_VALUE,
+           M3G_REASON_MESH_APPEARANCES_SHORT);
+    // An Appearance where the vertex buffer goes: the plain meaning.
+    expect(m3g_mesh_create_ex((m3g_vertex_buffer *)ap.get(), ib, 1, nullptr, 0, m.out(), &why),
+           M3G_INVALID_VALUE, M3G_REASON_INVALID_VALUE);
+    EXPECT_EQ(m.get(), nullptr);
+    fail_allocation_after(0);
+    expect(m3g_mesh_create_ex(vb, ib, 1, aps, 1, m.out(), &why), M3G_NO_MEMORY,
+           M3G_REASON_NO_MEMORY);
+    stop_failing_allocations();
+    expect_ok(m3g_mesh_create_ex(vb, ib, 2, nullptr, 0, m.out(), &why));
+    EXPECT_NE(m.get(), nullptr);
+}
+
+TEST_F(MeshReasonTest, SkinnedMesh) {
+    Ref<m3g_skinned_mesh> m;
+    Ref<m3g_group> g = make_group(), parent = make_group(), child = make_group();
+    Ref<m3g_world> w = make_world();
+    ASSERT_EQ(m3g_group_add_child(parent, M3G_NODE(child.get())), M3G_OK);
+    expect(m3g_skinned_mesh_create_ex(vb, ib, 1, nullptr, 0, g, nullptr, &why),
+           M3G_NULL_POINTER, M3G_REASON_OUT_NULL);
+    expect(m3g_skinned_mesh_create_ex(vb, ib, 1, nullptr, 0, nullptr, m.out(), &why),
+           M3G_NULL_POINTER, M3G_REASON_SKELETON_NULL);
+    // The Mesh checks come before those of the skeleton.
+    expect(m3g_skinned_mesh_create_ex(nullptr, ib, 1, nullptr, 0, (m3g_group *)w.get(), m.out(),
+                                      &why),
+           M3G_NULL_POINTER, M3G_REASON_MESH_VERTICES_NULL);
+    expect(m3g_skinned_mesh_create_ex(vb, ib, 0, nullptr, 0, g, m.out(), &why),
+           M3G_INVALID_VALUE, M3G_REASON_MESH_SUBMESHES_EMPTY);
+    expect(m3g_skinned_mesh_create_ex(vb, ib, 1, nullptr, 0, (m3g_group *)w.get(), m.out(), &why),
+           M3G_INVALID_VALUE, M3G_REASON_SKELETON_WORLD);
+    expect(m3g_skinned_mesh_create_ex(vb, ib, 1, nullptr, 0, child, m.out(), &why),
+           M3G_INVALID_VALUE, M3G_REASON_SKELETON_HAS_PARENT);
+    EXPECT_EQ(m.get(), nullptr);
+    fail_allocation_after(0);
+    expect(m3g_skinned_mesh_create_ex(vb, ib, 1, nullptr, 0, g, m.out(), &why), M3G_NO_MEMORY,
+           M3G_REASON_NO_MEMORY);
+    stop_failing_allocations();
+    expect_ok(m3g_skinned_mesh_create_ex(vb, ib, 1, nullptr, 0, g, m.out(), &why));
+    // The skeleton now has the mesh as parent: a second mesh cannot take it.
+    Ref<m3g_skinned_mesh> m2;
+    expect(m3g_skinned_mesh_create_ex(vb, ib, 1, nullptr, 0, g, m2.out(), &why),
+           M3G_INVALID_VALUE, M3G_REASON_SKELETON_HAS_PARENT);
+}
+
+TEST_F(MeshReasonTest, MorphingMesh) {
+    Ref<m3g_morphing_mesh> m;
+    m3g_vertex_buffer *targets[1] = {vb.get()};
+    m3g_vertex_buffer *null_target[1] = {nullptr};
+    expect(m3g_morphing_mesh_create_ex(vb, targets, 1, ib, 1, nullptr, 0, nullptr, &why),
+           M3G_NULL_POINTER, M3G_REASON_OUT_NULL);
+    expect(m3g_morphing_mesh_create_ex(vb, nullptr, 1, ib, 1, nullptr, 0, m.out(), &why),
+           M3G_NULL_POINTER, M3G_REASON_MORPH_TARGETS_NULL);
+    expect(m3g_morphing_mesh_create_ex(vb, null_target, 1, ib, 1, nullptr, 0, m.out(), &why),
+           M3G_NULL_POINTER, M3G_REASON_MORPH_TARGET_NULL);
+    expect(m3g_morphing_mesh_create_ex(vb, targets, 1, nullptr, 1, nullptr, 0, m.out(), &why),
+           M3G_NULL_POINTER, M3G_REASON_MESH_SUBMESHES_NULL);
+    // Both empty: the submeshes are checked first.
+    expect(m3g_morphing_mesh_create_ex(vb, targets, 0, ib, 0, nullptr, 0, m.out(), &why),
+           M3G_INVALID_VALUE, M3G_REASON_MESH_SUBMESHES_EMPTY);
+    expect(m3g_morphing_mesh_create_ex(vb, targets, 0, ib, 1, nullptr, 0, m.out(), &why),
+           M3G_INVALID_VALUE, M3G_REASON_MORPH_TARGETS_EMPTY);
+    EXPECT_EQ(m.get(), nullptr);
+    fail_allocation_after(0);
+    expect(m3g_morphing_mesh_create_ex(vb, targets, 1, ib, 1, nullptr, 0, m.out(), &why),
+           M3G_NO_MEMORY, M3G_REASON_NO_MEMORY);
+    stop_failing_allocations();
+    expect_ok(m3g_morphing_mesh_create_ex(vb, targets, 1, ib, 1, nullptr, 0, m.out(), &why));
+}
+
 /* ---- Texture2D ----------------------------------------------------------- */
 
 TEST_F(ReasonTest, Texture2DImage) {
