@@ -405,7 +405,9 @@ TEST_F(SkinnedMeshTest, DuplicateFindsABoneInsideANestedSkeleton) {
     ASSERT_EQ(m3g_object_duplicate(outer.mesh.obj(), copy.out()), M3G_OK);
     m3g_skinned_mesh *c = m3g_as_skinned_mesh(copy);
     ASSERT_NE(c, nullptr);
-    m3g_node *cdeep = M3G_NODE(m3g_object_find(copy.get(), 9));
+    m3g_object *found = nullptr;
+    ASSERT_EQ(m3g_object_find(copy.get(), 9, &found), M3G_OK);
+    m3g_node *cdeep = M3G_NODE(found);
     ASSERT_NE(cdeep, nullptr);
     EXPECT_NE((void *)cdeep, (void *)deep.get());
     EXPECT_EQ(bone_count_of(c, cdeep), 1);
