@@ -13,12 +13,14 @@ import javax.microedition.m3g.Group;
 import javax.microedition.m3g.Image2D;
 import javax.microedition.m3g.IndexBuffer;
 import javax.microedition.m3g.KeyframeSequence;
+import javax.microedition.m3g.Mesh;
 import javax.microedition.m3g.MorphingMesh;
 import javax.microedition.m3g.SkinnedMesh;
 import javax.microedition.m3g.Texture2D;
 import javax.microedition.m3g.TriangleStripArray;
 import javax.microedition.m3g.VertexArray;
 import javax.microedition.m3g.VertexBuffer;
+import javax.microedition.m3g.World;
 import org.junit.Test;
 
 /**
@@ -126,6 +128,44 @@ public class ExceptionsTest {
         expect(IllegalArgumentException.class,
                () -> new SkinnedMesh(vb, new IndexBuffer[] {ib, ib}, new Appearance[1],
                                      new Group()));
+    }
+
+    @Test
+    public void meshConstructorMessagesAreTheCoresReasons() {
+        final VertexBuffer vb = MeshTest.vertices();
+        final IndexBuffer ib = MeshTest.strip(0);
+        final VertexBuffer[] targets = {MeshTest.vertices()};
+        says(expect(NullPointerException.class, () -> new Mesh(null, ib, null)),
+             "Mesh.<init>: vertices is null");
+        says(expect(NullPointerException.class, () -> new Mesh(vb, (IndexBuffer[]) null, null)),
+             "Mesh.<init>: submeshes is null");
+        says(expect(IllegalArgumentException.class, () -> new Mesh(vb, new IndexBuffer[0], null)),
+             "Mesh.<init>: submeshes is empty");
+        says(expect(NullPointerException.class,
+                    () -> new MorphingMesh(vb, targets, new IndexBuffer[] {ib, null}, null)),
+             "MorphingMesh.<init>: a submesh is null");
+        says(expect(IllegalArgumentException.class,
+                    () -> new SkinnedMesh(vb, new IndexBuffer[] {ib, ib}, new Appearance[1],
+                                          new Group())),
+             "SkinnedMesh.<init>: appearances is shorter than submeshes");
+        says(expect(NullPointerException.class, () -> new SkinnedMesh(vb, ib, null, null)),
+             "SkinnedMesh.<init>: skeleton is null");
+        says(expect(IllegalArgumentException.class,
+                    () -> new SkinnedMesh(vb, ib, null, new World())),
+             "SkinnedMesh.<init>: the skeleton is a World");
+        final Group child = new Group();
+        new Group().addChild(child);
+        says(expect(IllegalArgumentException.class, () -> new SkinnedMesh(vb, ib, null, child)),
+             "SkinnedMesh.<init>: the skeleton already has a parent");
+        says(expect(NullPointerException.class,
+                    () -> new MorphingMesh(vb, (VertexBuffer[]) null, ib, null)),
+             "MorphingMesh.<init>: targets is null");
+        says(expect(NullPointerException.class,
+                    () -> new MorphingMesh(vb, new VertexBuffer[] {null}, ib, null)),
+             "MorphingMesh.<init>: a target is null");
+        says(expect(IllegalArgumentException.class,
+                    () -> new MorphingMesh(vb, new VertexBuffer[0], ib, null)),
+             "MorphingMesh.<init>: targets is empty");
     }
 
     @Test
