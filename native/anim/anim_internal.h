@@ -102,6 +102,9 @@ struct m3g_animation_controller {
     int cache_valid;
     int32_t cached_world_time;
     int32_t cached_sequence_time;
+    /* At cached_world_time the sequence time advances exactly with the world
+     * time (see world_validity in animate.c): the same for every track. */
+    int cached_exact;
 };
 
 struct m3g_animation_track {

@@ -103,9 +103,22 @@ static int same_sample(const m3g_animation_controller *c, int32_t w, int32_t r,
  * below it; but it is not linear (it rounds at each step, and past 2^24 it
  * moves in steps of several milliseconds), so the division only estimates
  * that world time and the mapping itself confirms it. World times past
- * INT32_MAX do not exist, so the search stops there.
+ * INT32_MAX do not exist, so the search stops there. c's per-time cache must
+ * be the one for t.
  */
 #define EXACT_SPAN (1 << 22)
+
+/* The common case, without evaluating the mapping: speed 1, a whole s_ref and
+ * times within 2^22 keep every float step exact up to 2^24, so the sequence
+ * time advances exactly with the world time (for windows up to 2^22). It
+ * depends on the controller and t only, so it is worked out once per
+ * controller and world time (cached_exact). */
+static int advances_exactly(const m3g_animation_controller *c, int32_t t)
+{
+    return c->speed == 1.0f && fabsf(c->ref_sequence_time) <= EXACT_SPAN &&
+           c->ref_sequence_time == floorf(c->ref_sequence_time) && t >= -EXACT_SPAN &&
+           t <= EXACT_SPAN && c->ref_world_time >= -EXACT_SPAN && c->ref_world_time <= EXACT_SPAN;
+}
 
 static int32_t world_validity(const m3g_animation_controller *c, int32_t t, int32_t r,
                               int32_t seq_validity)
@@ -121,12 +134,7 @@ static int32_t world_validity(const m3g_animation_controller *c, int32_t t, int3
         return 1;
     if (speed > 0.0f && seq_validity == M3G_VALIDITY_INFINITE)
         return M3G_VALIDITY_INFINITE;
-    /* The common case, without evaluating the mapping: speed 1, a whole s_ref
-     * and times within 2^22 keep every float step exact up to 2^24, so the
-     * sequence time advances exactly with the world time. */
-    if (speed == 1.0f && seq_validity <= EXACT_SPAN && fabsf(c->ref_sequence_time) <= EXACT_SPAN &&
-        c->ref_sequence_time == floorf(c->ref_sequence_time) && t >= -EXACT_SPAN &&
-        t <= EXACT_SPAN && c->ref_world_time >= -EXACT_SPAN && c->ref_world_time <= EXACT_SPAN)
+    if (seq_validity <= EXACT_SPAN && c->cached_exact) /* advances_exactly(c, t) */
         return seq_validity;
     /* The unrounded position where the rounding leaves the window. */
     x = m3g_controller_position(c, t);
@@ -183,6 +191,7 @@ static m3g_status contribute(m3g_animation_track *track, int32_t t, float *acc, 
         m3g_animation_controller *mc = track->controller;
         mc->cached_sequence_time = sequence_time(c, t);
         mc->cached_world_time = t;
+        mc->cached_exact = advances_exactly(c, t);
         mc->cache_valid = 1;
     }
     seq_time = c->cached_sequence_time;
@@ -230,29 +239,44 @@ typedef struct anim_frame {
     int next; /* the next animated reference to follow */
 } anim_frame;
 
-m3g_status m3g_animate_object(m3g_object *obj, int32_t world_time, int32_t *validity)
+/* Appends obj to root's plan. Errors: M3G_NO_MEMORY. */
+static m3g_status plan_append(m3g_object *root, m3g_object *obj)
+{
+    m3g_anim_plan_entry *p = (m3g_anim_plan_entry *)m3g_array_grow(
+        root->anim_plan, &root->anim_plan_capacity, root->anim_plan_count, sizeof *p);
+    if (!p)
+        return M3G_NO_MEMORY;
+    root->anim_plan = p;
+    p[root->anim_plan_count].obj = obj;
+    p[root->anim_plan_count].generation = obj->generation;
+    root->anim_plan_count++;
+    return M3G_OK;
+}
+
+/*
+ * Gathers root's plan: the objects animate() visits (section 4), depth first
+ * over the animated references, each object before the ones it refers to,
+ * with an explicit stack (scene graphs can be any depth). An object reached
+ * twice (an Appearance shared by two Meshes) is listed twice: it is animated
+ * twice, as the walk does. On failure the plan is left empty (stale).
+ */
+static m3g_status plan_gather(m3g_object *root)
 {
     anim_frame local[16];
     m3g_stack stack;
     anim_frame *f;
-    m3g_status st = M3G_OK;
+    m3g_status st;
 
-    /* Depth first over the animated references, each object before the
-     * ones it refers to, with an explicit stack: scene graphs can be any
-     * depth. */
+    root->anim_plan_count = 0;
     m3g_stack_init(&stack, local, (int)(sizeof local / sizeof local[0]), sizeof local[0]);
     f = (anim_frame *)m3g_stack_push(&stack);
-    f->obj = obj;
-    f->next = -1; /* its own tracks first */
-    while (stack.count) {
+    f->obj = root;
+    f->next = 0;
+    st = plan_append(root, root);
+    while (st == M3G_OK && stack.count) {
         const m3g_class *cls;
         m3g_object *ref;
         f = (anim_frame *)m3g_stack_top(&stack);
-        if (f->next < 0) {
-            f->next = 0;
-            if (f->obj->track_count && (st = apply_tracks(f->obj, world_time, validity)) != M3G_OK)
-                break;
-        }
         cls = f->obj->cls;
         if (!cls->animated_reference_count || f->next >= cls->animated_reference_count(f->obj)) {
             stack.count--;
@@ -267,10 +291,58 @@ m3g_status m3g_animate_object(m3g_object *obj, int32_t world_time, int32_t *vali
             break;
         }
         f->obj = ref;
-        f->next = -1;
+        f->next = 0;
+        st = plan_append(root, ref);
     }
     m3g_stack_release(&stack);
+    if (st != M3G_OK)
+        root->anim_plan_count = 0;
     return st;
+}
+
+/*
+ * Whether root's plan still lists what the walk would visit: no listed object
+ * has been touched since (m3g_object_touch covers the tracks and every
+ * animated reference). Checked in visiting order, stopping at the first
+ * change: every object reaches the plan through objects listed before it, so
+ * while those are unchanged it is still referenced, hence alive, and reading
+ * its generation is safe; past a change it may be gone.
+ */
+static int plan_is_current(const m3g_object *root)
+{
+    const m3g_anim_plan_entry *p = root->anim_plan;
+    int i, n = root->anim_plan_count;
+    if (n == 0)
+        return 0;
+    for (i = 0; i < n; i++)
+        if (p[i].obj->generation != p[i].generation)
+            return 0;
+    return 1;
+}
+
+m3g_status m3g_animate_object(m3g_object *obj, int32_t world_time, int32_t *validity)
+{
+    const m3g_anim_plan_entry *p;
+    int i, n;
+
+    /* Gathered once, then reused until the structure changes: a call on an
+     * unchanged scene allocates nothing and follows no reference. */
+    if (!plan_is_current(obj)) {
+        m3g_status st = plan_gather(obj);
+        if (st != M3G_OK)
+            return st;
+    }
+    p = obj->anim_plan;
+    n = obj->anim_plan_count;
+    for (i = 0; i < n; i++) {
+        m3g_object *o = p[i].obj;
+        if (o->track_count) {
+            m3g_status st = apply_tracks(o, world_time, validity);
+            if (st != M3G_OK)
+                return st;
+        }
+    }
+    return M3G_OK;
 }
 
 m3g_status m3g_object_animate(m3g_object *obj, int32_t world_time, int32_t *validity)

@@ -193,8 +193,7 @@ TEST_F(DeepGraphTest, AnimateReportsNoMemoryWhenItsWalkCannotGrow) {
     m3g_group *deepest = build_chain(top, 100); /* deeper than any inline walk buffer */
     Ref<m3g_animation_controller> c = make_controller();
     hold(M3G_OBJECT(deepest), M3G_TRANSLATION, {4.0f, 0.0f, 0.0f}, c);
-    ASSERT_EQ(m3g_object_animate(M3G_OBJECT(top.get()), 0, nullptr), M3G_OK); /* caches built */
-    m3g_transformable_set_translation(M3G_TRANSFORMABLE(deepest), 0, 0, 0);
+    /* The first call gathers the plan (the walk): it needs memory. */
     fail_allocation_after(0);
     EXPECT_EQ(m3g_object_animate(M3G_OBJECT(top.get()), 0, nullptr), M3G_NO_MEMORY);
     EXPECT_EQ(failed_allocations() > 0, true);
@@ -205,6 +204,32 @@ TEST_F(DeepGraphTest, AnimateReportsNoMemoryWhenItsWalkCannotGrow) {
     EXPECT_EQ(m3g_object_animate(M3G_OBJECT(top.get()), 0, nullptr), M3G_OK);
     ASSERT_EQ(m3g_transformable_get_translation(M3G_TRANSFORMABLE(deepest), tr, 3), M3G_OK);
     EXPECT_EQ(tr[0], 4.0f);
+}
+
+TEST_F(DeepGraphTest, AnimateOnAnUnchangedDeepGraphAllocatesNothing) {
+    Ref<m3g_group> top;
+    ASSERT_EQ(m3g_group_create(top.out()), M3G_OK);
+    m3g_group *deepest = build_chain(top, 100);
+    Ref<m3g_animation_controller> c = make_controller();
+    hold(M3G_OBJECT(deepest), M3G_TRANSLATION, {4.0f, 0.0f, 0.0f}, c);
+    ASSERT_EQ(m3g_object_animate(M3G_OBJECT(top.get()), 0, nullptr), M3G_OK); /* plan gathered */
+    m3g_transformable_set_translation(M3G_TRANSFORMABLE(deepest), 0, 0, 0);
+    long before = failed_allocations();
+    fail_allocation_after(0); /* any allocation now fails */
+    EXPECT_EQ(m3g_object_animate(M3G_OBJECT(top.get()), 0, nullptr), M3G_OK);
+    EXPECT_EQ(failed_allocations(), before); /* none was attempted */
+    stop_failing_allocations();
+    float tr[3] = {9, 9, 9};
+    ASSERT_EQ(m3g_transformable_get_translation(M3G_TRANSFORMABLE(deepest), tr, 3), M3G_OK);
+    EXPECT_EQ(tr[0], 4.0f);
+    /* A change below the root is seen: a new leaf under the deepest joint is animated. */
+    Ref<m3g_group> leaf;
+    ASSERT_EQ(m3g_group_create(leaf.out()), M3G_OK);
+    hold(M3G_OBJECT(leaf.get()), M3G_TRANSLATION, {5.0f, 0.0f, 0.0f}, c);
+    ASSERT_EQ(m3g_group_add_child(deepest, M3G_NODE(leaf.get())), M3G_OK);
+    EXPECT_EQ(m3g_object_animate(M3G_OBJECT(top.get()), 0, nullptr), M3G_OK);
+    ASSERT_EQ(m3g_transformable_get_translation(M3G_TRANSFORMABLE(leaf.get()), tr, 3), M3G_OK);
+    EXPECT_EQ(tr[0], 5.0f);
 }
 
 /* ---- find ------------------------------------------------------------------------ */
