@@ -1,6 +1,6 @@
 /*
  * bench_animate.c - nanoseconds per track sample of m3g_object_animate(world)
- * on the benchmark clip (m3g_bench_clip.h): N = 16, 64, 256, 1024 joints,
+ * on the benchmark clip (m3g_bench_clip.h): N = 16, 64, 256, 1024, 4096 joints,
  * per interpolation kind, per sample-time table.
  *
  * A cell = (joints, kind, table). The clip is built once per (joints, kind);
@@ -18,7 +18,7 @@
 
 #include <math.h>
 
-static const int joint_counts[] = {16, 64, 256, 1024};
+static const int joint_counts[] = {16, 64, 256, 1024, 4096};
 #define JOINT_COUNTS ((int)(sizeof joint_counts / sizeof joint_counts[0]))
 
 typedef struct filters {
@@ -200,11 +200,52 @@ static int sanity(const m3g_bench_clip *clip, int kind)
     return bad;
 }
 
+/* Forward-table figures per kind and N, for the goal lines (0 = not measured). */
 typedef struct headline {
-    double ns_track[M3G_BENCH_KIND_COUNT]; /* largest N measured, forward table */
-    double best[M3G_BENCH_KIND_COUNT];
-    int joints[M3G_BENCH_KIND_COUNT];
+    double ns_track[M3G_BENCH_KIND_COUNT][JOINT_COUNTS];
+    double best[M3G_BENCH_KIND_COUNT][JOINT_COUNTS];
 } headline;
+
+static int joint_index(int n)
+{
+    for (int i = 0; i < JOINT_COUNTS; i++)
+        if (joint_counts[i] == n)
+            return i;
+    return -1;
+}
+
+/* One goal line: our figure (median, best run) next to the goal. */
+static void print_ratio(const char *what, double x, double xbest, double goal)
+{
+    if (x > 0.0)
+        printf("  %-40s %7.2f (best run %.2f)   goal <= %.2f%s\n", what, x, xbest, goal,
+               x <= goal ? "  (met)" : "");
+}
+
+/* The goals of issue 14, as ratios between this project's own cells only. */
+static void print_goals(const headline *h)
+{
+    const int i256 = joint_index(256), i1024 = joint_index(1024);
+    const double lin = h->ns_track[M3G_BENCH_LINEAR][i256],
+                 lin_b = h->best[M3G_BENCH_LINEAR][i256];
+    printf("\ngoals (forward table; linear = LINEAR T/S + SLERP R, the dense clip):\n");
+    print_ratio("linear N=256, ns/track", lin, lin_b, 4.0);
+    if (lin > 0.0) {
+        double l1024 = h->ns_track[M3G_BENCH_LINEAR][i1024];
+        double l1024_b = h->best[M3G_BENCH_LINEAR][i1024];
+        print_ratio("linear N=1024 / N=256, per track", l1024 / lin, l1024_b / lin_b, 1.25);
+        print_ratio("slerp / linear, N=256, per track",
+                    h->ns_track[M3G_BENCH_SLERP][i256] / lin, h->best[M3G_BENCH_SLERP][i256] / lin_b,
+                    2.5);
+        print_ratio("spline / linear, N=256, per track",
+                    h->ns_track[M3G_BENCH_SPLINE][i256] / lin,
+                    h->best[M3G_BENCH_SPLINE][i256] / lin_b, 4.5);
+        print_ratio("squad / linear, N=256, per track",
+                    h->ns_track[M3G_BENCH_SQUAD][i256] / lin, h->best[M3G_BENCH_SQUAD][i256] / lin_b,
+                    4.5);
+    }
+    printf("  random table: no worse than before (see bench/README.md); alloc/call: 0\n");
+}
 
 int main(int argc, char **argv)
 {
@@ -272,10 +313,9 @@ int main(int argc, char **argv)
                        per_track, c.min_ns / clip.track_count, c.ns_call,
                        100.0 * (c.max_ns - c.min_ns) / c.ns_call, c.allocs_per_call);
                 fflush(stdout);
-                if (t == M3G_BENCH_TIMES_FORWARD && n >= h.joints[kind]) {
-                    h.joints[kind] = n;
-                    h.ns_track[kind] = per_track;
-                    h.best[kind] = c.min_ns / clip.track_count;
+                if (t == M3G_BENCH_TIMES_FORWARD) {
+                    h.ns_track[kind][ni] = per_track;
+                    h.best[kind][ni] = c.min_ns / clip.track_count;
                 }
             }
             m3g_bench_clip_destroy(&clip);
@@ -285,17 +325,7 @@ int main(int argc, char **argv)
     printf("\nns/track = median ns per animate() / tracks; best = fastest run; spread = "
            "(slowest - fastest) / median\n(a large spread means the machine was busy: trust best "
            "then); alloc/call = core allocations per animate() call\n");
-    printf("\nreference core ~57-73 ns/track, ozz-animation ~12 ns/track, goal <= 6 ns/track\n");
-    printf("(ratio = our ns/track / theirs: below 1 is faster)\n");
-    for (int kind = 0; kind < M3G_BENCH_KIND_COUNT; kind++) {
-        if (!h.joints[kind])
-            continue;
-        double x = h.ns_track[kind];
-        printf("  %-7s N=%-5d forward: %7.2f ns/track (best run %.2f) = %.2f-%.2f x reference, "
-               "%.2f x ozz, %.2f x goal%s\n",
-               m3g_bench_kind_name(kind), h.joints[kind], x, h.best[kind], x / 73.0, x / 57.0,
-               x / 12.0, x / 6.0, x <= 6.0 ? "  (goal met)" : "");
-    }
+    print_goals(&h);
     if (mismatches)
         printf("\nsanity: %d animated values differ from their key values  <-- CHECK THE CORE\n",
                mismatches);

@@ -102,9 +102,16 @@ struct m3g_animation_controller {
     int cache_valid;
     int32_t cached_world_time;
     int32_t cached_sequence_time;
-    /* At cached_world_time the sequence time advances exactly with the world
-     * time (see world_validity in animate.c): the same for every track. */
-    int cached_exact;
+    /* How the validity is worked out at cached_world_time, the same for every
+     * track (MAPPING_*, see world_validity in animate.c). */
+    int cached_mapping;
+};
+
+enum {
+    MAPPING_GENERAL = 0, /* evaluate the mapping */
+    MAPPING_STOPPED = 1, /* speed 0: the sequence time never changes */
+    MAPPING_NOT_FINITE = 2, /* speed infinite or NaN */
+    MAPPING_EXACT = 3    /* speed 1, every step exact: advances with world time */
 };
 
 struct m3g_animation_track {

@@ -108,33 +108,40 @@ static int same_sample(const m3g_animation_controller *c, int32_t w, int32_t r,
  */
 #define EXACT_SPAN (1 << 22)
 
-/* The common case, without evaluating the mapping: speed 1, a whole s_ref and
- * times within 2^22 keep every float step exact up to 2^24, so the sequence
- * time advances exactly with the world time (for windows up to 2^22). It
- * depends on the controller and t only, so it is worked out once per
- * controller and world time (cached_exact). */
-static int advances_exactly(const m3g_animation_controller *c, int32_t t)
+/* The mapping's MAPPING_* class at world time t: it depends on the controller
+ * and t only, so it is worked out once per controller and world time. The
+ * common case, MAPPING_EXACT: speed 1, a whole s_ref and times within 2^22
+ * keep every float step exact up to 2^24, so the sequence time advances
+ * exactly with the world time (for windows up to 2^22). */
+static int mapping_class(const m3g_animation_controller *c, int32_t t)
 {
-    return c->speed == 1.0f && fabsf(c->ref_sequence_time) <= EXACT_SPAN &&
-           c->ref_sequence_time == floorf(c->ref_sequence_time) && t >= -EXACT_SPAN &&
-           t <= EXACT_SPAN && c->ref_world_time >= -EXACT_SPAN && c->ref_world_time <= EXACT_SPAN;
+    if (c->speed == 0.0f)
+        return MAPPING_STOPPED;
+    if (!isfinite(c->speed))
+        return MAPPING_NOT_FINITE;
+    if (c->speed == 1.0f && fabsf(c->ref_sequence_time) <= EXACT_SPAN &&
+        c->ref_sequence_time == floorf(c->ref_sequence_time) && t >= -EXACT_SPAN &&
+        t <= EXACT_SPAN && c->ref_world_time >= -EXACT_SPAN && c->ref_world_time <= EXACT_SPAN)
+        return MAPPING_EXACT;
+    return MAPPING_GENERAL;
 }
 
 static int32_t world_validity(const m3g_animation_controller *c, int32_t t, int32_t r,
                               int32_t seq_validity)
 {
     const float speed = c->speed;
+    const int mapping = c->cached_mapping; /* mapping_class(c, t) */
     const int64_t limit = (int64_t)INT32_MAX - t + 1; /* covers t .. INT32_MAX */
     double x, edge, d;
     int64_t v, lo, hi;
 
-    if (speed == 0.0f)
+    if (mapping == MAPPING_STOPPED)
         return M3G_VALIDITY_INFINITE;
-    if (!isfinite(speed))
+    if (mapping == MAPPING_NOT_FINITE)
         return 1;
     if (speed > 0.0f && seq_validity == M3G_VALIDITY_INFINITE)
         return M3G_VALIDITY_INFINITE;
-    if (seq_validity <= EXACT_SPAN && c->cached_exact) /* advances_exactly(c, t) */
+    if (mapping == MAPPING_EXACT && seq_validity <= EXACT_SPAN)
         return seq_validity;
     /* The unrounded position where the rounding leaves the window. */
     x = m3g_controller_position(c, t);
@@ -191,7 +198,7 @@ static m3g_status contribute(m3g_animation_track *track, int32_t t, float *acc, 
         m3g_animation_controller *mc = track->controller;
         mc->cached_sequence_time = sequence_time(c, t);
         mc->cached_world_time = t;
-        mc->cached_exact = advances_exactly(c, t);
+        mc->cached_mapping = mapping_class(c, t);
         mc->cache_valid = 1;
     }
     seq_time = c->cached_sequence_time;
