@@ -232,6 +232,36 @@ TEST_F(DeepGraphTest, AnimateOnAnUnchangedDeepGraphAllocatesNothing) {
     EXPECT_EQ(tr[0], 5.0f);
 }
 
+TEST_F(DeepGraphTest, AnimateSeesEveryChangeBetweenTwoCalls) {
+    Ref<m3g_group> top;
+    ASSERT_EQ(m3g_group_create(top.out()), M3G_OK);
+    m3g_group *middle = build_chain(top, 30);
+    m3g_group *deepest = build_chain(middle, 30);
+    Ref<m3g_animation_controller> c = make_controller();
+    hold(M3G_OBJECT(deepest), M3G_TRANSLATION, {4.0f, 0.0f, 0.0f}, c);
+    hold(M3G_OBJECT(middle), M3G_TRANSLATION, {2.0f, 0.0f, 0.0f}, c);
+    ASSERT_EQ(m3g_object_animate(M3G_OBJECT(top.get()), 0, nullptr), M3G_OK);
+    float tr[3] = {9, 9, 9};
+    ASSERT_EQ(m3g_transformable_get_translation(M3G_TRANSFORMABLE(middle), tr, 3), M3G_OK);
+    EXPECT_EQ(tr[0], 2.0f);
+
+    /* A track removed: the property keeps the value it has. */
+    m3g_animation_track *t = nullptr;
+    ASSERT_EQ(m3g_object_get_animation_track(M3G_OBJECT(middle), 0, &t), M3G_OK);
+    m3g_object_remove_animation_track(M3G_OBJECT(middle), t);
+    m3g_transformable_set_translation(M3G_TRANSFORMABLE(middle), 7, 0, 0);
+    ASSERT_EQ(m3g_object_animate(M3G_OBJECT(top.get()), 0, nullptr), M3G_OK);
+    ASSERT_EQ(m3g_transformable_get_translation(M3G_TRANSFORMABLE(middle), tr, 3), M3G_OK);
+    EXPECT_EQ(tr[0], 7.0f);
+
+    /* The lower half cut off and destroyed (the plan listed it): the next
+     * call must not visit it (ASan checks the freed nodes are not read). */
+    m3g_node *below = nullptr;
+    ASSERT_EQ(m3g_group_get_child(middle, 0, &below), M3G_OK);
+    ASSERT_EQ(m3g_group_remove_child(middle, below), M3G_OK);
+    EXPECT_EQ(m3g_object_animate(M3G_OBJECT(top.get()), 0, nullptr), M3G_OK);
+}
+
 /* ---- find ------------------------------------------------------------------------ */
 
 TEST_F(DeepGraphTest, FindReturnsTheDeepestUserId) {
