@@ -108,7 +108,7 @@ typedef struct m3g_mesh_vertices {
  * and normals (spec 6.2), a MorphingMesh morphs every array its targets have
  * and the default color (spec 6.1). The buffers are kept by the mesh and
  * reused: no allocation once they have been sized for the vertex count.
- * Errors: M3G_NULL_POINTER (m or out NULL); M3G_INVALID_OPERATION
+ * Errors: M3G_NULL_POINTER (out NULL); M3G_INVALID_OPERATION
  * (SkinnedMesh: positions or normals asked for while addTransform covered
  * vertices past the vertex buffer's vertex count; MorphingMesh: a target
  * has an array the base lacks, some targets have an array and some do not,

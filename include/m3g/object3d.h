@@ -80,7 +80,7 @@ M3G_API m3g_status m3g_object_get_animation_track_ex(const m3g_object *obj, int 
  * world units during which the animated values stay valid: animate(t + d)
  * gives the same values for every d in [0, *validity) (a conservative
  * figure, at least 1; M3G_VALIDITY_INFINITE: they never change).
- * Errors: M3G_NULL_POINTER (obj NULL); M3G_INVALID_OPERATION (an invalid
+ * Errors: M3G_INVALID_OPERATION (an invalid
  * KeyframeSequence was reached; values already written stay written);
  * M3G_NO_MEMORY (the first sample of a sequence after a change could not
  * build its caches, or the walk's stack could not grow: the graph is walked

@@ -94,7 +94,7 @@ M3G_API m3g_status m3g_vertex_array_get_shorts_ex(const m3g_vertex_array *va, in
  * 2-component array and w = 1 when `w` is non-zero else 0, is replaced by
  * t * (x, y, z, w) in out[4i .. 4i+3]. Raw integer components are used (no
  * scale or bias). Values of `out` past 4 * vertex count are untouched.
- * Errors: M3G_NULL_POINTER (t, in or out NULL); M3G_INVALID_VALUE (in has 4
+ * Errors: M3G_NULL_POINTER (in or out NULL); M3G_INVALID_VALUE (in has 4
  * components, or out_count < 4 * vertex count; out unchanged).
  */
 M3G_API m3g_status m3g_transform_transform_vertex_array(const m3g_transform *t,

@@ -370,8 +370,7 @@ m3g_status m3g_object_animate(m3g_object *obj, int32_t world_time, int32_t *vali
 {
     int32_t v = M3G_VALIDITY_INFINITE;
     m3g_status st;
-    if (!obj)
-        return M3G_NULL_POINTER;
+    M3G_ASSERT(obj);
     st = m3g_animate_object(obj, world_time, &v);
     if (validity)
         *validity = v;

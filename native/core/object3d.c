@@ -302,8 +302,7 @@ m3g_status m3g_object_duplicate(m3g_object *obj, m3g_object **out)
     if (!out)
         return M3G_NULL_POINTER;
     *out = NULL;
-    if (!obj)
-        return M3G_NULL_POINTER;
+    M3G_ASSERT(obj);
     st = copy_one(obj, &top);
     if (st != M3G_OK)
         return st;

@@ -385,8 +385,7 @@ m3g_status m3g_mesh_get_vertices(m3g_mesh *m, unsigned what, m3g_mesh_vertices *
     if (!out)
         return M3G_NULL_POINTER;
     memset(out, 0, sizeof *out);
-    if (!m)
-        return M3G_NULL_POINTER;
+    M3G_ASSERT(m);
     out->vertex_count = m->vertex_buffer->vertex_count;
     default_color(m->vertex_buffer, out->default_color);
     st = m3g_mesh_class_of(m)->vertices(m, what, out);

@@ -200,7 +200,8 @@ m3g_status m3g_transform_transform_vertex_array(const m3g_transform *t,
 {
     int i, n, comps;
     float wv = w ? 1.0f : 0.0f;
-    if (!t || !in || !out)
+    M3G_ASSERT(t);
+    if (!in || !out)
         return M3G_NULL_POINTER;
     n = in->vertex_count;
     comps = in->component_count;

@@ -411,7 +411,11 @@ TEST_F(MeshTest, VerticesOnlyWhatWasAskedAndAbsentArraysNull) {
     EXPECT_EQ(live_blocks(), sized);
     EXPECT_EQ(v.positions, first);
     EXPECT_EQ(m3g_mesh_get_vertices(m, M3G_MESH_POSITIONS, nullptr), M3G_NULL_POINTER);
-    EXPECT_EQ(m3g_mesh_get_vertices(nullptr, M3G_MESH_POSITIONS, &v), M3G_NULL_POINTER);
+#ifndef NDEBUG
+    // The receiver rule (m3g_types.h): a NULL receiver is a caller's bug,
+    // caught by M3G_ASSERT in debug builds, not a status.
+    EXPECT_DEATH(m3g_mesh_get_vertices(nullptr, M3G_MESH_POSITIONS, &v), "");
+#endif
 }
 
 TEST_F(MeshTest, VerticesFollowArrayChanges) {

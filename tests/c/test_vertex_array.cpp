@@ -229,7 +229,10 @@ TEST_F(VertexArrayTest, TransformRawValuesAndErrors) {
     EXPECT_EQ(big[0], 9.0f); // untouched on error
     EXPECT_EQ(m3g_transform_transform_vertex_array(&id, nullptr, big, 8, 1), M3G_NULL_POINTER);
     EXPECT_EQ(m3g_transform_transform_vertex_array(&id, va, nullptr, 8, 1), M3G_NULL_POINTER);
-    EXPECT_EQ(m3g_transform_transform_vertex_array(nullptr, va, big, 8, 1), M3G_NULL_POINTER);
+#ifndef NDEBUG
+    // The receiver rule (m3g_types.h): caught by M3G_ASSERT in debug builds.
+    EXPECT_DEATH(m3g_transform_transform_vertex_array(nullptr, va, big, 8, 1), "");
+#endif
 }
 
 } // namespace
