@@ -99,15 +99,15 @@ typedef struct resource_resolver {
     jclass loader_cls;  /* local reference */
     jmethodID read;     /* static byte[] readResource(Hashtable, String) */
     jobject opener;     /* the Hashtable that opens names (local reference), may be NULL */
-    char *folder;       /* "/res/" (malloc'ed, may be "") */
+    char *folder;       /* "/res/" (m3gjni_malloc'ed, may be "") */
     char thrown[512];   /* the first exception's text, or "" */
 } resource_resolver;
 
-static void release_malloc(void *ctx, const uint8_t *data, size_t size)
+static void release_copy(void *ctx, const uint8_t *data, size_t size)
 {
     (void)ctx;
     (void)size;
-    free((void *)data);
+    m3gjni_free((void *)data);
 }
 
 /* Clears the pending exception, keeping its toString() (once) in rr->thrown. */
@@ -159,7 +159,7 @@ static m3g_status resolve_resource(void *ctx, const char *uri, m3g_loader_blob *
     resource_resolver *rr = (resource_resolver *)ctx;
     JNIEnv *env = rr->env;
     size_t flen = strlen(rr->folder), ulen = strlen(uri);
-    char *path = (char *)malloc(flen + ulen + 1);
+    char *path = (char *)m3gjni_malloc(flen + ulen + 1);
     jstring jpath;
     jbyteArray arr;
     jsize len;
@@ -172,7 +172,7 @@ static m3g_status resolve_resource(void *ctx, const char *uri, m3g_loader_blob *
     jpath = (*env)->NewStringUTF(env, path);
     if (jpath == NULL) {
         (*env)->ExceptionClear(env);
-        free(path);
+        m3gjni_free(path);
         return M3G_NO_MEMORY;
     }
     arr = (jbyteArray)(*env)->CallStaticObjectMethod(env, rr->loader_cls, rr->read, rr->opener,
@@ -183,15 +183,15 @@ static m3g_status resolve_resource(void *ctx, const char *uri, m3g_loader_blob *
             (*env)->DeleteLocalRef(env, arr);
         }
         take_exception(rr, path);
-        free(path);
+        m3gjni_free(path);
         return M3G_IO;
     }
-    free(path);
+    m3gjni_free(path);
     if (arr == NULL) {
         return M3G_IO; /* no such resource */
     }
     len = (*env)->GetArrayLength(env, arr);
-    copy = (uint8_t *)malloc(len > 0 ? (size_t)len : 1);
+    copy = (uint8_t *)m3gjni_malloc(len > 0 ? (size_t)len : 1);
     if (copy == NULL) {
         (*env)->DeleteLocalRef(env, arr);
         return M3G_NO_MEMORY;
@@ -200,7 +200,7 @@ static m3g_status resolve_resource(void *ctx, const char *uri, m3g_loader_blob *
     (*env)->DeleteLocalRef(env, arr);
     out->data = copy;
     out->size = (size_t)len;
-    out->release = release_malloc;
+    out->release = release_copy;
     out->release_ctx = NULL;
     return M3G_OK;
 }
@@ -269,7 +269,7 @@ JNIEXPORT jobjectArray JNICALL M3GJNI_FN(loaderLoadBytes)(JNIEnv *env, jclass cl
         if (f == NULL) {
             return NULL; /* OutOfMemoryError pending */
         }
-        rr.folder = (char *)malloc(strlen(f) + 1);
+        rr.folder = (char *)m3gjni_malloc(strlen(f) + 1);
         if (rr.folder != NULL) {
             memcpy(rr.folder, f, strlen(f) + 1);
         }
@@ -287,16 +287,16 @@ JNIEXPORT jobjectArray JNICALL M3GJNI_FN(loaderLoadBytes)(JNIEnv *env, jclass cl
             if (rr.loader_cls != NULL) {
                 (*env)->DeleteLocalRef(env, rr.loader_cls);
             }
-            free(rr.folder);
+            m3gjni_free(rr.folder);
             return NULL; /* NoClassDefFoundError / NoSuchMethodError pending */
         }
     }
-    bytes = (jbyte *)malloc((size_t)(len - offset));
+    bytes = (jbyte *)m3gjni_malloc((size_t)(len - offset));
     if (bytes == NULL) {
         if (rr.loader_cls != NULL) {
             (*env)->DeleteLocalRef(env, rr.loader_cls);
         }
-        free(rr.folder);
+        m3gjni_free(rr.folder);
         m3gjni_throw_oom(env, where);
         return NULL;
     }
@@ -321,7 +321,7 @@ JNIEXPORT jobjectArray JNICALL M3GJNI_FN(loaderLoadBytes)(JNIEnv *env, jclass cl
         st = m3g_loader_load((const uint8_t *)bytes, (size_t)(len - offset), &opts, &roots,
                              &count, error, sizeof error);
     }
-    free(bytes);
+    m3gjni_free(bytes);
     if (st != M3G_OK && rr.thrown[0]) {
         size_t n = strlen(error);
         snprintf(error + n, sizeof error - n, "%s%s", n ? "; " : "", rr.thrown);
@@ -329,6 +329,6 @@ JNIEXPORT jobjectArray JNICALL M3GJNI_FN(loaderLoadBytes)(JNIEnv *env, jclass cl
     if (rr.loader_cls != NULL) {
         (*env)->DeleteLocalRef(env, rr.loader_cls);
     }
-    free(rr.folder);
+    m3gjni_free(rr.folder);
     return finish(env, st, roots, count, error, where);
 }
