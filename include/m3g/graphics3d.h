@@ -48,6 +48,7 @@
 
 #include "m3g_types.h"
 #include "transform.h"
+#include "m3g_reasons.h"
 
 #ifdef __cplusplus
 extern "C" {
@@ -139,6 +140,12 @@ M3G_API m3g_backend m3g_graphics3d_get_backend(const m3g_graphics3d *g);
  */
 M3G_API m3g_status m3g_graphics3d_bind_image(m3g_graphics3d *g, m3g_image2d *image,
                                              int depth_buffer, int hints);
+/* The same, also giving the reason (m3g_reasons.h; why may be NULL):
+ * TARGET_NULL, TARGET_BOUND, TARGET_NOT_IMAGE, TARGET_HINTS,
+ * TARGET_IMMUTABLE, TARGET_FORMAT, TARGET_TOO_LARGE, checked in that order;
+ * a failure to bind the backend gives its status's plain reason. */
+M3G_API m3g_status m3g_graphics3d_bind_image_ex(m3g_graphics3d *g, m3g_image2d *image,
+                                                int depth_buffer, int hints, m3g_reason *why);
 /* The memory layout of a pixel target. */
 typedef enum m3g_pixel_format {
     /* uint32_t 0xAARRGGBB in host byte order (Java's int[]) */

@@ -152,7 +152,17 @@ extern "C" {
     X(M3G_REASON_TEXTURE_LEVEL_FILTER, M3G_INVALID_VALUE,                                       \
       "levelFilter is not FILTER_BASE_LEVEL, FILTER_LINEAR or FILTER_NEAREST")                  \
     X(M3G_REASON_TEXTURE_IMAGE_FILTER, M3G_INVALID_VALUE,                                       \
-      "imageFilter is neither FILTER_LINEAR nor FILTER_NEAREST")
+      "imageFilter is neither FILTER_LINEAR nor FILTER_NEAREST")                                \
+    /* Graphics3D.bindTarget(Image2D) */                                                        \
+    X(M3G_REASON_TARGET_NULL, M3G_NULL_POINTER, "target is null")                               \
+    X(M3G_REASON_TARGET_BOUND, M3G_INVALID_OPERATION, "a target is already bound")              \
+    X(M3G_REASON_TARGET_NOT_IMAGE, M3G_INVALID_VALUE, "the target is not an Image2D")           \
+    X(M3G_REASON_TARGET_HINTS, M3G_INVALID_VALUE,                                               \
+      "hints has bits other than ANTIALIAS, DITHER, TRUE_COLOR and OVERWRITE")                  \
+    X(M3G_REASON_TARGET_IMMUTABLE, M3G_INVALID_VALUE, "the target Image2D is immutable")        \
+    X(M3G_REASON_TARGET_FORMAT, M3G_INVALID_VALUE, "the target Image2D is not RGB or RGBA")     \
+    X(M3G_REASON_TARGET_TOO_LARGE, M3G_INVALID_VALUE,                                           \
+      "the target Image2D is larger than the maximum viewport")
 
 #define M3G_REASON_ENUM_ROW_(name, status, message) name,
 typedef enum m3g_reason { M3G_REASONS(M3G_REASON_ENUM_ROW_) M3G_REASON_COUNT } m3g_reason;

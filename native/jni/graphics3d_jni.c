@@ -187,37 +187,9 @@ JNIEXPORT void JNICALL M3GJNI_FN(graphics3dBindImage)(JNIEnv *env, jclass cls, j
     if (failed(env)) {
         return;
     }
-    m3g_status s = m3g_graphics3d_bind_image(c->g, img, depth ? 1 : 0, hints);
-    switch (s) {
-    case M3G_OK:
-        return;
-    case M3G_NULL_POINTER:
-        m3gjni_check(env, s, where, "target is null");
-        return;
-    case M3G_INVALID_OPERATION:
-        m3gjni_check(env, s, where, "a target is already bound");
-        return;
-    case M3G_INVALID_VALUE:
-        if ((hints & ~G3DJNI_HINT_BITS) != 0) {
-            m3gjni_check(env, s, where,
-                         "hints 0x%x: only ANTIALIAS, DITHER, TRUE_COLOR and OVERWRITE",
-                         (unsigned)hints);
-        } else if (!m3g_image2d_is_mutable(img)) {
-            m3gjni_check(env, s, where, "the Image2D is immutable");
-        } else if (m3g_image2d_get_format(img) != M3G_RGB &&
-                   m3g_image2d_get_format(img) != M3G_RGBA) {
-            m3gjni_check(env, s, where, "the Image2D format %d is not RGB (99) or RGBA (100)",
-                         m3g_image2d_get_format(img));
-        } else {
-            m3gjni_check(env, s, where, "a %dx%d Image2D: larger than the maximum viewport %d",
-                         m3g_image2d_get_width(img), m3g_image2d_get_height(img),
-                         M3G_MAX_VIEWPORT_DIMENSION);
-        }
-        return;
-    default:
-        m3gjni_check(env, s, where, NULL);
-        return;
-    }
+    m3g_reason why;
+    m3g_status s = m3g_graphics3d_bind_image_ex(c->g, img, depth ? 1 : 0, hints, &why);
+    m3gjni_check_why(env, s, why, where);
 }
 
 /* The order of PixelTarget.geometry(). */

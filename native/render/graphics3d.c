@@ -373,14 +373,28 @@ static m3g_status bind(m3g_graphics3d *g, int depth_buffer, int hints)
 m3g_status m3g_graphics3d_bind_image(m3g_graphics3d *g, m3g_image2d *image, int depth_buffer,
                                      int hints)
 {
+    return m3g_graphics3d_bind_image_ex(g, image, depth_buffer, hints, NULL);
+}
+
+m3g_status m3g_graphics3d_bind_image_ex(m3g_graphics3d *g, m3g_image2d *image, int depth_buffer,
+                                        int hints, m3g_reason *why)
+{
+    m3g_status st;
+    m3g_why_clear(why);
     if (!image)
-        return M3G_NULL_POINTER;
+        return m3g_fail(why, M3G_REASON_TARGET_NULL);
     if (g->target_kind != M3G_TARGET_NONE)
-        return M3G_INVALID_OPERATION;
-    if (!m3g_as_image2d((m3g_object *)image) || (hints & ~M3G_HINT_MASK) || !image->is_mutable ||
-        (image->format != M3G_RGB && image->format != M3G_RGBA) ||
-        image->width > M3G_MAX_VIEWPORT_DIMENSION || image->height > M3G_MAX_VIEWPORT_DIMENSION)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_TARGET_BOUND);
+    if (!m3g_as_image2d((m3g_object *)image))
+        return m3g_fail(why, M3G_REASON_TARGET_NOT_IMAGE);
+    if (hints & ~M3G_HINT_MASK)
+        return m3g_fail(why, M3G_REASON_TARGET_HINTS);
+    if (!image->is_mutable)
+        return m3g_fail(why, M3G_REASON_TARGET_IMMUTABLE);
+    if (image->format != M3G_RGB && image->format != M3G_RGBA)
+        return m3g_fail(why, M3G_REASON_TARGET_FORMAT);
+    if (image->width > M3G_MAX_VIEWPORT_DIMENSION || image->height > M3G_MAX_VIEWPORT_DIMENSION)
+        return m3g_fail(why, M3G_REASON_TARGET_TOO_LARGE);
     g->target_kind = M3G_TARGET_IMAGE;
     g->target_image = (m3g_image2d *)m3g_object_ref((m3g_object *)image);
     g->target_width = image->width;
@@ -388,7 +402,8 @@ m3g_status m3g_graphics3d_bind_image(m3g_graphics3d *g, m3g_image2d *image, int 
     g->clip_x = g->clip_y = 0;
     g->clip_width = image->width;
     g->clip_height = image->height;
-    return bind(g, depth_buffer, hints);
+    st = bind(g, depth_buffer, hints);
+    return st == M3G_OK ? M3G_OK : m3g_fail_status(why, st);
 }
 
 /* lo <= v <= hi */

@@ -235,10 +235,38 @@ TEST_P(Graphics3DTest, BindErrors) {
     EXPECT_EQ(m3g_graphics3d_bind_image(g, lum, 1, 0), M3G_INVALID_VALUE);
     EXPECT_EQ(m3g_graphics3d_bind_image(g, (m3g_image2d *)make_group().obj(), 1, 0),
               M3G_INVALID_VALUE);
+    /* each refusal's reason (m3g_reasons.h), in the documented order */
+    {
+        Ref<m3g_image2d> big;
+        Ref<m3g_group> not_image = make_group();
+        ASSERT_EQ(m3g_image2d_create(M3G_RGB, M3G_MAX_VIEWPORT_DIMENSION + 1, 1, big.out()), M3G_OK);
+        struct {
+            m3g_image2d *image;
+            int hints;
+            m3g_status status;
+            m3g_reason reason;
+        } cases[] = {
+            {nullptr, 0, M3G_NULL_POINTER, M3G_REASON_TARGET_NULL},
+            {(m3g_image2d *)not_image.obj(), 0, M3G_INVALID_VALUE, M3G_REASON_TARGET_NOT_IMAGE},
+            {immutable, 0x1000, M3G_INVALID_VALUE, M3G_REASON_TARGET_HINTS},
+            {immutable, 0, M3G_INVALID_VALUE, M3G_REASON_TARGET_IMMUTABLE},
+            {lum, 0, M3G_INVALID_VALUE, M3G_REASON_TARGET_FORMAT},
+            {big, 0, M3G_INVALID_VALUE, M3G_REASON_TARGET_TOO_LARGE},
+        };
+        for (auto &c : cases) {
+            m3g_reason why = M3G_REASON_NONE;
+            EXPECT_EQ(m3g_graphics3d_bind_image_ex(g, c.image, 1, c.hints, &why), c.status);
+            EXPECT_EQ(why, c.reason);
+            EXPECT_EQ(m3g_reason_status(why), c.status);
+        }
+    }
 
     ASSERT_EQ(m3g_graphics3d_bind_image(g, ok, 1, 0), M3G_OK);
     EXPECT_EQ(m3g_graphics3d_get_target_image(g), ok.get());
     EXPECT_EQ(m3g_graphics3d_bind_image(g, ok, 1, 0), M3G_INVALID_OPERATION); /* already bound */
+    m3g_reason why = M3G_REASON_NONE;
+    EXPECT_EQ(m3g_graphics3d_bind_image_ex(g, ok, 1, 0, &why), M3G_INVALID_OPERATION);
+    EXPECT_EQ(why, M3G_REASON_TARGET_BOUND);
     EXPECT_EQ(m3g_graphics3d_bind_pixels(g, pixels.data(), W, H, W, 0, 0, W, H, 1, 0),
               M3G_INVALID_OPERATION);
     release();
