@@ -1,5 +1,13 @@
 cmake_minimum_required(VERSION 3.16)
-project(m3g VERSION 0.1.0 LANGUAGES C CXX)
+# The version is written once, in include/m3g/m3g_version.h.
+file(STRINGS ${CMAKE_CURRENT_LIST_DIR}/include/m3g/m3g_version.h _m3g_version_lines
+     REGEX "^#define M3G_LIB_(VERSION_(MAJOR|MINOR|PATCH)|ABI_VERSION) ")
+foreach(_l ${_m3g_version_lines})
+  string(REGEX MATCH "^#define (M3G_LIB_[A-Z_]+) ([0-9]+)" _m "${_l}")
+  set(${CMAKE_MATCH_1} ${CMAKE_MATCH_2})
+endforeach()
+project(m3g VERSION ${M3G_LIB_VERSION_MAJOR}.${M3G_LIB_VERSION_MINOR}.${M3G_LIB_VERSION_PATCH}
+        LANGUAGES C CXX)
 
 # Options ---------------------------------------------------------------
 option(M3G_BUILD_JNI "Build the JNI library and the jar" ON)
@@ -86,7 +94,7 @@ foreach(t m3g m3g_static)
     set_target_properties(${t} PROPERTIES LINKER_LANGUAGE CXX)
   endif()
 endforeach()
-set_target_properties(m3g PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0)
+set_target_properties(m3g PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${M3G_LIB_ABI_VERSION})
 
 install(TARGETS m3g m3g_static LIBRARY DESTINATION lib ARCHIVE DESTINATION lib)
 install(DIRECTORY include/m3g DESTINATION include)

@@ -49,7 +49,7 @@ endfunction()
 if(UNIX)
   set(_m3g_libm m)
 endif()
-m3g_layer(core SOURCES memory.c object3d.c status.c LIBS ${_m3g_libm})
+m3g_layer(core SOURCES memory.c object3d.c status.c version.c LIBS ${_m3g_libm})
 
 m3g_layer(anim DEPENDS core SOURCES
   animate.c animation_controller.c animation_track.c keyframe_sequence.c)

@@ -9,6 +9,7 @@
 #define M3G_H
 
 #include "m3g_types.h"
+#include "m3g_version.h"
 #include "m3g_reasons.h"
 #include "m3g_memory.h"
 #include "object3d.h"

@@ -44,3 +44,8 @@ if(TARGET m3gjni)
                              PRIVATE M3G_JNI_LIBRARY_FILE="$<TARGET_FILE:m3gjni>")
   add_dependencies(test_backend_loading m3gjni)
 endif()
+
+# test_version compares the run-time version with the one CMake read (the
+# project's and the shared library's soname).
+target_compile_definitions(test_version PRIVATE M3G_PROJECT_VERSION="${PROJECT_VERSION}"
+                           M3G_SONAME_FILE="$<TARGET_SONAME_FILE_NAME:m3g>")
