@@ -199,6 +199,14 @@ typedef struct m3g_pixel_target {
 M3G_API m3g_status m3g_graphics3d_bind_pixel_target(m3g_graphics3d *g,
                                                     const m3g_pixel_target *t,
                                                     int depth_buffer, int hints);
+/* The same, also giving the reason (m3g_reasons.h; why may be NULL):
+ * TARGET_NULL, TARGET_PIXELS_NULL, TARGET_BOUND, TARGET_HINTS, TARGET_SIZE,
+ * TARGET_PIXEL_FORMAT, TARGET_ALPHA, TARGET_CLIP_TOO_LARGE, checked in that
+ * order; a failure to bind the backend gives its status's plain reason. */
+M3G_API m3g_status m3g_graphics3d_bind_pixel_target_ex(m3g_graphics3d *g,
+                                                       const m3g_pixel_target *t,
+                                                       int depth_buffer, int hints,
+                                                       m3g_reason *why);
 /*
  * m3g_graphics3d_bind_pixel_target of ARGB8888 pixels with the rendered
  * alpha written back and the origin at (0, 0). Same errors.
@@ -261,6 +269,15 @@ typedef struct m3g_egl_target {
  */
 M3G_API m3g_status m3g_graphics3d_bind_egl_surface(m3g_graphics3d *g, const m3g_egl_target *t,
                                                    int depth_buffer, int hints);
+/* The same, also giving the reason (m3g_reasons.h; why may be NULL):
+ * TARGET_NULL, TARGET_BOUND, TARGET_NO_EGL, TARGET_EGL_HANDLES, TARGET_HINTS,
+ * TARGET_SIZE, TARGET_CLIP_TOO_LARGE, checked in that order; the surface's
+ * own failures (size, current context, config) give their status's plain
+ * reason. */
+M3G_API m3g_status m3g_graphics3d_bind_egl_surface_ex(m3g_graphics3d *g,
+                                                      const m3g_egl_target *t,
+                                                      int depth_buffer, int hints,
+                                                      m3g_reason *why);
 /* Finishes drawing and writes the pixels back to the target (an EGL
  * surface: flushes only), then unbinds it. Does nothing (M3G_OK) when no target is bound. Errors: M3G_NO_MEMORY
  * (the target is still released). */

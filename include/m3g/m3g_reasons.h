@@ -162,7 +162,21 @@ extern "C" {
     X(M3G_REASON_TARGET_IMMUTABLE, M3G_INVALID_VALUE, "the target Image2D is immutable")        \
     X(M3G_REASON_TARGET_FORMAT, M3G_INVALID_VALUE, "the target Image2D is not RGB or RGBA")     \
     X(M3G_REASON_TARGET_TOO_LARGE, M3G_INVALID_VALUE,                                           \
-      "the target Image2D is larger than the maximum viewport")
+      "the target Image2D is larger than the maximum viewport")                                 \
+    /* Graphics3D.bindTarget(Graphics), and C's pixel and EGL targets */                        \
+    X(M3G_REASON_TARGET_PIXELS_NULL, M3G_NULL_POINTER, "the target's pixels are null")          \
+    X(M3G_REASON_TARGET_SIZE, M3G_INVALID_VALUE,                                                \
+      "the target is smaller than 1x1 pixel or its stride is less than its width")              \
+    X(M3G_REASON_TARGET_PIXEL_FORMAT, M3G_INVALID_VALUE,                                        \
+      "the target's pixel format is neither ARGB8888 nor RGB565")                               \
+    X(M3G_REASON_TARGET_ALPHA, M3G_INVALID_VALUE,                                               \
+      "the target's alpha mode is not RENDERED, OPAQUE or KEEP")                                \
+    X(M3G_REASON_TARGET_CLIP_TOO_LARGE, M3G_INVALID_VALUE,                                      \
+      "the clip rectangle, clipped to the target, is larger than the maximum viewport")         \
+    X(M3G_REASON_TARGET_NO_EGL, M3G_INVALID_OPERATION,                                          \
+      "this Graphics3D's backend cannot draw into an EGL surface")                              \
+    X(M3G_REASON_TARGET_EGL_HANDLES, M3G_INVALID_VALUE,                                         \
+      "the EGL display or surface is null")
 
 #define M3G_REASON_ENUM_ROW_(name, status, message) name,
 typedef enum m3g_reason { M3G_REASONS(M3G_REASON_ENUM_ROW_) M3G_REASON_COUNT } m3g_reason;

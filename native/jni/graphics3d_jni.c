@@ -35,7 +35,6 @@ typedef struct g3djni {
 /* Must match Native.GRAPHICS3D_PROPERTY_COUNT and Graphics3D.getProperties. */
 #define G3DJNI_PROPERTY_COUNT 14
 
-#define G3DJNI_HINT_BITS (M3G_ANTIALIAS | M3G_DITHER | M3G_TRUE_COLOR | M3G_OVERWRITE)
 
 static g3djni *ctx_of(JNIEnv *env, jlong handle, const char *where)
 {
@@ -310,26 +309,16 @@ JNIEXPORT void JNICALL M3GJNI_FN(graphics3dBindPixels)(JNIEnv *env, jclass cls, 
     /* the Graphics' origin relative to the copied rectangle */
     t.origin_x = (int)(geo[GEO_TX] - x0);
     t.origin_y = (int)(geo[GEO_TY] - y0);
-    m3g_status s = failed(env) ? M3G_OK : m3g_graphics3d_bind_pixel_target(c->g, &t,
-                                                                           depth ? 1 : 0, hints);
+    m3g_reason why = M3G_REASON_NONE;
+    m3g_status s = failed(env) ? M3G_OK
+                               : m3g_graphics3d_bind_pixel_target_ex(c->g, &t, depth ? 1 : 0,
+                                                                     hints, &why);
     c->array = NULL;
     if (failed(env) || s != M3G_OK) {
         m3gjni_free(buf);
         c->pixels = NULL;
-        if (s == M3G_INVALID_OPERATION) {
-            m3gjni_check(env, s, where, "a target is already bound");
-        } else if (s == M3G_INVALID_VALUE && (hints & ~G3DJNI_HINT_BITS) != 0) {
-            m3gjni_check(env, s, where,
-                         "hints 0x%x: only ANTIALIAS, DITHER, TRUE_COLOR and OVERWRITE",
-                         (unsigned)hints);
-        } else if (s == M3G_INVALID_VALUE) {
-            m3gjni_check(env, s, where,
-                         "a %dx%d clip, or alpha mode %d: the clip must be at most the maximum "
-                         "viewport %d, the alpha mode 0, 1 or 2",
-                         (int)c->width, (int)c->height, (int)geo[GEO_ALPHA],
-                         M3G_MAX_VIEWPORT_DIMENSION);
-        } else if (s != M3G_OK) {
-            m3gjni_check(env, s, where, NULL);
+        if (s != M3G_OK) {
+            m3gjni_check_why(env, s, why, where);
         }
         return;
     }

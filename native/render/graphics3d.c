@@ -414,8 +414,9 @@ static int64_t clamp64(int64_t v, int64_t lo, int64_t hi)
 
 /* The clip rectangle (x, y, w, h), clipped to a width x height target,
  * into g (64-bit: no overflow); an empty one keeps its clamped corner and
- * has no size. M3G_INVALID_VALUE when it is larger than a viewport can be. */
-static m3g_status set_clip(m3g_graphics3d *g, int width, int height, int x, int y, int w, int h)
+ * has no size. TARGET_CLIP_TOO_LARGE when it is larger than a viewport can be. */
+static m3g_status set_clip(m3g_graphics3d *g, int width, int height, int x, int y, int w, int h,
+                           m3g_reason *why)
 {
     int64_t x0 = clamp64(x, 0, width), y0 = clamp64(y, 0, height);
     int64_t x1 = clamp64((int64_t)x + (w > 0 ? w : 0), x0, width);
@@ -423,7 +424,7 @@ static m3g_status set_clip(m3g_graphics3d *g, int width, int height, int x, int 
     if (x1 == x0 || y1 == y0)
         x1 = x0, y1 = y0;
     if (x1 - x0 > M3G_MAX_VIEWPORT_DIMENSION || y1 - y0 > M3G_MAX_VIEWPORT_DIMENSION)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_TARGET_CLIP_TOO_LARGE);
     g->clip_x = (int)x0;
     g->clip_y = (int)y0;
     g->clip_width = (int)(x1 - x0);
@@ -434,18 +435,33 @@ static m3g_status set_clip(m3g_graphics3d *g, int width, int height, int x, int 
 m3g_status m3g_graphics3d_bind_pixel_target(m3g_graphics3d *g, const m3g_pixel_target *t,
                                             int depth_buffer, int hints)
 {
-    if (!t || !t->pixels)
-        return M3G_NULL_POINTER;
+    return m3g_graphics3d_bind_pixel_target_ex(g, t, depth_buffer, hints, NULL);
+}
+
+m3g_status m3g_graphics3d_bind_pixel_target_ex(m3g_graphics3d *g, const m3g_pixel_target *t,
+                                               int depth_buffer, int hints, m3g_reason *why)
+{
+    m3g_status st;
+    m3g_why_clear(why);
+    if (!t)
+        return m3g_fail(why, M3G_REASON_TARGET_NULL);
+    if (!t->pixels)
+        return m3g_fail(why, M3G_REASON_TARGET_PIXELS_NULL);
     if (g->target_kind != M3G_TARGET_NONE)
-        return M3G_INVALID_OPERATION;
-    if (t->width < 1 || t->height < 1 || t->stride < t->width || (hints & ~M3G_HINT_MASK) ||
-        (t->format != M3G_PIXELS_ARGB8888 && t->format != M3G_PIXELS_RGB565) ||
-        (t->alpha != M3G_ALPHA_RENDERED && t->alpha != M3G_ALPHA_OPAQUE &&
-         t->alpha != M3G_ALPHA_KEEP))
-        return M3G_INVALID_VALUE;
-    if (set_clip(g, t->width, t->height, t->clip_x, t->clip_y, t->clip_width,
-                 t->clip_height) != M3G_OK)
-        return M3G_INVALID_VALUE;
+        return m3g_fail(why, M3G_REASON_TARGET_BOUND);
+    if (hints & ~M3G_HINT_MASK)
+        return m3g_fail(why, M3G_REASON_TARGET_HINTS);
+    if (t->width < 1 || t->height < 1 || t->stride < t->width)
+        return m3g_fail(why, M3G_REASON_TARGET_SIZE);
+    if (t->format != M3G_PIXELS_ARGB8888 && t->format != M3G_PIXELS_RGB565)
+        return m3g_fail(why, M3G_REASON_TARGET_PIXEL_FORMAT);
+    if (t->alpha != M3G_ALPHA_RENDERED && t->alpha != M3G_ALPHA_OPAQUE &&
+        t->alpha != M3G_ALPHA_KEEP)
+        return m3g_fail(why, M3G_REASON_TARGET_ALPHA);
+    st = set_clip(g, t->width, t->height, t->clip_x, t->clip_y, t->clip_width, t->clip_height,
+                  why);
+    if (st != M3G_OK)
+        return st;
     g->target_kind = M3G_TARGET_PIXELS;
     g->target_pixels = t->pixels;
     g->target_format = t->format;
@@ -455,26 +471,40 @@ m3g_status m3g_graphics3d_bind_pixel_target(m3g_graphics3d *g, const m3g_pixel_t
     g->target_stride = t->stride;
     g->origin_x = t->origin_x;
     g->origin_y = t->origin_y;
-    return bind(g, depth_buffer, hints);
+    st = bind(g, depth_buffer, hints);
+    return st == M3G_OK ? M3G_OK : m3g_fail_status(why, st);
 }
 
 m3g_status m3g_graphics3d_bind_egl_surface(m3g_graphics3d *g, const m3g_egl_target *t,
                                            int depth_buffer, int hints)
 {
+    return m3g_graphics3d_bind_egl_surface_ex(g, t, depth_buffer, hints, NULL);
+}
+
+m3g_status m3g_graphics3d_bind_egl_surface_ex(m3g_graphics3d *g, const m3g_egl_target *t,
+                                              int depth_buffer, int hints, m3g_reason *why)
+{
     m3g_status st;
+    m3g_why_clear(why);
     if (!t)
-        return M3G_NULL_POINTER;
-    if (g->target_kind != M3G_TARGET_NONE || !g->backend->attach)
-        return M3G_INVALID_OPERATION;
-    if (!t->display || !t->surface || t->width < 1 || t->height < 1 ||
-        (hints & ~M3G_HINT_MASK))
-        return M3G_INVALID_VALUE;
-    if (set_clip(g, t->width, t->height, t->clip_x, t->clip_y, t->clip_width,
-                 t->clip_height) != M3G_OK)
-        return M3G_INVALID_VALUE;
-    st = g->backend->attach(g->backend_state, t);
+        return m3g_fail(why, M3G_REASON_TARGET_NULL);
+    if (g->target_kind != M3G_TARGET_NONE)
+        return m3g_fail(why, M3G_REASON_TARGET_BOUND);
+    if (!g->backend->attach)
+        return m3g_fail(why, M3G_REASON_TARGET_NO_EGL);
+    if (!t->display || !t->surface)
+        return m3g_fail(why, M3G_REASON_TARGET_EGL_HANDLES);
+    if (hints & ~M3G_HINT_MASK)
+        return m3g_fail(why, M3G_REASON_TARGET_HINTS);
+    if (t->width < 1 || t->height < 1)
+        return m3g_fail(why, M3G_REASON_TARGET_SIZE);
+    st = set_clip(g, t->width, t->height, t->clip_x, t->clip_y, t->clip_width, t->clip_height,
+                  why);
     if (st != M3G_OK)
         return st;
+    st = g->backend->attach(g->backend_state, t);
+    if (st != M3G_OK)
+        return m3g_fail_status(why, st);
     g->target_kind = M3G_TARGET_EGL;
     g->egl_own_context = t->context == NULL;
     swap_texture_cache(g); /* an empty cache for the surface's context */
@@ -485,7 +515,8 @@ m3g_status m3g_graphics3d_bind_egl_surface(m3g_graphics3d *g, const m3g_egl_targ
     g->surface_x = g->surface_y = 0;
     g->surface_width = t->width;
     g->surface_height = t->height;
-    return bind(g, depth_buffer, hints);
+    st = bind(g, depth_buffer, hints);
+    return st == M3G_OK ? M3G_OK : m3g_fail_status(why, st);
 }
 
 m3g_status m3g_graphics3d_bind_pixels(m3g_graphics3d *g, uint32_t *pixels, int width, int height,

@@ -380,6 +380,40 @@ TEST_F(EglTargetTest, BadArgumentsAreRefusedAndNothingIsBound) {
     EXPECT_EQ(m3g_graphics3d_clear(g, nullptr), M3G_INVALID_OPERATION);
 }
 
+TEST_F(EglTargetTest, RefusalsGiveTheirReasons) {
+    struct {
+        void (*fault)(m3g_egl_target &);
+        int hints;
+        m3g_status status;
+        m3g_reason reason;
+    } cases[] = {
+        {[](m3g_egl_target &t) { t.display = nullptr; }, 0, M3G_INVALID_VALUE,
+         M3G_REASON_TARGET_EGL_HANDLES},
+        {[](m3g_egl_target &t) { t.surface = nullptr; }, 0, M3G_INVALID_VALUE,
+         M3G_REASON_TARGET_EGL_HANDLES},
+        {[](m3g_egl_target &) {}, 1, M3G_INVALID_VALUE, M3G_REASON_TARGET_HINTS},
+        {[](m3g_egl_target &t) { t.width = 0; }, 0, M3G_INVALID_VALUE, M3G_REASON_TARGET_SIZE},
+        {[](m3g_egl_target &t) { t.height = -1; }, 0, M3G_INVALID_VALUE, M3G_REASON_TARGET_SIZE},
+    };
+    for (auto &c : cases) {
+        m3g_egl_target t = target(true);
+        c.fault(t);
+        m3g_reason why = M3G_REASON_NONE;
+        EXPECT_EQ(m3g_graphics3d_bind_egl_surface_ex(g, &t, 1, c.hints, &why), c.status);
+        EXPECT_EQ(why, c.reason) << m3g_reason_string(why);
+        EXPECT_EQ(m3g_graphics3d_has_target(g), 0);
+    }
+    m3g_reason why = M3G_REASON_NONE;
+    EXPECT_EQ(m3g_graphics3d_bind_egl_surface_ex(g, nullptr, 1, 0, &why), M3G_NULL_POINTER);
+    EXPECT_EQ(why, M3G_REASON_TARGET_NULL);
+    m3g_egl_target t = target(true);
+    ASSERT_EQ(m3g_graphics3d_bind_egl_surface_ex(g, &t, 1, 0, &why), M3G_OK);
+    EXPECT_EQ(why, M3G_REASON_NONE);
+    EXPECT_EQ(m3g_graphics3d_bind_egl_surface_ex(g, &t, 1, 0, &why), M3G_INVALID_OPERATION);
+    EXPECT_EQ(why, M3G_REASON_TARGET_BOUND);
+    EXPECT_EQ(m3g_graphics3d_release_target(g), M3G_OK);
+}
+
 TEST_F(EglTargetTest, SecondBindIsRefusedAndTheFirstStaysBound) {
     m3g_egl_target t = target(true);
     ASSERT_EQ(m3g_graphics3d_bind_egl_surface(g, &t, 1, M3G_DITHER), M3G_OK);
@@ -440,6 +474,9 @@ TEST_F(EglTargetOnOsmesaTest, BindIsAnInvalidOperation) {
     m3g_egl_target t = {&dummy_display, &dummy_surface, nullptr, W, H, 0, 0, W, H, 0, 0};
     EXPECT_EQ(m3g_graphics3d_bind_egl_surface(g, &t, 1, 0), M3G_INVALID_OPERATION);
     EXPECT_EQ(m3g_graphics3d_has_target(g), 0);
+    m3g_reason why = M3G_REASON_NONE;
+    EXPECT_EQ(m3g_graphics3d_bind_egl_surface_ex(g, &t, 1, 0, &why), M3G_INVALID_OPERATION);
+    EXPECT_EQ(why, M3G_REASON_TARGET_NO_EGL);
 }
 
 } // namespace

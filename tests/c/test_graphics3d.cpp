@@ -261,6 +261,71 @@ TEST_P(Graphics3DTest, BindErrors) {
         }
     }
 
+    /* the pixel target's refusals, one fault each, in the documented order */
+    {
+        auto target = [&](void *p, m3g_pixel_format f, int a, int w, int h, int stride,
+                          int cw) {
+            m3g_pixel_target t = {};
+            t.pixels = p;
+            t.format = f;
+            t.alpha = (m3g_pixel_alpha)a;
+            t.width = w;
+            t.height = h;
+            t.stride = stride;
+            t.clip_width = cw;
+            t.clip_height = 1;
+            return t;
+        };
+        const int big = M3G_MAX_VIEWPORT_DIMENSION + 1;
+        std::vector<uint32_t> wide((size_t)big);
+        uint32_t *px = pixels.data();
+        struct {
+            m3g_pixel_target t;
+            int hints;
+            m3g_status status;
+            m3g_reason reason;
+        } cases[] = {
+            {target(nullptr, M3G_PIXELS_ARGB8888, 0, W, H, W, W), 0, M3G_NULL_POINTER,
+             M3G_REASON_TARGET_PIXELS_NULL},
+            {target(px, M3G_PIXELS_ARGB8888, 0, W, H, W, W), 1, M3G_INVALID_VALUE,
+             M3G_REASON_TARGET_HINTS}, /* bit 0 is no hint */
+            {target(px, M3G_PIXELS_ARGB8888, 0, 0, H, W, W), 0, M3G_INVALID_VALUE,
+             M3G_REASON_TARGET_SIZE},
+            {target(px, M3G_PIXELS_ARGB8888, 0, W, 0, W, W), 0, M3G_INVALID_VALUE,
+             M3G_REASON_TARGET_SIZE},
+            {target(px, M3G_PIXELS_ARGB8888, 0, W, H, W - 1, W), 0, M3G_INVALID_VALUE,
+             M3G_REASON_TARGET_SIZE},
+            {target(px, (m3g_pixel_format)2, 0, W, H, W, W), 0, M3G_INVALID_VALUE,
+             M3G_REASON_TARGET_PIXEL_FORMAT},
+            {target(px, M3G_PIXELS_ARGB8888, 3, W, H, W, W), 0, M3G_INVALID_VALUE,
+             M3G_REASON_TARGET_ALPHA},
+            {target(px, M3G_PIXELS_ARGB8888, -1, W, H, W, W), 0, M3G_INVALID_VALUE,
+             M3G_REASON_TARGET_ALPHA},
+            /* a clip one pixel wider than a viewport may be, on a target that wide */
+            {target(wide.data(), M3G_PIXELS_ARGB8888, 0, big, 1, big, big), 0,
+             M3G_INVALID_VALUE, M3G_REASON_TARGET_CLIP_TOO_LARGE},
+        };
+        for (auto &c : cases) {
+            m3g_reason why = M3G_REASON_NONE;
+            EXPECT_EQ(m3g_graphics3d_bind_pixel_target_ex(g, &c.t, 1, c.hints, &why), c.status);
+            EXPECT_EQ(why, c.reason) << m3g_reason_string(why);
+            EXPECT_EQ(m3g_reason_status(why), c.status);
+            EXPECT_EQ(m3g_graphics3d_has_target(g), 0);
+        }
+        m3g_reason why = M3G_REASON_NONE;
+        EXPECT_EQ(m3g_graphics3d_bind_pixel_target_ex(g, nullptr, 1, 0, &why), M3G_NULL_POINTER);
+        EXPECT_EQ(why, M3G_REASON_TARGET_NULL);
+        /* the same clip, cut to the target by its width: accepted */
+        m3g_pixel_target fits = target(wide.data(), M3G_PIXELS_ARGB8888, 0,
+                                       M3G_MAX_VIEWPORT_DIMENSION, 1, big, big);
+        EXPECT_EQ(m3g_graphics3d_bind_pixel_target_ex(g, &fits, 1, M3G_OVERWRITE, &why), M3G_OK);
+        EXPECT_EQ(why, M3G_REASON_NONE);
+        EXPECT_EQ(m3g_graphics3d_bind_pixel_target_ex(g, &fits, 1, 0, &why),
+                  M3G_INVALID_OPERATION);
+        EXPECT_EQ(why, M3G_REASON_TARGET_BOUND);
+        release();
+    }
+
     ASSERT_EQ(m3g_graphics3d_bind_image(g, ok, 1, 0), M3G_OK);
     EXPECT_EQ(m3g_graphics3d_get_target_image(g), ok.get());
     EXPECT_EQ(m3g_graphics3d_bind_image(g, ok, 1, 0), M3G_INVALID_OPERATION); /* already bound */

@@ -218,6 +218,29 @@ public class ExceptionsTest {
 
     // ---- messages: "Class.method: " and the core's reason (m3g_reasons.h) -------------------
 
+    @Test
+    public void pixelTargetMessagesAreTheCoresReasons() {
+        // Graphics3D.bindTarget(Graphics): the core says why (m3g_reasons.h's
+        // TARGET_* rows), written out here from the table.
+        final Graphics3D g = Graphics3D.getInstance();
+        g.releaseTarget();
+        final BufferedImage surface = new BufferedImage(8, 8, BufferedImage.TYPE_INT_ARGB);
+        says(expect(IllegalArgumentException.class, () -> g.bindTarget(surface, true, 1)),
+             "Graphics3D.bindTarget: hints has bits other than ANTIALIAS, DITHER, TRUE_COLOR "
+                 + "and OVERWRITE");
+        final BufferedImage wide = new BufferedImage(4097, 1, BufferedImage.TYPE_INT_ARGB);
+        says(expect(IllegalArgumentException.class, () -> g.bindTarget(wide)),
+             "Graphics3D.bindTarget: the clip rectangle, clipped to the target, is larger than "
+                 + "the maximum viewport");
+        try {
+            g.bindTarget(surface);
+            says(expect(IllegalStateException.class, () -> g.bindTarget(surface)),
+                 "Graphics3D.bindTarget: a target is already bound");
+        } finally {
+            g.releaseTarget();
+        }
+    }
+
     private static void says(Throwable e, String expected) {
         assertEquals(expected, e.getMessage());
     }
