@@ -35,8 +35,10 @@
 extern "C" {
 #endif
 
-/* Progress of a long import: `stage` names the step ("parse", "meshes",
- * "animations", ...); done/total count its items. Informational only. */
+/* Progress of a long import: `stage` names the step, in this order:
+ * "parse" (0/1 before tinygltf parses, 1/1 after), "images" (0/n before the
+ * base colour images are decoded, then after each, also for n = 0),
+ * "nodes", "animations"; done/total count its items. Informational only. */
 typedef void (*m3g_gltf_progress_fn)(void *ctx, const char *stage, int done, int total);
 
 typedef struct m3g_gltf_options {

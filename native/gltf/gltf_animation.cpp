@@ -22,6 +22,8 @@ namespace {
 
 /* resampling bound: of the channel's value extent (at least 1 unit) */
 const float kCubicTolerance = 1e-3f;
+/* The largest per-millisecond table of one CUBICSPLINE interval (4 MB). */
+const size_t kCubicTableFloats = (size_t)1 << 20;
 
 struct channel_keys {
     std::vector<int32_t> times; /* ms */
@@ -81,11 +83,13 @@ void add_key(channel_keys &k, int32_t t, const float *v)
     k.values.insert(k.values.end(), v, v + k.comps);
 }
 
-/* CUBICSPLINE: per glTF key interval, candidate keys at every millisecond,
- * a key kept only where the linear (slerp) interpolation between the kept
- * ones would leave the curve by more than the tolerance at one of the
- * milliseconds between them (all of them for chords up to 64 ms, else 64
- * evenly spaced ones). */
+/* CUBICSPLINE: per glTF key interval, candidate keys at every millisecond.
+ * From each kept key, the next one is the furthest millisecond whose chord
+ * (linear, or slerp for rotations) stays within the tolerance of the curve
+ * at the milliseconds between them (all of them for chords up to 64 ms,
+ * else 64 evenly spaced ones), found by doubling the chord and then
+ * bisecting: O(log) chord checks per kept key instead of one per
+ * millisecond. */
 void resample_cubic(const std::vector<float> &in, const std::vector<float> &out, int comps,
                     bool rotation, channel_keys *keys)
 {
@@ -98,7 +102,8 @@ void resample_cubic(const std::vector<float> &in, const std::vector<float> &out,
             hi = std::max(hi, v);
         }
     float tol = kCubicTolerance * std::max(1.0f, hi - lo);
-    std::vector<float> cur((size_t)comps), mid((size_t)comps), lin((size_t)comps);
+    std::vector<float> last_v((size_t)comps), end_v((size_t)comps), mid((size_t)comps),
+        lin((size_t)comps), table;
     auto value = [&](size_t i) { return &out[(i * 3 + 1) * comps]; };
     add_key(*keys, to_ms(in[0]), value(0));
     for (size_t i = 0; i + 1 < n; i++) {
@@ -106,42 +111,84 @@ void resample_cubic(const std::vector<float> &in, const std::vector<float> &out,
         const float *v0 = value(i), *b0 = &out[(i * 3 + 2) * comps];
         const float *v1 = value(i + 1), *a1 = &out[((i + 1) * 3) * comps];
         int m0 = to_ms(t0), m1 = to_ms(t1);
-        auto curve = [&](int ms, float *o) {
+        auto eval = [&](int ms, float *o) {
             double s = dt > 0 ? std::min(1.0, std::max(0.0, (ms / 1000.0 - t0) / dt)) : 1.0;
             hermite(v0, b0, v1, a1, dt, s, comps, o);
             if (rotation)
                 normalise(o);
         };
-        /* greedy: extend from the last kept key while every ms sample in
-         * between stays within tol of the chord */
+        /* the curve at every millisecond of the interval, once, unless that
+         * is more than kCubicTableFloats (an interval of hours): then each
+         * check evaluates it */
+        size_t cells = (size_t)(m1 - m0 + 1) * comps;
+        table.clear();
+        if (cells <= kCubicTableFloats) {
+            table.resize(cells);
+            for (int ms = m0; ms <= m1; ms++)
+                eval(ms, &table[(size_t)(ms - m0) * comps]);
+        }
+        /* the curve at ms: a row of the table, or evaluated into o */
+        auto at = [&](int ms, float *o) -> const float * {
+            if (table.empty()) {
+                eval(ms, o);
+                return o;
+            }
+            return &table[(size_t)(ms - m0) * comps];
+        };
         int last = m0;
-        std::vector<float> last_v((size_t)comps);
-        curve(last, last_v.data());
-        for (int e = m0 + 1; e <= m1; e++) {
-            bool ok = true;
-            std::vector<float> ev((size_t)comps);
-            curve(e, ev.data());
-            int step = std::max(1, (e - last) / 64); /* at most ~64 checks per chord */
-            for (int t = last + 1; t < e && ok; t += step) {
-                curve(t, mid.data());
+        std::copy_n(at(last, last_v.data()), comps, last_v.data());
+        /* does the chord last -> e stay within tol? */
+        auto chord_ok = [&](int e) {
+            const float *ev = at(e, end_v.data());
+            int step = std::max(1, (e - last) / 64);
+            for (int t = last + 1; t < e; t += step) {
+                const float *mv = at(t, mid.data());
                 double s = (double)(t - last) / (e - last);
                 if (rotation)
-                    slerp(last_v.data(), ev.data(), s, lin.data());
+                    slerp(last_v.data(), ev, s, lin.data());
                 else
                     for (int c = 0; c < comps; c++)
                         lin[c] = (float)(last_v[c] + s * (ev[c] - last_v[c]));
                 for (int c = 0; c < comps; c++)
-                    ok &= std::fabs(lin[c] - mid[c]) <= tol;
+                    if (std::fabs(lin[c] - mv[c]) > tol)
+                        return false;
             }
-            if (!ok) { /* keep the previous sample */
-                curve(e - 1, cur.data());
-                add_key(*keys, e - 1, cur.data());
-                last = e - 1;
-                last_v = cur;
+            return true;
+        };
+        /* the first guess is the previous chord's length: keys of a curve
+         * tend to be evenly spaced */
+        int guess = 2;
+        while (last < m1) {
+            int good = last + 1; /* no millisecond between: always within */
+            int bad = m1 + 1;
+            if (chord_ok(m1)) {
+                good = m1;
+            } else {
+                bad = m1;
+                for (int span = guess; last + span < bad; span *= 2) {
+                    if (!chord_ok(last + span)) {
+                        bad = last + span;
+                        break;
+                    }
+                    good = last + span;
+                }
+                while (bad - good > 1) {
+                    int m = good + (bad - good) / 2;
+                    if (chord_ok(m))
+                        good = m;
+                    else
+                        bad = m;
+                }
             }
+            guess = std::max(2, good - last);
+            std::copy_n(at(good, last_v.data()), comps, last_v.data());
+            add_key(*keys, good, last_v.data());
+            last = good;
         }
-        curve(m1, cur.data());
-        add_key(*keys, m1, cur.data());
+        if (m1 == m0) { /* a zero-length interval (keys merged): the later value */
+            std::copy_n(at(m1, last_v.data()), comps, last_v.data());
+            add_key(*keys, m1, last_v.data());
+        }
     }
 }
 

@@ -199,7 +199,13 @@ mesh_data &build_mesh(context &ctx, int mesh_index);
 void make_strips(const std::vector<uint32_t> &tris, std::vector<int32_t> *indices,
                  std::vector<int32_t> *lengths);
 
-/* gltf_material.cpp: the Appearance of a primitive. */
+/* gltf_material.cpp: every base colour image that the scene's triangle
+ * primitives use, decoded once before the meshes are built (progress stage
+ * "images", 0/n first, then after each image; bench_gltf times it apart
+ * from the mapping). An index that does not resolve is left to the mesh
+ * that uses it, which reports it where it is. */
+void decode_images(context &ctx);
+/* the Appearance of a primitive. */
 m3g_appearance *appearance_for(context &ctx, int material, bool vertex_colors);
 /* baseColorFactor of material (-1: the default), RGBA. */
 void base_color(const context &ctx, int material, float out[4]);

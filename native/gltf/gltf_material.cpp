@@ -101,6 +101,45 @@ m3g_image2d *image_for(context &ctx, int index)
     return p;
 }
 
+} // namespace
+
+void decode_images(context &ctx)
+{
+    const tinygltf::Model &m = ctx.model;
+    std::vector<int> wanted;
+    std::vector<char> seen(m.images.size(), 0);
+    for (size_t i = 0; i < m.nodes.size() && i < ctx.in_scene.size(); i++) {
+        int mi = m.nodes[i].mesh;
+        if (!ctx.in_scene[i] || mi < 0 || (size_t)mi >= m.meshes.size())
+            continue;
+        for (const tinygltf::Primitive &p : m.meshes[mi].primitives) {
+            int mode = p.mode < 0 ? TINYGLTF_MODE_TRIANGLES : p.mode;
+            if ((mode != TINYGLTF_MODE_TRIANGLES && mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
+                 mode != TINYGLTF_MODE_TRIANGLE_FAN) ||
+                p.material < 0 || (size_t)p.material >= m.materials.size())
+                continue;
+            const tinygltf::TextureInfo &info =
+                m.materials[p.material].pbrMetallicRoughness.baseColorTexture;
+            if (info.index < 0 || (size_t)info.index >= m.textures.size() || info.texCoord < 0 ||
+                info.texCoord > 1)
+                continue;
+            int src = m.textures[info.index].source;
+            if (src < 0 || (size_t)src >= m.images.size() || seen[src])
+                continue;
+            seen[src] = 1;
+            wanted.push_back(src);
+        }
+    }
+    int n = (int)wanted.size();
+    ctx.progress("images", 0, n);
+    for (int k = 0; k < n; k++) {
+        image_for(ctx, wanted[k]);
+        ctx.progress("images", k + 1, n);
+    }
+}
+
+namespace {
+
 double ext_number(const tinygltf::Value &o, const char *key, double dflt)
 {
     if (!o.IsObject() || !o.Has(key))

@@ -343,6 +343,7 @@ void build_scene(context &ctx)
         for (int c : m.nodes[k].children)
             stack.push_back(c);
     }
+    decode_images(ctx);
     check(m3g_world_create(ctx.world.out()), "the World");
     int made = 0, total = 0;
     for (int i = 0; i < n; i++)

@@ -13,16 +13,45 @@
 #include "gltf_internal.hpp"
 
 #include <algorithm>
-#include <unordered_map>
 
 namespace gltf {
 
 namespace {
 
-uint64_t edge_key(uint32_t a, uint32_t b)
-{
-    return ((uint64_t)a << 32) | b;
-}
+/* The directed edges of a triangle list, grouped by their first vertex
+ * (compressed rows: the edges from vertex a are at first[a] .. first[a+1]),
+ * each as (second vertex, triangle, the first vertex's corner). Two flat
+ * arrays instead of a node per edge: building it allocates twice. */
+struct edge_index {
+    std::vector<uint32_t> first;
+    struct edge {
+        uint32_t to, tri, corner;
+    };
+    std::vector<edge> edges;
+
+    explicit edge_index(const std::vector<uint32_t> &tris)
+    {
+        uint32_t verts = 0;
+        for (uint32_t v : tris)
+            verts = std::max(verts, v + 1);
+        first.assign((size_t)verts + 1, 0);
+        for (uint32_t v : tris)
+            first[(size_t)v + 1]++;
+        for (size_t v = 0; v < verts; v++)
+            first[v + 1] += first[v];
+        std::vector<uint32_t> fill(first.begin(), first.end() - 1);
+        edges.resize(tris.size());
+        /* in triangle order within a vertex's row: the strips come out the
+         * same on every platform */
+        for (size_t t = 0; t < tris.size() / 3; t++)
+            for (uint32_t k = 0; k < 3; k++) {
+                uint32_t a = tris[t * 3 + k], b = tris[t * 3 + (k + 1) % 3];
+                edges[fill[a]++] = edge{b, (uint32_t)t, k};
+            }
+    }
+    const edge *begin(uint32_t a) const { return edges.data() + first[a]; }
+    const edge *end(uint32_t a) const { return edges.data() + first[(size_t)a + 1]; }
+};
 
 } // namespace
 
@@ -30,43 +59,42 @@ void make_strips(const std::vector<uint32_t> &tris, std::vector<int32_t> *indice
                  std::vector<int32_t> *lengths)
 {
     size_t n = tris.size() / 3;
-    /* directed edge -> the triangles that have it */
-    std::unordered_multimap<uint64_t, uint32_t> edges;
-    edges.reserve(n * 3);
-    for (size_t t = 0; t < n; t++)
-        for (int k = 0; k < 3; k++)
-            edges.emplace(edge_key(tris[t * 3 + k], tris[t * 3 + (k + 1) % 3]), (uint32_t)t);
+    edge_index ix(tris);
     std::vector<char> used(n, 0);
     /* an unused triangle with directed edge a -> b; its third vertex in *c */
     auto find = [&](uint32_t a, uint32_t b, uint32_t *c) -> long {
-        auto range = edges.equal_range(edge_key(a, b));
-        for (auto it = range.first; it != range.second; ++it) {
-            uint32_t t = it->second;
-            if (used[t])
-                continue;
-            for (int k = 0; k < 3; k++)
-                if (tris[t * 3 + k] == a && tris[t * 3 + (k + 1) % 3] == b) {
-                    *c = tris[t * 3 + (k + 2) % 3];
-                    return (long)t;
-                }
-        }
+        for (const edge_index::edge *e = ix.begin(a); e != ix.end(a); ++e)
+            if (e->to == b && !used[e->tri]) {
+                *c = tris[(size_t)e->tri * 3 + (e->corner + 2) % 3];
+                return (long)e->tri;
+            }
         return -1;
     };
-    /* start candidates: fewest neighbours first (in file order among equals) */
-    std::vector<uint32_t> order(n);
-    std::vector<int> neighbours(n, 0);
+    /* start candidates: fewest neighbours first (in file order among
+     * equals): a counting sort, stable */
+    std::vector<uint32_t> neighbours(n, 0);
+    uint32_t most = 0;
     for (size_t t = 0; t < n; t++) {
-        order[t] = (uint32_t)t;
-        for (int k = 0; k < 3; k++)
-            neighbours[t] += (int)edges.count(edge_key(tris[t * 3 + (k + 1) % 3], tris[t * 3 + k]));
+        for (int k = 0; k < 3; k++) {
+            uint32_t a = tris[t * 3 + k], b = tris[t * 3 + (k + 1) % 3];
+            for (const edge_index::edge *e = ix.begin(b); e != ix.end(b); ++e)
+                neighbours[t] += e->to == a;
+        }
+        most = std::max(most, neighbours[t]);
     }
-    std::stable_sort(order.begin(), order.end(),
-                     [&](uint32_t a, uint32_t b) { return neighbours[a] < neighbours[b]; });
+    std::vector<uint32_t> bucket((size_t)most + 2, 0), order(n);
+    for (size_t t = 0; t < n; t++)
+        bucket[neighbours[t] + 1]++;
+    for (size_t b = 0; b + 1 < bucket.size(); b++)
+        bucket[b + 1] += bucket[b];
+    for (size_t t = 0; t < n; t++)
+        order[bucket[neighbours[t]]++] = (uint32_t)t;
+    indices->reserve(indices->size() + n + 2);
     for (uint32_t start : order) {
         if (used[start])
             continue;
         used[start] = 1;
-        const uint32_t *v = &tris[start * 3];
+        const uint32_t *v = &tris[(size_t)start * 3];
         /* rotation (v[r], v[r+1], v[r+2]): the second triangle needs the edge
          * s[2] -> s[1] */
         int rot = 0;

@@ -1,11 +1,9 @@
 package m3gtest;
 
-import static org.junit.Assert.assertNotNull;
 import static org.junit.Assert.assertTrue;
 
 import java.io.ByteArrayOutputStream;
 import java.io.File;
-import java.io.FileInputStream;
 import java.io.IOException;
 import java.io.InputStream;
 import java.net.URL;
@@ -36,12 +34,9 @@ final class GltfData {
     private GltfData() {
     }
 
-    /** tests/data, found from the m3g.api property (tests/java/resources/api.txt). */
+    /** tests/data. */
     static File dataDir() {
-        String api = System.getProperty("m3g.api");
-        assertNotNull("m3g.api property", api);
-        return new File(new File(api).getAbsoluteFile().getParentFile().getParentFile()
-                            .getParentFile(), "data");
+        return TestFiles.dataRoot();
     }
 
     static File file(String resource) {
@@ -49,22 +44,11 @@ final class GltfData {
     }
 
     static byte[] read(File f) throws IOException {
-        return readAll(new FileInputStream(f));
+        return TestFiles.read(f);
     }
 
-    /** Everything in `in`, which is closed. */
     static byte[] readAll(InputStream in) throws IOException {
-        try {
-            ByteArrayOutputStream out = new ByteArrayOutputStream();
-            byte[] buf = new byte[8192];
-            int n;
-            while ((n = in.read(buf)) > 0) {
-                out.write(buf, 0, n);
-            }
-            return out.toByteArray();
-        } finally {
-            in.close();
-        }
+        return TestFiles.readAll(in);
     }
 
     /** Runs body with tests/data as the context class loader: "/gltf/..." are resources. */

@@ -41,27 +41,13 @@ import org.junit.Test;
  */
 public class LoaderTest {
 
-    /** tests/data/m3g, found from the m3g.api property (tests/java/resources/api.txt). */
+    /** tests/data/m3g. */
     static File dataDir() {
-        String api = System.getProperty("m3g.api");
-        assertNotNull("m3g.api property", api);
-        return new File(new File(api).getParentFile().getParentFile().getParentFile(),
-                        "data/m3g");
+        return new File(TestFiles.dataRoot(), "m3g");
     }
 
     static byte[] read(File f) throws IOException {
-        FileInputStream in = new FileInputStream(f);
-        try {
-            ByteArrayOutputStream out = new ByteArrayOutputStream();
-            byte[] buf = new byte[4096];
-            int n;
-            while ((n = in.read(buf)) > 0) {
-                out.write(buf, 0, n);
-            }
-            return out.toByteArray();
-        } finally {
-            in.close();
-        }
+        return TestFiles.read(f);
     }
 
     /* ---- a tiny writer for hand-made files ---- */
