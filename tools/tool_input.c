@@ -1,5 +1,6 @@
 /* tool_input.c - see tool_input.h. */
 #include "tool_input.h"
+#include "tool_options.h"
 
 #include <ctype.h>
 #include <stdio.h>
@@ -70,23 +71,12 @@ m3g_status tool_writer_params(void *ctx, m3g_object *obj, int *count, const uint
     return M3G_OK;
 }
 
-static int ends_with_ci(const char *s, const char *suffix)
-{
-    size_t n = strlen(s), k = strlen(suffix), i;
-    if (n < k)
-        return 0;
-    for (i = 0; i < k; i++)
-        if (tolower((unsigned char)s[n - k + i]) != suffix[i])
-            return 0;
-    return 1;
-}
-
 int tool_is_gltf(const char *path)
 {
     unsigned char magic[4];
     FILE *f;
     int glb = 0;
-    if (ends_with_ci(path, ".gltf") || ends_with_ci(path, ".glb"))
+    if (tool_ends_with_ci(path, ".gltf") || tool_ends_with_ci(path, ".glb"))
         return 1;
     f = fopen(path, "rb");
     if (f) {

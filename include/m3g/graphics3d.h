@@ -342,6 +342,12 @@ M3G_API m3g_status m3g_graphics3d_clear(m3g_graphics3d *g, m3g_background *backg
  * vertex data cannot be drawn, see m3g_mesh_get_vertices); M3G_NO_MEMORY.
  */
 M3G_API m3g_status m3g_graphics3d_render_world(m3g_graphics3d *g, m3g_world *world);
+/* The same, also giving the reason (m3g_reasons.h; why may be NULL):
+ * world NULL or not a World gives its status's plain reason; then NO_TARGET,
+ * WORLD_NO_CAMERA, WORLD_BACKGROUND_FORMAT, WORLD_CAMERA_OUTSIDE, checked in
+ * that order; a failure while drawing gives its status's plain reason. */
+M3G_API m3g_status m3g_graphics3d_render_world_ex(m3g_graphics3d *g, m3g_world *world,
+                                                  m3g_reason *why);
 /*
  * Immediate mode: `node` (a Mesh, Sprite3D or Group, World included) with
  * `transform` as its local -> world transform (NULL: identity); the node's

@@ -162,7 +162,14 @@ extern "C" {
     X(M3G_REASON_TARGET_IMMUTABLE, M3G_INVALID_VALUE, "the target Image2D is immutable")        \
     X(M3G_REASON_TARGET_FORMAT, M3G_INVALID_VALUE, "the target Image2D is not RGB or RGBA")     \
     X(M3G_REASON_TARGET_TOO_LARGE, M3G_INVALID_VALUE,                                           \
-      "the target Image2D is larger than the maximum viewport")
+      "the target Image2D is larger than the maximum viewport")                                 \
+    /* Graphics3D.render(World) */                                                              \
+    X(M3G_REASON_NO_TARGET, M3G_INVALID_OPERATION, "no target is bound")                        \
+    X(M3G_REASON_WORLD_NO_CAMERA, M3G_INVALID_OPERATION, "the World has no active camera")      \
+    X(M3G_REASON_WORLD_CAMERA_OUTSIDE, M3G_INVALID_OPERATION,                                   \
+      "the World's active camera is not in the World")                                          \
+    X(M3G_REASON_WORLD_BACKGROUND_FORMAT, M3G_INVALID_OPERATION,                                \
+      "the World's background image is in a format the target does not take")
 
 #define M3G_REASON_ENUM_ROW_(name, status, message) name,
 typedef enum m3g_reason { M3G_REASONS(M3G_REASON_ENUM_ROW_) M3G_REASON_COUNT } m3g_reason;

@@ -401,45 +401,9 @@ void finish_scene(context &ctx)
     m3g_group *world = M3G_GROUP(ctx.world.get());
     if (!ctx.active_camera) {
         /* frame the bounds of everything drawn, as it is at import */
-        float lo[3] = {INFINITY, INFINITY, INFINITY}, hi[3] = {-INFINITY, -INFINITY, -INFINITY};
-        for (auto &list : ctx.node_meshes)
-            for (m3g_mesh *mesh : list) {
-                m3g_mesh_vertices mv;
-                m3g_transform tr;
-                int found = 0;
-                if (m3g_mesh_get_vertices(mesh, M3G_MESH_POSITIONS, &mv) != M3G_OK || !mv.positions)
-                    continue;
-                if (m3g_node_get_transform_to(M3G_NODE(mesh), M3G_NODE(world), &tr, &found) != M3G_OK ||
-                    !found)
-                    continue;
-                for (int v = 0; v < mv.vertex_count; v++) {
-                    float p[4] = {mv.positions[v * 3], mv.positions[v * 3 + 1], mv.positions[v * 3 + 2], 1};
-                    m3g_transform_transform(&tr, p, 4);
-                    for (int k = 0; k < 3; k++) {
-                        lo[k] = std::min(lo[k], p[k]);
-                        hi[k] = std::max(hi[k], p[k]);
-                    }
-                }
-            }
-        float c[3] = {0, 0, 0}, r = 1;
-        if (lo[0] <= hi[0]) {
-            float d2 = 0;
-            for (int k = 0; k < 3; k++) {
-                c[k] = (lo[k] + hi[k]) / 2;
-                d2 += (hi[k] - lo[k]) * (hi[k] - lo[k]);
-            }
-            r = std::max(std::sqrt(d2) / 2, 1e-3f);
-        }
-        /* 60 degrees vertical: the bounding sphere fits at distance 2r */
-        ref<m3g_camera> cam;
-        check(m3g_camera_create(cam.out()), "the framing camera");
-        float d = 2 * r;
-        check(m3g_camera_set_perspective(cam, 60.0f, 1.0f, std::max(r * 0.01f, (d - r) * 0.5f),
-                                         d + 2 * r),
-              "the framing camera");
-        m3g_transformable_set_translation(M3G_TRANSFORMABLE(cam.get()), c[0], c[1], c[2] + d);
-        check(m3g_group_add_child(world, M3G_NODE(cam.get())), "the framing camera");
-        ctx.active_camera = std::move(cam);
+        m3g_camera *cam = nullptr;
+        check(m3g_world_add_framing_camera(ctx.world, 1.0f, &cam), "the framing camera");
+        ctx.active_camera = ref<m3g_camera>((m3g_camera *)m3g_object_ref(M3G_OBJECT(cam)));
     }
     check(m3g_world_set_active_camera(ctx.world, ctx.active_camera), "the active camera");
     if (ctx.light_count == 0) {

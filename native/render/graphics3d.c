@@ -780,6 +780,11 @@ static m3g_status report_world_view(m3g_graphics3d *g, m3g_camera *camera,
 
 m3g_status m3g_graphics3d_render_world(m3g_graphics3d *g, m3g_world *world)
 {
+    return m3g_graphics3d_render_world_ex(g, world, NULL);
+}
+
+m3g_status m3g_graphics3d_render_world_ex(m3g_graphics3d *g, m3g_world *world, m3g_reason *why)
+{
     m3g_camera *camera;
     m3g_node *top;
     m3g_transform cam_to_world, identity;
@@ -788,23 +793,27 @@ m3g_status m3g_graphics3d_render_world(m3g_graphics3d *g, m3g_world *world)
     m3g_status st;
     int found = 0;
     if (!world)
-        return M3G_NULL_POINTER;
+        return m3g_fail_status(why, M3G_NULL_POINTER);
     if (!m3g_as_world((m3g_object *)world))
-        return M3G_INVALID_VALUE;
+        return m3g_fail_status(why, M3G_INVALID_VALUE);
     camera = (m3g_camera *)world->active_camera;
     bg = (m3g_background *)world->background;
-    if (g->target_kind == M3G_TARGET_NONE || !camera || !background_fits(g, bg))
-        return M3G_INVALID_OPERATION;
+    if (g->target_kind == M3G_TARGET_NONE)
+        return m3g_fail(why, M3G_REASON_NO_TARGET);
+    if (!camera)
+        return m3g_fail(why, M3G_REASON_WORLD_NO_CAMERA);
+    if (!background_fits(g, bg))
+        return m3g_fail(why, M3G_REASON_WORLD_BACKGROUND_FORMAT);
     for (top = &camera->node; top->parent; top = top->parent)
         ;
     if (top != &world->group.node)
-        return M3G_INVALID_OPERATION; /* the active camera is not in this World */
+        return m3g_fail(why, M3G_REASON_WORLD_CAMERA_OUTSIDE);
     st = m3g_node_get_transform_to(&camera->node, &world->group.node, &cam_to_world, &found);
     if (st != M3G_OK)
-        return st;
+        return m3g_fail_status(why, st);
     st = make_view(camera, &cam_to_world, &view);
     if (st != M3G_OK)
-        return st;
+        return m3g_fail_status(why, st);
     m3g_transform_set_identity(&identity); /* the World's own transform is ignored */
     st = m3g_render_gather(g, &world->group.node, &identity, view.camera_scope, 1);
     view.lights = g->world_lights;
@@ -814,7 +823,7 @@ m3g_status m3g_graphics3d_render_world(m3g_graphics3d *g, m3g_world *world)
     g->item_count = 0;
     if (st == M3G_OK)
         st = report_world_view(g, camera, &cam_to_world);
-    return st;
+    return m3g_fail_status(why, st);
 }
 
 /* The immediate-mode view: the context's camera and lights. */

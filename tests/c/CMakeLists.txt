@@ -22,7 +22,7 @@ foreach(t ${M3G_C_TESTS})
   target_link_libraries(${t} PRIVATE m3g_static GTest::gtest_main)
   # Each test case runs in its own process (ctest), so a crash in one case
   # does not hide the others.
-  if(M3G_SANITIZE AND t MATCHES "^test_(graphics3d|pixel_targets|render_files|backend_loading|deep_graph|egl_target)$")
+  if(M3G_SANITIZE AND t MATCHES "^test_(graphics3d|pixel_targets|render_files|backend_loading|deep_graph|egl_target|world_framing)$")
     # The tests that render: Mesa's OSMesa and EGL drivers leak per context
     # (and are unloaded before LeakSanitizer reports, so no suppression can
     # name them). Our own blocks are still checked: every test's counting
