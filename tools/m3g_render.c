@@ -45,7 +45,7 @@ static const tool_cli cli = {
     "                       one animated GIF, each frame shown STEP ms (rounded to\n"
     "                       1/100 s), looping\n"
     "      --backend osmesa|egl\n"
-    "                       the renderer (default osmesa)\n"
+    "                       the renderer (default: the library's default backend)\n"
     "      --camera active|auto\n"
     "                       active (default): the World's active camera, an error\n"
     "                       when it has none; auto: that camera, or when the World\n"
