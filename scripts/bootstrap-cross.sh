@@ -4,9 +4,19 @@
 # `apt-get download`) into .deps/<triple>/, where the toolchain files in
 # cmake/toolchains look for them (and qemu-user finds them at run time). Unpacking instead of installing them as
 # multiarch packages keeps the host's own libraries (libc6 and the rest, which
-# must then match version for version) untouched. Idempotent.
+# must then match version for version) untouched. Idempotent, and safe to
+# run twice at once: a lock (flock on .deps/.bootstrap-cross.lock) makes a
+# second run wait for the first, then find everything in place; each tree is
+# unpacked beside its place and moved there whole, so an interrupted run
+# leaves no half tree behind.
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
+mkdir -p "$root/.deps"
+exec 9>"$root/.deps/.bootstrap-cross.lock"
+if ! flock -n 9; then
+  echo "bootstrap-cross: another run holds $root/.deps/.bootstrap-cross.lock; waiting for it"
+  flock 9
+fi
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
 
@@ -48,14 +58,17 @@ for a in armel armhf arm64; do
   tmp="$(mktemp -d)"
   (cd "$tmp" && apt-get download $(printf "%s:$a " "${libs[@]}") >/dev/null 2>&1) ||
     { echo "bootstrap-cross: apt-get download failed for $a" >&2; exit 1; }
-  rm -rf "$dest"
-  mkdir -p "$dest"
-  for deb in "$tmp"/*.deb; do dpkg-deb -x "$deb" "$dest"; done
+  rm -rf "$dest.partial"
+  mkdir -p "$dest.partial"
+  for deb in "$tmp"/*.deb; do dpkg-deb -x "$deb" "$dest.partial"; done
   rm -rf "$tmp"
-  # Absolute symlinks (libz.so -> /lib/...) must point inside the tree.
-  find "$dest" -type l | while read -r link; do
+  # Absolute symlinks (libz.so -> /lib/...) must point inside the tree (at
+  # its final place).
+  find "$dest.partial" -type l | while read -r link; do
     target="$(readlink "$link")"
     case "$target" in /*) ln -sfn "$dest$target" "$link" ;; esac
   done
-  echo "${libs[*]}" > "$dest/.complete"
+  echo "${libs[*]}" > "$dest.partial/.complete"
+  rm -rf "$dest"
+  mv "$dest.partial" "$dest"
 done

@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config
   openjdk-17-jdk-headless
-  libcglm-dev zlib1g-dev libpng-dev
+  libcglm-dev zlib1g-dev libpng-dev libgif-dev
   libtinygltf-dev libglm-dev libstb-dev
   libosmesa6-dev libegl-dev libgles-dev libegl-mesa0 libgl1-mesa-dri
   googletest libgtest-dev

@@ -150,3 +150,13 @@ tool_test(NAME tool_gltf_error_render_bad NEEDS gltf_cut
 tool_test(NAME tool_gltf_usage_clip_needs_gltf
   CMD ${_convert} ${PROJECT_SOURCE_DIR}/tests/data/m3g/simple.m3g ${_work}/x.m3g --clip 1 RC 2
   ERR "--clip and --loop apply to glTF input only")
+
+# m3g-info --json escapes a name's quotes, backslash, newline and control
+# character (RFC 8259) and keeps its UTF-8 (the name as the glTF spells it:
+# a"q" \ b<newline><U+0001> é)
+tool_test(NAME tool_gltf_info_json_escapes NEEDS tool_work
+  CMD ${_info} --json ${_work}/names.gltf RC 0
+  JSON "0 format=gltf" "0 gltf nodes=1" "0 gltf meshes=0" "0 roots 0 class=World"
+  OUT "\"name\": \"a\\\\\"q\\\\\" \\\\\\\\ b\\\\n\\\\u0001 é\""
+  EXTRA -DWRITE_FILE=${_work}/names.gltf
+        "-DWRITE_TEXT={\"asset\":{\"version\":\"2.0\"},\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"name\":\"a\\\"q\\\" \\\\ b\\n\\u0001 é\"}]}")
