@@ -55,6 +55,14 @@ int tool_next_option(const tool_cli *cli, int argc, char **argv, int *rc)
         *rc = tool_usage_error(cli, "option %s needs a value", argv[optind - 1]);
         return TOOL_OPT_EXIT;
     case '?':
+        /* a known long option given a value it does not take: "--json=x" */
+        if (optind > 0 && strncmp(argv[optind - 1], "--", 2) == 0 && strchr(argv[optind - 1], '=') &&
+            optopt) {
+            *rc = tool_usage_error(cli, "option %.*s takes no value",
+                                   (int)(strchr(argv[optind - 1], '=') - argv[optind - 1]),
+                                   argv[optind - 1]);
+            return TOOL_OPT_EXIT;
+        }
         if (optopt && optopt < 256 && !(optind > 0 && strncmp(argv[optind - 1], "--", 2) == 0))
             *rc = tool_usage_error(cli, "unknown option -%c", optopt);
         else

@@ -203,3 +203,8 @@ tool_test(NAME tool_convert_one_file CMD ${_convert} ${_simple} RC 2
   ERR "an input and an output file are needed")
 tool_test(NAME tool_convert_unwritable NEEDS tool_work
   CMD ${_convert} ${_simple} ${_work}/no/such/dir/x.m3g RC 1 ERR "^m3g-convert: cannot write ")
+
+# a long option given a value it does not take; an abbreviation
+tool_test(NAME tool_info_flag_with_value CMD ${_info} --json=yes ${_simple} RC 2
+  ERR "^m3g-info: option --json takes no value\n")
+tool_test(NAME tool_info_abbreviated CMD ${_info} --js ${_simple} RC 0 JSON "0 objects=12")
