@@ -5,13 +5,13 @@
 add_library(m3g_tool_common STATIC tool_input.c tool_options.c)
 target_link_libraries(m3g_tool_common PUBLIC m3g_static)
 
-# giflib (Debian libgif-dev) for m3g-render's GIF output; without it the
-# tools build and m3g-render refuses a .gif output with that reason.
-find_package(GIF QUIET)
-if(GIF_FOUND)
+# giflib for m3g-render's GIF output (M3G_TOOLS_WITH_GIF, GIF::GIF)
+include(${CMAKE_CURRENT_SOURCE_DIR}/find_gif.cmake)
+if(M3G_TOOLS_WITH_GIF)
   message(STATUS "m3g-render: GIF output with giflib ${GIF_VERSION}")
 else()
-  message(STATUS "m3g-render: giflib not found (libgif-dev): no GIF output")
+  message(STATUS "m3g-render: no GIF output: giflib (Debian libgif-dev) with "
+                 "GifQuantizeBuffer not found")
 endif()
 
 # m3g-info: loads a .m3g file (external references beside it) and prints its
@@ -32,7 +32,7 @@ install(TARGETS m3g-convert RUNTIME DESTINATION bin)
 # default, or EGL).
 add_executable(m3g-render m3g_render.c)
 target_link_libraries(m3g-render PRIVATE m3g_tool_common)
-if(GIF_FOUND)
+if(M3G_TOOLS_WITH_GIF)
   target_sources(m3g-render PRIVATE tool_gif.c)
   target_link_libraries(m3g-render PRIVATE GIF::GIF)
   target_compile_definitions(m3g-render PRIVATE M3G_TOOLS_WITH_GIF)

@@ -351,6 +351,10 @@ static int render_all(m3g_world *world, const render_options *o, const char *in,
     }
     if (!sink_close(&sink, err, sizeof err) && rc == TOOL_EXIT_OK)
         rc = tool_input_error(&cli, "%s: %s", out, err);
+    /* a GIF cut short is no animation: not left behind (numbered PNGs
+     * written before the failure are whole files, and stay) */
+    if (rc != TOOL_EXIT_OK && o->format == TOOL_FORMAT_GIF)
+        remove(out);
     free(pixels);
     m3g_graphics3d_destroy(g);
     return rc;

@@ -146,8 +146,8 @@ tool_test(NAME tool_render_camera_auto_keeps NEEDS tool_work
   NOT_OUT "framing camera")
 
 # ---- m3g-render: GIF --------------------------------------------------------------
-find_package(GIF QUIET)
-if(GIF_FOUND)
+include(${PROJECT_SOURCE_DIR}/tools/find_gif.cmake)
+if(M3G_TOOLS_WITH_GIF)
   add_executable(check_gif check_gif.c)
   target_link_libraries(check_gif PRIVATE GIF::GIF)
   # 0, 100, ..., 1000: 11 frames of 64x48, each shown 100 ms = 10/100 s
@@ -208,3 +208,9 @@ tool_test(NAME tool_convert_unwritable NEEDS tool_work
 tool_test(NAME tool_info_flag_with_value CMD ${_info} --json=yes ${_simple} RC 2
   ERR "^m3g-info: option --json takes no value\n")
 tool_test(NAME tool_info_abbreviated CMD ${_info} --js ${_simple} RC 0 JSON "0 objects=12")
+if(M3G_TOOLS_WITH_GIF)
+  # a failed render leaves no GIF cut short
+  tool_test(NAME tool_render_gif_failed_removed NEEDS tool_cameraless
+    CMD ${_render} ${_work}/cameraless.m3g ${_work}/cameraless.gif --frames 0:20:10 RC 1
+    ERR "the World has no active camera" NO_FILES ${_work}/cameraless.gif)
+endif()
