@@ -19,7 +19,7 @@ static void print_help(const tool_cli *cli)
 {
     printf("usage: %s %s\n%s\n\noptions:\n%s"
            "  -h, --help           show this help and exit\n"
-           "      --version        show the tool's and the library's version and exit\n"
+           "      --version        show the version (the library's) and exit\n"
            "\nexit status: 0 done, 1 bad input (a file that cannot be read, rendered or\n"
            "written), 2 bad usage (an unknown option, a missing or bad value)\n",
            cli->name, cli->synopsis, cli->about, cli->options);
