@@ -275,7 +275,7 @@ static int render_frame(m3g_graphics3d *g, m3g_world *world, int t, uint32_t *pi
                         double *render_ms)
 {
     m3g_reason why = M3G_REASON_NONE;
-    m3g_status st;
+    m3g_status st, released;
     int validity = 0;
     double t0 = now_ms();
     st = m3g_object_animate(M3G_OBJECT(world), t, &validity);
@@ -290,9 +290,13 @@ static int render_frame(m3g_graphics3d *g, m3g_world *world, int t, uint32_t *pi
                                  m3g_status_string(st));
     t0 = now_ms();
     st = m3g_graphics3d_render_world_ex(g, world, &why);
-    /* released either way, so the context stays usable */
-    if (m3g_graphics3d_release_target(g) != M3G_OK && st == M3G_OK)
-        st = M3G_INVALID_OPERATION, why = m3g_reason_of_status(st);
+    /* released either way, so the context stays usable; a failed write-back
+     * is the frame's failure when the render itself went well */
+    released = m3g_graphics3d_release_target(g);
+    if (st == M3G_OK && released != M3G_OK) {
+        st = released;
+        why = m3g_reason_of_status(released);
+    }
     *render_ms = now_ms() - t0;
     if (st != M3G_OK) {
         tool_input_error(&cli, "%s: cannot render the World at t=%d ms: %s%s", in, t,

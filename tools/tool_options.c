@@ -100,7 +100,8 @@ int tool_input_error(const tool_cli *cli, const char *fmt, ...)
 }
 
 /* *out <- the whole number at the start of text (sign, digits), *end after
- * it: 1; 0 when there is none or it does not fit a long (*end unchanged). */
+ * it: 1; 0 when there is none, -1 when it does not fit a long (*out and
+ * *end unchanged then). */
 static int scan_long(const char *text, long *out, const char **end)
 {
     char *e;
