@@ -1,7 +1,11 @@
 /* tool_gif.c - see tool_gif.h. */
+#define _POSIX_C_SOURCE 200809L /* open */
 #include "tool_gif.h"
 
+#include <fcntl.h>
 #include <gif_lib.h>
+#include <unistd.h>
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,7 +30,7 @@ tool_gif *tool_gif_open(const char *path, int width, int height, int delay_cs, c
     static const GifByteType netscape[] = "NETSCAPE2.0";
     static const GifByteType loop[] = {1, 0, 0};
     tool_gif *g;
-    int code = 0;
+    int code = 0, fd;
     size_t n = (size_t)width * (size_t)height;
     if (width < 1 || height < 1 || width > 65535 || height > 65535) {
         snprintf(err, err_size, "a GIF is 1..65535 pixels wide and high");
@@ -43,9 +47,17 @@ tool_gif *tool_gif_open(const char *path, int width, int height, int delay_cs, c
     g->width = width;
     g->height = height;
     g->delay_cs = delay_cs;
-    g->file = EGifOpenFileName(path, 0, &code);
+    /* opened here, not by EGifOpenFileName, which makes the file 0600: the
+     * umask decides, as for the PNGs */
+    fd = open(path, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    g->file = fd >= 0 ? EGifOpenFileHandle(fd, &code) : NULL;
     if (!g->file) {
-        gif_error(code, "cannot create the file", err, err_size);
+        if (fd < 0)
+            snprintf(err, err_size, "cannot create the file: %s", strerror(errno));
+        else
+            gif_error(code, "cannot create the file", err, err_size);
+        if (fd >= 0)
+            close(fd);
         free(g->planes);
         free(g);
         return NULL;
