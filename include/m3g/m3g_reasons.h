@@ -176,7 +176,14 @@ extern "C" {
     X(M3G_REASON_TARGET_NO_EGL, M3G_INVALID_OPERATION,                                          \
       "this Graphics3D's backend cannot draw into an EGL surface")                              \
     X(M3G_REASON_TARGET_EGL_HANDLES, M3G_INVALID_VALUE,                                         \
-      "the EGL display or surface is null")
+      "the EGL display or surface is null")                                                     \
+    /* Graphics3D.render(World) */                                                              \
+    X(M3G_REASON_NO_TARGET, M3G_INVALID_OPERATION, "no target is bound")                        \
+    X(M3G_REASON_WORLD_NO_CAMERA, M3G_INVALID_OPERATION, "the World has no active camera")      \
+    X(M3G_REASON_WORLD_CAMERA_OUTSIDE, M3G_INVALID_OPERATION,                                   \
+      "the World's active camera is not in the World")                                          \
+    X(M3G_REASON_WORLD_BACKGROUND_FORMAT, M3G_INVALID_OPERATION,                                \
+      "the World's background image is in a format the target does not take")
 
 #define M3G_REASON_ENUM_ROW_(name, status, message) name,
 typedef enum m3g_reason { M3G_REASONS(M3G_REASON_ENUM_ROW_) M3G_REASON_COUNT } m3g_reason;
