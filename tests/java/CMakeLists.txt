@@ -74,3 +74,40 @@ add_test(NAME java_cldc_classes
          COMMAND ${CMAKE_COMMAND} -DJAVAP=${_jdk_bin}/javap -DJAR=${_m3g_jar}
                  -DJAR_TOOL=${Java_JAR_EXECUTABLE} -P ${CMAKE_CURRENT_SOURCE_DIR}/cldc_check.cmake)
 set_tests_properties(java_cldc_classes PROPERTIES LABELS java)
+
+# Packaging: m3g.jar's native folder and manifest, gathering cross-built
+# libraries into one jar, pom.xml's version, the Maven install, and the
+# public API's Javadoc completeness.
+add_test(NAME java_jar_natives
+         COMMAND ${CMAKE_COMMAND} -DM3G_JAR=${_m3g_jar} -DJNI_LIB=$<TARGET_FILE:m3gjni>
+                 -DHEADER=${PROJECT_SOURCE_DIR}/include/m3g/m3g_version.h
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/jar_natives
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/jar_natives.cmake)
+get_target_property(_m3g_classes_jar m3g_classes JAR_FILE)
+add_test(NAME java_jar_gather
+         COMMAND ${CMAKE_COMMAND} -DPACK=${PROJECT_SOURCE_DIR}/java/cmake/pack_jar.cmake
+                 -DCLASSES_JAR=${_m3g_classes_jar} -DJAR_TOOL=${Java_JAR_EXECUTABLE}
+                 -DHOST_LIB=$<TARGET_FILE:m3gjni> -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/jar_gather
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/jar_gather.cmake)
+add_test(NAME java_pom_version
+         COMMAND ${CMAKE_COMMAND} -DPOM=${PROJECT_SOURCE_DIR}/pom.xml
+                 -DHEADER=${PROJECT_SOURCE_DIR}/include/m3g/m3g_version.h
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/pom_version.cmake)
+find_program(M3G_MVN mvn)
+set(_mvn "")
+if(M3G_MVN)
+  set(_mvn ${M3G_MVN})
+endif()
+add_test(NAME java_maven_install
+         COMMAND ${CMAKE_COMMAND} -DMVN=${_mvn} -DPOM=${PROJECT_SOURCE_DIR}/pom.xml
+                 -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/maven
+                 -DHEADER=${PROJECT_SOURCE_DIR}/include/m3g/m3g_version.h
+                 -DJNI_LIB=$<TARGET_FILE:m3gjni>
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/maven_install.cmake)
+set_tests_properties(java_maven_install PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "SKIP: ")
+add_test(NAME java_javadoc_complete
+         COMMAND ${CMAKE_COMMAND} -DJAVADOC=${_jdk_bin}/javadoc -DSRC=${PROJECT_SOURCE_DIR}/java/src
+                 -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/javadoc
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/javadoc_complete.cmake)
+set_tests_properties(java_jar_natives java_jar_gather java_pom_version java_maven_install
+                     java_javadoc_complete PROPERTIES LABELS java)

@@ -8,21 +8,23 @@ import java.io.OutputStream;
 import java.net.URISyntaxException;
 import java.net.URL;
 import java.security.CodeSource;
-import java.util.Locale;
 
 /**
  * Loads the JNI library without the user setting java.library.path:
  * <ol>
  * <li>a file next to the jar (or next to the class folder), found through the
  * CodeSource of this class;</li>
- * <li>a copy packed inside the jar under /native/&lt;os&gt;-&lt;arch&gt;/,
- * unpacked to a temporary file;</li>
+ * <li>a copy packed inside the jar under /native/&lt;folder&gt;/ (the
+ * folder for this JVM is {@link NativeFolder#current()}: linux-x86_64,
+ * linux-aarch64, linux-armhf, linux-armel, ...), unpacked to a temporary
+ * file;</li>
  * <li>System.loadLibrary.</li>
  * </ol>
  * The system property {@code org.openm3g.library} (an absolute file name) overrides all three.
  */
 public final class NativeLoader {
 
+    /** The library's base name, as given to System.loadLibrary. */
     public static final String LIBRARY = "m3gjni";
     private static boolean loaded;
 
@@ -35,29 +37,23 @@ public final class NativeLoader {
     private NativeLoader() {
     }
 
-    /** The resource folder for this platform, e.g. "linux-x86_64". */
+    /**
+     * The resource folder for this platform, e.g. "linux-x86_64" or
+     * "linux-armhf" (see {@link NativeFolder}).
+     *
+     * @return the folder name
+     * @throws UnsatisfiedLinkError when no folder fits this platform
+     */
     public static String platform() {
-        String os = System.getProperty("os.name", "unknown").toLowerCase(Locale.ROOT);
-        if (os.startsWith("windows")) {
-            os = "windows";
-        } else if (os.startsWith("mac") || os.startsWith("darwin")) {
-            os = "macos";
-        } else {
-            os = os.replaceAll("[^a-z0-9]", "");
-        }
-        String arch = System.getProperty("os.arch", "unknown").toLowerCase(Locale.ROOT);
-        if (arch.equals("amd64") || arch.equals("x86_64") || arch.equals("x64")) {
-            arch = "x86_64";
-        } else if (arch.equals("arm64") || arch.equals("aarch64")) {
-            arch = "aarch64";
-        } else if (arch.matches("i[3-6]86|x86")) {
-            arch = "x86";
-        } else if (arch.startsWith("arm")) {
-            arch = "arm";
-        }
-        return os + "-" + arch;
+        return NativeFolder.current();
     }
 
+    /**
+     * Loads libm3gjni once (later calls return at once).
+     *
+     * @throws UnsatisfiedLinkError when no way finds a library that loads;
+     *         the message lists each place tried and why it failed
+     */
     public static synchronized void load() {
         if (loaded) {
             return;
@@ -87,8 +83,14 @@ public final class NativeLoader {
             }
         }
 
-        String resource = "/native/" + platform() + "/" + fileName;
-        URL url = NativeLoader.class.getResource(resource);
+        String folder = null;
+        try {
+            folder = platform();
+        } catch (UnsatisfiedLinkError e) {
+            tried.append("\n  jar: ").append(e.getMessage());
+        }
+        String resource = "/native/" + folder + "/" + fileName;
+        URL url = folder == null ? null : NativeLoader.class.getResource(resource);
         if (url != null) {
             try {
                 File tmp = unpack(resource, fileName);
@@ -100,8 +102,9 @@ public final class NativeLoader {
             } catch (UnsatisfiedLinkError e) {
                 tried.append("\n  jar:").append(resource).append(": ").append(e.getMessage());
             }
-        } else {
-            tried.append("\n  jar:").append(resource).append(": not packed in the jar");
+        } else if (folder != null) {
+            tried.append("\n  jar:").append(resource).append(": not packed in the jar (folder ")
+                 .append(folder).append(" for this JVM)");
         }
 
         try {

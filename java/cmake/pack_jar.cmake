@@ -1,0 +1,42 @@
+# m3g.jar = the classes jar + native/<folder>/libm3gjni.so for each library
+# given, the folder read from the library itself (native_folder.cmake).
+# -DCLASSES_JAR= -DOUT= -DJAR_TOOL= -DSTAGE= (left in place: the Maven build
+# packs the same tree) -DLIBS=a|b|c (the host's first; '|'-separated)
+# -DLIB_NAME=libm3gjni.so
+# A host library of no known folder is left out with a warning (the jar then
+# finds it beside itself); an extra one, or two for one folder, is an error.
+cmake_minimum_required(VERSION 3.16)
+include(${CMAKE_CURRENT_LIST_DIR}/native_folder.cmake)
+string(REPLACE "|" ";" libs "${LIBS}")
+file(REMOVE_RECURSE "${STAGE}")
+file(MAKE_DIRECTORY "${STAGE}/native")
+set(first ON)
+set(seen "")
+foreach(lib IN LISTS libs)
+  m3g_native_folder("${lib}" folder why)
+  if(NOT folder)
+    if(first)
+      message(WARNING "m3g.jar: the host library is not packed: ${why}")
+      set(first OFF)
+      continue()
+    endif()
+    message(FATAL_ERROR "m3g.jar: cannot pack ${lib}: ${why}")
+  endif()
+  set(first OFF)
+  if(folder IN_LIST seen)
+    message(FATAL_ERROR "m3g.jar: two libraries for native/${folder} (the second: ${lib})")
+  endif()
+  list(APPEND seen ${folder})
+  file(MAKE_DIRECTORY "${STAGE}/native/${folder}")
+  configure_file("${lib}" "${STAGE}/native/${folder}/${LIB_NAME}" COPYONLY)
+  message(STATUS "m3g.jar: native/${folder}/${LIB_NAME} <- ${lib}")
+endforeach()
+configure_file("${CLASSES_JAR}" "${OUT}.tmp" COPYONLY)
+if(seen)
+  execute_process(COMMAND "${JAR_TOOL}" uf "${OUT}.tmp" -C "${STAGE}" native
+                  RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "m3g.jar: jar uf failed (${rc})")
+  endif()
+endif()
+file(RENAME "${OUT}.tmp" "${OUT}")

@@ -1,0 +1,37 @@
+# m3g.jar as built: its manifest's Implementation-Version is the header's
+# version, and it holds the host's libm3gjni (byte for byte) in the folder
+# of the host's architecture (x86_64 -> linux-x86_64, aarch64 ->
+# linux-aarch64, as org.openm3g.desktop.NativeFolder names them).
+# -DM3G_JAR= -DJNI_LIB= -DHEADER= -DWORK_DIR=
+cmake_minimum_required(VERSION 3.16)
+include(${CMAKE_CURRENT_LIST_DIR}/version_of.cmake)
+m3g_header_version("${HEADER}" want)
+m3g_manifest_version("${M3G_JAR}" "${WORK_DIR}/manifest" got)
+if(NOT got STREQUAL want)
+  message(FATAL_ERROR "m3g.jar: Implementation-Version \"${got}\", header says ${want}")
+endif()
+
+execute_process(COMMAND uname -m OUTPUT_VARIABLE machine OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(machine STREQUAL "x86_64")
+  set(folder linux-x86_64)
+elseif(machine STREQUAL "aarch64")
+  set(folder linux-aarch64)
+else()
+  message(STATUS "host ${machine}: folder not checked")
+  return()
+endif()
+get_filename_component(name "${JNI_LIB}" NAME)
+set(entry native/${folder}/${name})
+file(REMOVE_RECURSE "${WORK_DIR}/x")
+file(MAKE_DIRECTORY "${WORK_DIR}/x")
+execute_process(COMMAND ${CMAKE_COMMAND} -E tar xf "${M3G_JAR}" WORKING_DIRECTORY "${WORK_DIR}/x")
+if(NOT EXISTS "${WORK_DIR}/x/${entry}")
+  file(GLOB_RECURSE have RELATIVE "${WORK_DIR}/x" "${WORK_DIR}/x/native/*")
+  message(FATAL_ERROR "m3g.jar has no ${entry}; its native/ entries: ${have}")
+endif()
+file(SHA256 "${WORK_DIR}/x/${entry}" a)
+file(SHA256 "${JNI_LIB}" b)
+if(NOT a STREQUAL b)
+  message(FATAL_ERROR "m3g.jar's ${entry} differs from ${JNI_LIB}")
+endif()
+message(STATUS "m3g.jar: version ${got}, ${entry}")
