@@ -142,6 +142,9 @@
         <configuration>
           <quiet>true</quiet>
           <source>8</source>
+          <!-- Fails on bad doc comments; completeness of the public package is
+               the java_javadoc_complete test's (the helper packages are not API). -->
+          <doclint>all,-missing</doclint>
           <doctitle>openm3g ${project.version}: javax.microedition.m3g (JSR 184, M3G 1.1)</doctitle>
         </configuration>
         <executions>

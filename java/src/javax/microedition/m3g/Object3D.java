@@ -48,50 +48,136 @@ public abstract class Object3D {
         }
     }
 
+    /**
+     * Attaches a track that animates a property of this object. Tracks are kept ordered by
+     * property; tracks on one property are blended by their controllers' weights.
+     *
+     * @param animationTrack the track
+     * @throws NullPointerException if {@code animationTrack} is null
+     * @throws IllegalArgumentException if this class has no such animatable property, the
+     *         track is already attached, or another attached track animates the same
+     *         property with a different component count
+     */
     public void addAnimationTrack(AnimationTrack animationTrack) {
         Native.object3dAddAnimationTrack(this, animationTrack);
     }
 
+    /**
+     * Applies every animation track of this object and of the objects it references (children,
+     * appearances, vertex buffers, ...) at the given world time. Tracks whose controller is
+     * inactive or has weight 0 do not contribute; a property no track contributes to keeps its
+     * value.
+     *
+     * @param time the world time
+     * @return how long (in world time) the animated values stay as they are now:
+     *         {@code Integer.MAX_VALUE} when they will not change, a small value while they
+     *         are changing
+     * @throws IllegalStateException if a keyframe sequence reached is not valid (times out of
+     *         order in its valid range, or after its duration)
+     */
     public final int animate(int time) {
         return Native.object3dAnimate(this, time);
     }
 
+    /**
+     * Makes a copy of this object with the same property values; a Group copies its
+     * descendants too, other references (appearances, images, tracks, ...) are shared with the
+     * original. The copy has no parent.
+     *
+     * @return the new object, of the same class
+     */
     public final Object3D duplicate() {
         return Native.object3dDuplicate(this);
     }
 
+    /**
+     * Searches this object and everything reachable from it for an object with the given user
+     * ID.
+     *
+     * @param userID the ID to look for
+     * @return the first object found with that ID (this object when its own ID matches), or
+     *         null when there is none
+     */
     public Object3D find(int userID) {
         return Native.object3dFind(this, userID);
     }
 
+    /**
+     * One of the tracks attached to this object, in property order.
+     *
+     * @param index the track's index
+     * @return the track
+     * @throws IndexOutOfBoundsException if {@code index} is outside [0, getAnimationTrackCount())
+     */
     public AnimationTrack getAnimationTrack(int index) {
         return Native.object3dGetAnimationTrack(this, index);
     }
 
+    /**
+     * The number of tracks attached to this object.
+     *
+     * @return the track count
+     */
     public int getAnimationTrackCount() {
         return Native.object3dGetAnimationTrackCount(this);
     }
 
+    /**
+     * Lists the objects this object refers to directly (children, appearance parts, images,
+     * tracks, ...).
+     *
+     * @param references receives the objects, or null to count them only
+     * @return the number of directly referenced objects
+     * @throws IllegalArgumentException if {@code references} is not null and shorter than
+     *         that number
+     */
     public int getReferences(Object3D[] references) {
         return Native.object3dGetReferences(this, references);
     }
 
+    /**
+     * The application's identifier of this object (0 by default), searched by {@link #find}.
+     *
+     * @return the user ID
+     */
     public int getUserID() {
         return Native.object3dGetUserID(this);
     }
 
+    /**
+     * The application's object attached to this one. The loader attaches a Hashtable of the
+     * file's user parameters (Integer ID to byte[]).
+     *
+     * @return the user object, or null
+     */
     public Object getUserObject() {
         return Native.object3dGetUserObject(this);
     }
 
+    /**
+     * Detaches a track; a null or unattached track is ignored.
+     *
+     * @param animationTrack the track to detach
+     */
     public void removeAnimationTrack(AnimationTrack animationTrack) {
         Native.object3dRemoveAnimationTrack(this, animationTrack);
     }
 
+    /**
+     * Sets the application's identifier of this object.
+     *
+     * @param userID any value
+     */
     public void setUserID(int userID) {
         Native.object3dSetUserID(this, userID);
     }
 
+    /**
+     * Attaches an application object to this one; it is kept as long as this object lives and
+     * is not copied by {@link #duplicate}.
+     *
+     * @param userObject the object, or null to detach the current one
+     */
     public void setUserObject(Object userObject) {
         Native.object3dSetUserObject(this, userObject);
     }

@@ -90,7 +90,7 @@ public final class PixelTarget {
         return this;
     }
 
-    /** The clip in the translated coordinates; width or height <= 0: draw nothing. */
+    /** The clip in the translated coordinates; width or height &lt;= 0: draw nothing. */
     public PixelTarget setClip(int x, int y, int w, int h) {
         this.clipX = x;
         this.clipY = y;
