@@ -50,6 +50,13 @@ public class Loader {
      * native loader joins and normalises each URI and refuses any that
      * leaves the top file's folder; see include/m3g/loader.h). A name
      * nobody opens is an IOException naming every place tried.
+     *
+     * @param name a resource name or a URI
+     * @return the root objects of the file (those no other loaded object
+     *         references), or the single immutable Image2D of a PNG image
+     * @throws NullPointerException if {@code name} is null
+     * @throws IOException if the name cannot be opened, or the data, a referenced
+     *         file or the references between them are not valid (a loop included)
      */
     public static Object3D[] load(String name) throws IOException {
         if (name == null) {
@@ -128,6 +135,15 @@ public class Loader {
      * buffers and images) fail the load, unless the call comes from
      * org.openm3g.embed.Resources.load(data, offset, baseName or resolver),
      * the embedding extension that resolves them.
+     *
+     * @param data the bytes
+     * @param offset where the file starts in {@code data}
+     * @return the root objects of the file (those no other loaded object
+     *         references), or the single immutable Image2D of a PNG image
+     * @throws NullPointerException if {@code data} is null
+     * @throws IndexOutOfBoundsException if {@code offset} is outside [0, data.length)
+     * @throws IOException if the data is not a valid file, or it has external
+     *         references that nothing resolves
      */
     public static Object3D[] load(byte[] data, int offset) throws IOException {
         Object[] resolver = Platform.pendingResolver(); // taken even when the arguments are bad

@@ -7,16 +7,16 @@ public abstract class Node extends Transformable {
     public static final int NONE = 144;
     /** Alignment target: the axis points at the reference node's origin. */
     public static final int ORIGIN = 145;
-    /**
-     * Alignment target: the reference node's X axis; also names no axis of {@link #getAlignmentTarget}.
-     */
+    /** Alignment target: the reference node's X axis. */
     public static final int X_AXIS = 146;
     /**
-     * Alignment target: the reference node's Y axis; also this node's Y axis in the alignment getters.
+     * Alignment target: the reference node's Y axis; in the alignment getters, this node's
+     * Y axis.
      */
     public static final int Y_AXIS = 147;
     /**
-     * Alignment target: the reference node's Z axis; also this node's Z axis in the alignment getters.
+     * Alignment target: the reference node's Z axis; in the alignment getters, this node's
+     * Z axis.
      */
     public static final int Z_AXIS = 148;
 
