@@ -111,3 +111,8 @@ add_test(NAME java_javadoc_complete
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/javadoc_complete.cmake)
 set_tests_properties(java_jar_natives java_jar_gather java_pom_version java_maven_install
                      java_javadoc_complete PROPERTIES LABELS java)
+add_test(NAME java_loader_errors
+         COMMAND ${CMAKE_COMMAND} -DJAVA=${Java_JAVA_EXECUTABLE} -DCLASSES_JAR=${_m3g_classes_jar}
+                 -DPROBE=${CMAKE_CURRENT_SOURCE_DIR}/probe/LoaderProbe.java
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/loader_errors.cmake)
+set_tests_properties(java_loader_errors PROPERTIES LABELS java)
