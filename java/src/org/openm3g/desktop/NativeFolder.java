@@ -28,8 +28,9 @@ import java.util.Locale;
  */
 public final class NativeFolder {
 
-    /** The float ABI names used in the folder names. */
+    /** The 32-bit ARM hard-float ABI (floats passed in VFP registers), as in linux-armhf. */
     public static final String ARMHF = "armhf";
+    /** The 32-bit ARM soft-float ABI (floats passed in core registers), as in linux-armel. */
     public static final String ARMEL = "armel";
 
     private static final int EM_ARM = 40;
