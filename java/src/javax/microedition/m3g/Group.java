@@ -64,8 +64,8 @@ public class Group extends Node {
     }
 
     /**
-     * Casts a ray given in this group's coordinates and finds the nearest pickable Mesh or
-     * scaled Sprite3D under this group that it hits.
+     * Casts a ray given in this group's coordinates and finds the nearest pickable Mesh under
+     * this group that it hits (sprites are picked only through a camera).
      *
      * @param scope only nodes whose scope shares a bit with this are tested
      * @param ox x of the ray's origin

@@ -80,9 +80,10 @@ public abstract class Object3D {
     }
 
     /**
-     * Makes a copy of this object with the same property values; a Group copies its
-     * descendants too, other references (appearances, images, tracks, ...) are shared with the
-     * original. The copy has no parent.
+     * Makes a copy of this object with the same property values, user ID, user object and
+     * animation tracks (the tracks themselves shared). A Group's descendants and a
+     * SkinnedMesh's skeleton are copied too, to any depth; other references (appearances,
+     * images, vertex buffers, ...) are shared with the original. A copied node has no parent.
      *
      * @return the new object, of the same class
      */
@@ -97,6 +98,7 @@ public abstract class Object3D {
      * @param userID the ID to look for
      * @return the first object found with that ID (this object when its own ID matches), or
      *         null when there is none
+     * @throws OutOfMemoryError if the search runs out of memory
      */
     public Object3D find(int userID) {
         return Native.object3dFind(this, userID);
@@ -173,8 +175,8 @@ public abstract class Object3D {
     }
 
     /**
-     * Attaches an application object to this one; it is kept as long as this object lives and
-     * is not copied by {@link #duplicate}.
+     * Attaches an application object to this one; it is kept as long as this object lives
+     * (a {@link #duplicate} refers to the same object).
      *
      * @param userObject the object, or null to detach the current one
      */

@@ -130,8 +130,7 @@ public class Texture2D extends Transformable {
     }
 
     /**
-     * Sets how mipmap levels are chosen and texels sampled (filters the renderer lacks fall
-     * back to simpler ones).
+     * Sets how mipmap levels are chosen and texels sampled.
      *
      * @param levelFilter {@link #FILTER_BASE_LEVEL}, {@link #FILTER_LINEAR} or
      *        {@link #FILTER_NEAREST}
