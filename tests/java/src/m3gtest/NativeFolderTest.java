@@ -217,6 +217,32 @@ public class NativeFolderTest {
     // ---- the jar -----------------------------------------------------------------------
 
     @Test
+    public void gatheredArmLibrariesAgreeWithTheirFolder() throws IOException {
+        // The build picks a library's folder from its ELF header (native_folder.cmake);
+        // this JVM-side reader must name the same ABI for what a gathered jar holds
+        // (M3G_JAR_EXTRA_JNI / scripts/jar-all.sh; absent in a host-only build).
+        String[] abis = {"armhf", "armel"};
+        int seen = 0;
+        for (String abi : abis) {
+            java.io.InputStream in =
+                NativeLoader.class.getResourceAsStream("/native/linux-" + abi + "/libm3gjni.so");
+            if (in == null) {
+                continue;
+            }
+            seen++;
+            java.io.ByteArrayOutputStream b = new java.io.ByteArrayOutputStream();
+            byte[] buf = new byte[65536];
+            int n;
+            while ((n = in.read(buf)) > 0) {
+                b.write(buf, 0, n);
+            }
+            in.close();
+            assertEquals("native/linux-" + abi, abi, abiOf(b.toByteArray()));
+        }
+        assumeTrue("no ARM libraries gathered into this jar", seen > 0);
+    }
+
+    @Test
     public void thisJvmFindsItsFolderInTheJar() {
         String arch = System.getProperty("os.arch");
         assumeTrue(System.getProperty("os.name").equals("Linux"));
