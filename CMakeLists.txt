@@ -10,9 +10,20 @@ project(m3g VERSION ${M3G_LIB_VERSION_MAJOR}.${M3G_LIB_VERSION_MINOR}.${M3G_LIB_
         LANGUAGES C CXX)
 
 # Options ---------------------------------------------------------------
-option(M3G_BUILD_JNI "Build the JNI library and the jar" ON)
-option(M3G_BUILD_TESTS "Build the tests" ON)
-option(M3G_BUILD_BENCH "Build the benchmarks" ON)
+include(CMakeDependentOption)
+include(GNUInstallDirs)
+# Built inside another project (add_subdirectory, FetchContent): only the
+# libraries, unless asked.
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(_m3g_top ON)
+else()
+  set(_m3g_top OFF)
+endif()
+option(M3G_BUILD_JNI "Build the JNI library and the jar" ${_m3g_top})
+option(M3G_BUILD_TESTS "Build the tests" ${_m3g_top})
+option(M3G_BUILD_BENCH "Build the benchmarks" ${_m3g_top})
+option(M3G_BUILD_TOOLS "Build the command-line tools" ${_m3g_top})
+option(M3G_INSTALL "Install the libraries, headers, CMake package and pkg-config files" ${_m3g_top})
 option(M3G_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(M3G_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
@@ -41,36 +52,45 @@ endif()
 # glibc headers) never lands on the target's include path.
 if(CMAKE_CROSSCOMPILING)
   find_path(CGLM_HOST_INCLUDE_DIR cglm/cglm.h NO_CMAKE_FIND_ROOT_PATH REQUIRED)
-  file(COPY ${CGLM_HOST_INCLUDE_DIR}/cglm DESTINATION ${CMAKE_BINARY_DIR}/cglm-include)
-  set(CGLM_INCLUDE_DIR ${CMAKE_BINARY_DIR}/cglm-include)
+  file(COPY ${CGLM_HOST_INCLUDE_DIR}/cglm DESTINATION ${PROJECT_BINARY_DIR}/cglm-include)
+  set(CGLM_INCLUDE_DIR ${PROJECT_BINARY_DIR}/cglm-include)
 else()
   find_path(CGLM_INCLUDE_DIR cglm/cglm.h REQUIRED)
 endif()
 
-# Core library ------------------------------------------------------------
-find_package(ZLIB REQUIRED)
-find_package(PNG REQUIRED)
-find_path(GLES_INCLUDE_DIR GLES/gl.h REQUIRED)
+# Features ------------------------------------------------------------------
+# A small device links only what it uses: each feature left out keeps its
+# API, answered by a stub with a status that names it (the headers say
+# which), and drops its code and its libraries (scripts/footprint.sh
+# measures the sets). The animation system and the scene graph are always in.
+option(M3G_WITH_LOADER "Build the .m3g loader (zlib)" ON)
+cmake_dependent_option(M3G_WITH_PNG "Load PNG images (external references; libpng)" ON
+                       "M3G_WITH_LOADER" OFF)
+option(M3G_WITH_WRITER "Build the .m3g writer (zlib)" ON)
+option(M3G_WITH_RENDER "Build Graphics3D, the renderer" ON)
 # OSMesa is for hosts; a cross build for a device takes EGL only.
 if(CMAKE_CROSSCOMPILING)
-  set(_m3g_osmesa_default OFF)
+  set(_m3g_host_default OFF)
 else()
-  set(_m3g_osmesa_default ON)
+  set(_m3g_host_default ON)
 endif()
-option(M3G_WITH_OSMESA "Build the OSMesa rendering backend" ${_m3g_osmesa_default})
-option(M3G_WITH_EGL "Build the EGL rendering backend" ON)
+cmake_dependent_option(M3G_WITH_OSMESA "Build the OSMesa rendering backend" ${_m3g_host_default}
+                       "M3G_WITH_RENDER" OFF)
+cmake_dependent_option(M3G_WITH_EGL "Build the EGL rendering backend" ON "M3G_WITH_RENDER" OFF)
+# glTF import (native/gltf, the only C++; it reads files with the loader's
+# resolver): on for hosts, off for small cross builds.
+cmake_dependent_option(M3G_WITH_GLTF "Build the glTF 2.0 importer (C++17, tinygltf, GLM)"
+                       ${_m3g_host_default} "M3G_WITH_LOADER" OFF)
+if(M3G_WITH_LOADER OR M3G_WITH_WRITER)
+  find_package(ZLIB REQUIRED)
+endif()
+if(M3G_WITH_PNG)
+  find_package(PNG REQUIRED)
+endif()
 
 if(M3G_FUZZ AND M3G_BUILD_TESTS)
   message(FATAL_ERROR "M3G_FUZZ=ON builds a loader for fuzzing only; configure it with -DM3G_BUILD_TESTS=OFF")
 endif()
-
-# glTF import (native/gltf, the only C++): on for hosts, off for small cross builds.
-if(CMAKE_CROSSCOMPILING)
-  set(_m3g_gltf_default OFF)
-else()
-  set(_m3g_gltf_default ON)
-endif()
-option(M3G_WITH_GLTF "Build the glTF 2.0 importer (C++17, tinygltf, GLM)" ${_m3g_gltf_default})
 
 # One static library per layer (native/CMakeLists.txt), then the two
 # libraries applications link, made of every layer's objects.
@@ -83,21 +103,35 @@ foreach(l ${M3G_LAYER_TARGETS})
 endforeach()
 add_library(m3g SHARED ${_m3g_layer_objects})
 add_library(m3g_static STATIC ${_m3g_layer_objects})
+# The names an installed package gives them (cmake/m3gConfig.cmake.in), also
+# for a project that adds this tree with add_subdirectory or FetchContent.
+add_library(m3g::m3g ALIAS m3g)
+add_library(m3g::m3g_static ALIAS m3g_static)
 set_target_properties(m3g_static PROPERTIES OUTPUT_NAME m3g)
 foreach(t m3g m3g_static)
   target_include_directories(${t} PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
-                                         $<INSTALL_INTERFACE:include>)
-  # What the layers call outside (zlib, libpng, libdl, libm); not the layer
-  # archives themselves: their objects are already in.
-  target_link_libraries(${t} PUBLIC ${M3G_EXTERNAL_LIBS})
+                                         $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   if(M3G_WITH_GLTF) # the C++ runtime, also for whoever links the static library
     set_target_properties(${t} PROPERTIES LINKER_LANGUAGE CXX)
   endif()
 endforeach()
+# What the layers call outside (zlib, libpng, libdl, libm, tinygltf); not the
+# layer archives themselves: their objects are already in. The shared
+# library hides them; whoever links the static one links them too.
+target_link_libraries(m3g PRIVATE ${M3G_EXTERNAL_LIBS})
+target_link_libraries(m3g_static PUBLIC ${M3G_EXTERNAL_LIBS})
 set_target_properties(m3g PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${M3G_LIB_ABI_VERSION})
+# Only the m3g_ API leaves the shared library, versioned by the ABI
+# (cmake/m3g.map.in; tests/packaging checks the exported symbols).
+if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE AND NOT WIN32)
+  configure_file(cmake/m3g.map.in ${PROJECT_BINARY_DIR}/m3g.map @ONLY)
+  target_link_options(m3g PRIVATE "LINKER:--version-script=${PROJECT_BINARY_DIR}/m3g.map")
+  set_property(TARGET m3g APPEND PROPERTY LINK_DEPENDS ${PROJECT_BINARY_DIR}/m3g.map)
+endif()
 
-install(TARGETS m3g m3g_static LIBRARY DESTINATION lib ARCHIVE DESTINATION lib)
-install(DIRECTORY include/m3g DESTINATION include)
+if(M3G_INSTALL)
+  include(cmake/m3gInstall.cmake)
+endif()
 
 # JNI library and jar -------------------------------------------------------
 if(M3G_BUILD_JNI)
@@ -126,7 +160,7 @@ if(M3G_BUILD_BENCH)
 endif()
 
 # Command-line tools (m3g-info, ...) and fuzz targets, once they exist.
-if(EXISTS ${PROJECT_SOURCE_DIR}/tools/CMakeLists.txt)
+if(M3G_BUILD_TOOLS AND EXISTS ${PROJECT_SOURCE_DIR}/tools/CMakeLists.txt)
   add_subdirectory(tools)
 endif()
 if(M3G_FUZZ AND EXISTS ${PROJECT_SOURCE_DIR}/tests/fuzz/CMakeLists.txt)

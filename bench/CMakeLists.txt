@@ -46,7 +46,7 @@ if(TARGET m3g_jar)
     include(UseJava)
     get_target_property(M3G_BENCH_M3G_JAR m3g_jar JAR_FILE)
     if(NOT M3G_BENCH_M3G_JAR)
-      set(M3G_BENCH_M3G_JAR ${CMAKE_BINARY_DIR}/m3g.jar)
+      set(M3G_BENCH_M3G_JAR ${PROJECT_BINARY_DIR}/m3g.jar)
     endif()
     set(CMAKE_JAVA_COMPILE_FLAGS --release 8 -Xlint:-options)
     add_jar(m3g_bench_java

@@ -1,5 +1,5 @@
 # The Java peers (javax.microedition.m3g + org.openm3g.desktop) built into
-# ${CMAKE_BINARY_DIR}/m3g.jar with libm3gjni packed inside, and the demo jar.
+# ${PROJECT_BINARY_DIR}/m3g.jar with libm3gjni packed inside, and the demo jar.
 find_package(Java 1.8 REQUIRED COMPONENTS Development)
 include(UseJava)
 
@@ -20,7 +20,7 @@ get_target_property(_m3g_classes_jar m3g_classes JAR_FILE)
 #    when copied alone. Rebuilt when either the classes or the library change.
 set(_m3g_stage ${CMAKE_CURRENT_BINARY_DIR}/native-stage)
 set(_m3g_lib_name ${CMAKE_SHARED_LIBRARY_PREFIX}m3gjni${CMAKE_SHARED_LIBRARY_SUFFIX})
-set(M3G_JAR ${CMAKE_BINARY_DIR}/m3g.jar)
+set(M3G_JAR ${PROJECT_BINARY_DIR}/m3g.jar)
 add_custom_command(
   OUTPUT ${M3G_JAR}
   COMMAND ${CMAKE_COMMAND} -E rm -rf ${_m3g_stage}
@@ -46,5 +46,5 @@ add_jar(m3g_demo
   INCLUDE_JARS m3g_classes
   MANIFEST ${CMAKE_CURRENT_BINARY_DIR}/demo-MANIFEST.MF
   OUTPUT_NAME m3g-demo
-  OUTPUT_DIR ${CMAKE_BINARY_DIR})
+  OUTPUT_DIR ${PROJECT_BINARY_DIR})
 add_dependencies(m3g_demo m3g_jar)

@@ -60,9 +60,35 @@ m3g_layer(scene DEPENDS anim SOURCES
   ray_intersection.c skinned_mesh.c sprite3d.c texture2d.c transform.c transformable.c
   triangle_strip_array.c vertex_array.c vertex_buffer.c world.c)
 
-# The .m3g loader's zlib sections and PNG images.
-m3g_layer(io DEPENDS scene LIBS PNG::PNG ZLIB::ZLIB SOURCES
-  format.c reader.c load_objects.c references.c loader.c png.c resolver.c write_objects.c writer.c)
+# The .m3g loader (zlib sections; PNG images through libpng) and writer
+# (zlib sections). Each feature left out (M3G_WITH_LOADER, M3G_WITH_PNG,
+# M3G_WITH_WRITER = OFF) is replaced by a small stub (*_absent.c) that keeps
+# the API and answers every call with a status naming the missing feature,
+# so a device links neither the code nor its library. io_options.c holds the
+# calls every build has (option defaults, releasing results).
+set(_m3g_io_sources io_options.c)
+set(_m3g_io_libs "")
+if(M3G_WITH_LOADER OR M3G_WITH_WRITER)
+  list(APPEND _m3g_io_sources format.c)
+  list(APPEND _m3g_io_libs ZLIB::ZLIB)
+endif()
+if(M3G_WITH_LOADER)
+  list(APPEND _m3g_io_sources reader.c load_objects.c references.c loader.c resolver.c)
+  if(M3G_WITH_PNG)
+    list(APPEND _m3g_io_sources png.c)
+    list(APPEND _m3g_io_libs PNG::PNG)
+  else()
+    list(APPEND _m3g_io_sources png_absent.c)
+  endif()
+else()
+  list(APPEND _m3g_io_sources loader_absent.c)
+endif()
+if(M3G_WITH_WRITER)
+  list(APPEND _m3g_io_sources write_objects.c writer.c)
+else()
+  list(APPEND _m3g_io_sources writer_absent.c)
+endif()
+m3g_layer(io DEPENDS scene LIBS ${_m3g_io_libs} SOURCES ${_m3g_io_sources})
 
 # Rendering: the emitter needs the OpenGL ES 1.1 header; the backends need
 # OSMesa's (host builds) and EGL's (every build) headers only. Their
@@ -70,22 +96,32 @@ m3g_layer(io DEPENDS scene LIBS PNG::PNG ZLIB::ZLIB SOURCES
 # by name through their get-proc-address calls, so libm3g and libm3gjni link
 # no GL, EGL or OSMesa library and load without them
 # (tests/c/test_backend_loading.cpp checks their NEEDED entries).
-set(_m3g_render_sources backend_dl.c gl_emitter.c graphics3d.c render_queue.c)
-set(_m3g_render_definitions "")
-set(_m3g_render_includes ${GLES_INCLUDE_DIR})
-if(M3G_WITH_OSMESA)
-  find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
-  list(APPEND _m3g_render_sources backend_osmesa.c)
-  list(APPEND _m3g_render_definitions M3G_HAVE_OSMESA)
-  list(APPEND _m3g_render_includes ${OSMESA_INCLUDE_DIR})
+# M3G_WITH_RENDER=OFF: render_absent.c answers every Graphics3D call.
+if(M3G_WITH_RENDER)
+  find_path(GLES_INCLUDE_DIR GLES/gl.h REQUIRED)
+  set(_m3g_render_sources properties.c backend_dl.c gl_emitter.c graphics3d.c render_queue.c)
+  set(_m3g_render_definitions "")
+  set(_m3g_render_includes ${GLES_INCLUDE_DIR})
+  set(_m3g_render_libs ${CMAKE_DL_LIBS})
+  if(M3G_WITH_OSMESA)
+    find_path(OSMESA_INCLUDE_DIR GL/osmesa.h REQUIRED)
+    list(APPEND _m3g_render_sources backend_osmesa.c)
+    list(APPEND _m3g_render_definitions M3G_HAVE_OSMESA)
+    list(APPEND _m3g_render_includes ${OSMESA_INCLUDE_DIR})
+  endif()
+  if(M3G_WITH_EGL)
+    find_path(EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
+    list(APPEND _m3g_render_sources backend_egl.c)
+    list(APPEND _m3g_render_definitions M3G_HAVE_EGL)
+    list(APPEND _m3g_render_includes ${EGL_INCLUDE_DIR})
+  endif()
+else()
+  set(_m3g_render_sources properties.c render_absent.c)
+  set(_m3g_render_definitions "")
+  set(_m3g_render_includes "")
+  set(_m3g_render_libs "")
 endif()
-if(M3G_WITH_EGL)
-  find_path(EGL_INCLUDE_DIR EGL/egl.h REQUIRED)
-  list(APPEND _m3g_render_sources backend_egl.c)
-  list(APPEND _m3g_render_definitions M3G_HAVE_EGL)
-  list(APPEND _m3g_render_includes ${EGL_INCLUDE_DIR})
-endif()
-m3g_layer(render DEPENDS scene LIBS ${CMAKE_DL_LIBS} SOURCES ${_m3g_render_sources})
+m3g_layer(render DEPENDS scene LIBS ${_m3g_render_libs} SOURCES ${_m3g_render_sources})
 target_include_directories(m3g_render PRIVATE ${_m3g_render_includes})
 target_compile_definitions(m3g_render PRIVATE ${_m3g_render_definitions})
 

@@ -88,3 +88,12 @@ int m3g_io_find_duplicate_id(const uint32_t *ids, uint32_t n, uint32_t *dup)
     m3g_free_array(sorted, n, sizeof *sorted);
     return found;
 }
+
+static const uint8_t k_png_sig[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
+
+/* Here, not in png.c: a build without PNG decoding still recognises a PNG
+ * (and says it cannot decode it) instead of calling it a bad .m3g file. */
+int m3g_io_is_png(const uint8_t *data, size_t size)
+{
+    return data && size >= 8 && memcmp(data, k_png_sig, 8) == 0;
+}

@@ -321,26 +321,6 @@ m3g_status m3g_io_load_data(shared_state *sh, const uint8_t *data, size_t size, 
 
 /* ---- public entry points ------------------------------------------------------ */
 
-void m3g_loader_options_init(m3g_loader_options *opts)
-{
-    if (!opts)
-        return;
-    memset(opts, 0, sizeof *opts);
-    opts->allocation_limit = M3G_LOADER_DEFAULT_ALLOCATION_LIMIT;
-    opts->max_depth = M3G_LOADER_DEFAULT_MAX_DEPTH;
-}
-
-void m3g_loader_free_roots(m3g_object **roots, int root_count)
-{
-    int i;
-    if (!roots)
-        return;
-    for (i = 0; i < root_count; i++)
-        if (roots[i])
-            m3g_object_unref(roots[i]);
-    m3g_free_array(roots, root_count ? (size_t)root_count : 1, sizeof *roots);
-}
-
 static void free_shared(shared_state *sh)
 {
     int i;

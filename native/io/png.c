@@ -5,13 +5,6 @@
 #include <setjmp.h>
 #include <stdio.h>
 
-static const uint8_t k_png_sig[8] = {0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
-
-int m3g_io_is_png(const uint8_t *data, size_t size)
-{
-    return data && size >= 8 && memcmp(data, k_png_sig, 8) == 0;
-}
-
 typedef struct png_src {
     const uint8_t *data;
     size_t size, pos;

@@ -579,21 +579,6 @@ static m3g_status write_all(writer *w, m3g_object *const *roots, int root_count,
 
 /* ---- public entry points --------------------------------------------------------- */
 
-void m3g_writer_options_init(m3g_writer_options *opts)
-{
-    if (!opts)
-        return;
-    memset(opts, 0, sizeof *opts);
-    opts->compression = M3G_WRITER_RAW;
-    opts->zlib_level = -1;
-}
-
-void m3g_writer_free(uint8_t *data, size_t size)
-{
-    if (data)
-        m3g_free(data, size);
-}
-
 m3g_status m3g_writer_write(m3g_object *const *roots, int root_count,
                             const m3g_writer_options *opts, uint8_t **out_data, size_t *out_size,
                             char *error, size_t error_size)

@@ -19,13 +19,15 @@ add_library(m3gjni SHARED ${M3G_JNI_SOURCES})
 target_include_directories(m3gjni PRIVATE ${JNI_INCLUDE_DIRS} ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(m3gjni PRIVATE m3g_static)
 set_target_properties(m3gjni PROPERTIES
-  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}
-  RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}
+  RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE)
-  # Export only the JNI entry points (JNIEXPORT); keep the core's symbols
+  # Export only the JNI entry points (JNIEXPORT, cmake/m3gjni.map); keep the core's symbols
   # private so the .so cannot clash with another libm3g in the process.
-  target_link_options(m3gjni PRIVATE "LINKER:--exclude-libs,ALL")
+  target_link_options(m3gjni PRIVATE "LINKER:--exclude-libs,ALL"
+                      "LINKER:--version-script=${PROJECT_SOURCE_DIR}/cmake/m3gjni.map")
+  set_property(TARGET m3gjni APPEND PROPERTY LINK_DEPENDS ${PROJECT_SOURCE_DIR}/cmake/m3gjni.map)
   # Catch a missing core symbol at link time, not at System.load (sanitizer
   # runtimes may be left for the executable to provide, so not with them).
   if(NOT M3G_SANITIZE)

@@ -2,13 +2,25 @@
 # find_package(GTest) and include(GoogleTest) are done by tests/CMakeLists.txt.
 
 file(GLOB M3G_C_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
-# The glTF importer's tests need it (and tinygltf's header); without it, its stub's.
-if(M3G_WITH_GLTF)
-  list(FILTER M3G_C_TEST_SOURCES EXCLUDE REGEX "test_gltf_absent[.]cpp$")
-else()
-  list(FILTER M3G_C_TEST_SOURCES EXCLUDE REGEX "test_gltf_[a-z]+[.]cpp$")
-  list(APPEND M3G_C_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_gltf_absent.cpp)
-endif()
+# A feature left out (M3G_WITH_*=OFF, CMakeLists.txt) drops the tests that
+# need it and builds the test of its stub (test_<feature>_absent.cpp), which
+# only such a build has.
+set(_needs_LOADER "test_(loader|writer|render_files|deep_graph|gltf_[a-z]+)")
+set(_needs_PNG "test_(loader|writer|render_files|deep_graph|gltf_[a-z]+)")
+set(_needs_WRITER "test_(writer|deep_graph)")
+set(_needs_RENDER "test_(graphics3d|pixel_targets|render_files|backend_loading|egl_target|deep_graph)")
+set(_needs_GLTF "test_gltf_[a-z]+")
+foreach(f LOADER PNG WRITER RENDER GLTF)
+  string(TOLOWER ${f} _f)
+  list(FILTER M3G_C_TEST_SOURCES EXCLUDE REGEX "test_${_f}_absent[.]cpp$")
+  if(NOT M3G_WITH_${f})
+    list(FILTER M3G_C_TEST_SOURCES EXCLUDE REGEX "/${_needs_${f}}[.]cpp$")
+    # PNG's stub is the loader's PNG path: nothing to test without a loader
+    if(NOT (f STREQUAL "PNG" AND NOT M3G_WITH_LOADER))
+      list(APPEND M3G_C_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_${_f}_absent.cpp)
+    endif()
+  endif()
+endforeach()
 set(M3G_C_TESTS)
 foreach(src ${M3G_C_TEST_SOURCES})
   get_filename_component(t ${src} NAME_WE)
@@ -37,12 +49,14 @@ endforeach()
 
 # test_backend_loading reads the NEEDED entries of the libraries the build
 # made: their paths, and they must be built first.
-target_compile_definitions(test_backend_loading PRIVATE M3G_LIBRARY_FILE="$<TARGET_FILE:m3g>")
-add_dependencies(test_backend_loading m3g)
-if(TARGET m3gjni)
-  target_compile_definitions(test_backend_loading
-                             PRIVATE M3G_JNI_LIBRARY_FILE="$<TARGET_FILE:m3gjni>")
-  add_dependencies(test_backend_loading m3gjni)
+if(TARGET test_backend_loading)
+  target_compile_definitions(test_backend_loading PRIVATE M3G_LIBRARY_FILE="$<TARGET_FILE:m3g>")
+  add_dependencies(test_backend_loading m3g)
+  if(TARGET m3gjni)
+    target_compile_definitions(test_backend_loading
+                               PRIVATE M3G_JNI_LIBRARY_FILE="$<TARGET_FILE:m3gjni>")
+    add_dependencies(test_backend_loading m3gjni)
+  endif()
 endif()
 
 # test_version compares the run-time version with the one CMake read (the

@@ -1,4 +1,4 @@
-# JUnit 4 tests of the Java API, run against ${CMAKE_BINARY_DIR}/m3g.jar with
+# JUnit 4 tests of the Java API, run against ${PROJECT_BINARY_DIR}/m3g.jar with
 # no java.library.path: the jar must find libm3gjni by itself.
 find_package(Java 1.8 REQUIRED COMPONENTS Runtime Development)
 include(UseJava)
@@ -63,7 +63,7 @@ add_test(NAME java_jar_standalone
          COMMAND ${CMAKE_COMMAND}
                  -DJAVA=${Java_JAVA_EXECUTABLE}
                  -DM3G_JAR=${_m3g_jar}
-                 -DDEMO_JAR=${CMAKE_BINARY_DIR}/m3g-demo.jar
+                 -DDEMO_JAR=${PROJECT_BINARY_DIR}/m3g-demo.jar
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/standalone
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/standalone_jar.cmake)
 set_tests_properties(java_jar_standalone PROPERTIES TIMEOUT 120 LABELS java)

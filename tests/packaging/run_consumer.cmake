@@ -1,0 +1,43 @@
+# cmake -DMODE=find_package|fetchcontent -DCONSUMER=<consumer dir> -DWORK=<dir>
+#       [-DPREFIX=<installed prefix>] [-DM3G_SOURCE_DIR=<tree>] [-DCACHE=a;b]
+#       [-DARGS=consumer args] -DOBJDUMP=objdump -DGENERATOR=Ninja -P run_consumer.cmake
+# Configures, builds and runs tests/packaging/consumer: both programs must
+# pass their checks, consumer_static must not need libm3g.so and
+# consumer_shared must.
+cmake_minimum_required(VERSION 3.16)
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT rc EQUAL 0)
+    string(REPLACE ";" " " cmd "${ARGN}")
+    message(FATAL_ERROR "failed (${rc}): ${cmd}\n${out}")
+  endif()
+  set(run_output "${out}" PARENT_SCOPE)
+endfunction()
+
+file(REMOVE_RECURSE ${WORK})
+set(cfg -S ${CONSUMER} -B ${WORK} -G ${GENERATOR} -DM3G_CONSUMER_MODE=${MODE})
+if(PREFIX)
+  list(APPEND cfg -DCMAKE_PREFIX_PATH=${PREFIX})
+endif()
+if(M3G_SOURCE_DIR)
+  list(APPEND cfg -DM3G_SOURCE_DIR=${M3G_SOURCE_DIR})
+endif()
+foreach(c ${CACHE})
+  list(APPEND cfg -D${c})
+endforeach()
+run(${CMAKE_COMMAND} ${cfg})
+run(${CMAKE_COMMAND} --build ${WORK} --target consumer_shared consumer_static)
+foreach(p consumer_shared consumer_static)
+  run(${WORK}/${p} ${ARGS})
+  message(STATUS "${p}: ${run_output}")
+  execute_process(COMMAND ${OBJDUMP} -p ${WORK}/${p} OUTPUT_VARIABLE dyn RESULT_VARIABLE rc)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${OBJDUMP} -p ${p} failed")
+  endif()
+  string(REGEX MATCH "NEEDED +libm3g[.]so" needs "${dyn}")
+  if(p STREQUAL "consumer_static" AND needs)
+    message(FATAL_ERROR "consumer_static needs libm3g.so:\n${dyn}")
+  elseif(p STREQUAL "consumer_shared" AND NOT needs)
+    message(FATAL_ERROR "consumer_shared does not need libm3g.so:\n${dyn}")
+  endif()
+endforeach()
