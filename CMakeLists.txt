@@ -22,7 +22,6 @@ endif()
 option(M3G_BUILD_JNI "Build the JNI library and the jar" ${_m3g_top})
 option(M3G_BUILD_TESTS "Build the tests" ${_m3g_top})
 option(M3G_BUILD_BENCH "Build the benchmarks" ${_m3g_top})
-option(M3G_BUILD_TOOLS "Build the command-line tools" ${_m3g_top})
 option(M3G_INSTALL "Install the libraries, headers, CMake package and pkg-config files" ${_m3g_top})
 option(M3G_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(M3G_FUZZ "Build the libFuzzer targets (clang)" OFF)
@@ -81,6 +80,9 @@ cmake_dependent_option(M3G_WITH_EGL "Build the EGL rendering backend" ON "M3G_WI
 # resolver): on for hosts, off for small cross builds.
 cmake_dependent_option(M3G_WITH_GLTF "Build the glTF 2.0 importer (C++17, tinygltf, GLM)"
                        ${_m3g_host_default} "M3G_WITH_LOADER" OFF)
+# The tools read files: nothing to build without the loader.
+cmake_dependent_option(M3G_BUILD_TOOLS "Build the command-line tools" ${_m3g_top}
+                       "M3G_WITH_LOADER" OFF)
 if(M3G_WITH_LOADER OR M3G_WITH_WRITER)
   find_package(ZLIB REQUIRED)
 endif()

@@ -27,7 +27,7 @@ set(_cp "${_m3g_jar}:${_tests_jar}:${CMAKE_CURRENT_SOURCE_DIR}/resources:${JUNIT
 # GltfAnimationTest writes its imports to .m3g with the m3g-convert tool (the
 # writer) for the round trip: -Dm3g.convert names it.
 set(_m3g_convert "")
-if(EXISTS ${PROJECT_SOURCE_DIR}/tools/CMakeLists.txt)
+if(M3G_BUILD_TOOLS AND EXISTS ${PROJECT_SOURCE_DIR}/tools/CMakeLists.txt)
   set(_m3g_convert "$<TARGET_FILE:m3g-convert>")
 endif()
 # The glTF tests need the importer; GltfAbsentTest checks a build without it.

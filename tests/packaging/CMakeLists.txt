@@ -25,7 +25,7 @@ endif()
 if(M3G_WITH_WRITER)
   list(APPEND _args --write)
 endif()
-string(REPLACE ";" "\\;" _args_escaped "${_args}")
+string(REPLACE ";" "," _args_escaped "${_args}")
 
 if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME packaging_install
@@ -64,14 +64,14 @@ endif()
 if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   add_test(NAME exports_m3g
     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:m3g> "-DALLOWED=^m3g_"
-            -DVERSION=M3G_${M3G_LIB_ABI_VERSION}
-            "-DREQUIRED=m3g_library_version\;m3g_object_unref\;m3g_object_animate\;m3g_loader_load\;m3g_writer_write\;m3g_graphics3d_create\;m3g_gltf_import"
+            -DVERSION=M3G_${M3G_LIB_ABI_VERSION} -DHEADERS=${PROJECT_SOURCE_DIR}/include/m3g
+            "-DREQUIRED=m3g_library_version,m3g_object_unref,m3g_object_animate,m3g_loader_load,m3g_writer_write,m3g_graphics3d_create,m3g_gltf_import"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
   if(TARGET m3gjni)
     add_test(NAME exports_m3gjni
       COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:m3gjni>
               "-DALLOWED=^(Java_javax_microedition_m3g_Native_|JNI_OnLoad$)"
-              "-DREQUIRED=JNI_OnLoad\;Java_javax_microedition_m3g_Native_groupCreate"
+              "-DREQUIRED=JNI_OnLoad,Java_javax_microedition_m3g_Native_groupCreate"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
   endif()
 endif()

@@ -1,8 +1,12 @@
-# cmake -DNM=nm -DLIB=<shared library> -DALLOWED=<regex> -DREQUIRED=a;b -P check_exports.cmake
+# cmake -DNM=nm -DLIB=<shared library> -DALLOWED=<regex> [-DREQUIRED=a,b]
+#       [-DHEADERS=<include/m3g>] [-DVERSION=<node>] -P check_exports.cmake
 # Fails when the shared library exports (nm -D --defined-only) a symbol that
-# does not match ALLOWED, or lacks one of REQUIRED; with VERSION set, every
-# export must carry that symbol version (name@@VERSION).
+# does not match ALLOWED, or lacks one of REQUIRED or one of the functions
+# the HEADERS declare M3G_API (so every feature set, stubs included, has the
+# whole API); with VERSION set, every export must carry that symbol version
+# (name@@VERSION).
 cmake_minimum_required(VERSION 3.16)
+string(REPLACE "," ";" REQUIRED "${REQUIRED}")
 execute_process(COMMAND ${NM} -D --defined-only ${LIB} OUTPUT_VARIABLE text RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "${NM} -D ${LIB} failed")
@@ -27,6 +31,21 @@ foreach(line ${lines})
   endif()
   list(APPEND names ${name})
 endforeach()
+if(HEADERS)
+  file(GLOB headers ${HEADERS}/*.h)
+  foreach(h ${headers})
+    file(READ ${h} text)
+    string(REGEX MATCHALL "M3G_API [^;(]*[ *](m3g_[a-z0-9_]+)\\(" decls "${text}")
+    foreach(d ${decls})
+      string(REGEX REPLACE ".*[ *](m3g_[a-z0-9_]+)\\($" "\\1" f "${d}")
+      list(APPEND REQUIRED ${f})
+    endforeach()
+  endforeach()
+  list(LENGTH REQUIRED nr)
+  if(nr LESS 100)
+    message(FATAL_ERROR "only ${nr} M3G_API functions found in ${HEADERS}")
+  endif()
+endif()
 foreach(r ${REQUIRED})
   if(NOT r IN_LIST names)
     list(APPEND bad "missing: ${r}")

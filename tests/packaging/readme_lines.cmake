@@ -6,6 +6,9 @@
 # looks in PREFIX; then runs the program. Fails when a line does not build
 # or run, or when the README has fewer than the two lines (shared, static).
 cmake_minimum_required(VERSION 3.16)
+# lists arrive comma-separated (a ";" would not survive add_test)
+string(REPLACE "," ";" ARGS "${ARGS}")
+string(REPLACE "," ";" CACHE "${CACHE}")
 file(STRINGS ${README} lines)
 set(found 0)
 foreach(line ${lines})

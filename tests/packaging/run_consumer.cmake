@@ -5,6 +5,9 @@
 # pass their checks, consumer_static must not need libm3g.so and
 # consumer_shared must.
 cmake_minimum_required(VERSION 3.16)
+# lists arrive comma-separated (a ";" would not survive add_test)
+string(REPLACE "," ";" ARGS "${ARGS}")
+string(REPLACE "," ";" CACHE "${CACHE}")
 function(run)
   execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
   if(NOT rc EQUAL 0)

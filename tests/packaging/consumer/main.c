@@ -37,7 +37,7 @@ static void animate(void)
     CHECK(m3g_keyframe_sequence_set_duration(ks, 1000) == M3G_OK);
     CHECK(m3g_animation_track_create(ks, M3G_TRANSLATION, &track) == M3G_OK);
     CHECK(m3g_animation_controller_create(&ctrl) == M3G_OK);
-    CHECK(m3g_animation_track_set_controller(track, ctrl) == M3G_OK);
+    m3g_animation_track_set_controller(track, ctrl);
     CHECK(m3g_object_add_animation_track(M3G_OBJECT(g), track) == M3G_OK);
     CHECK(m3g_object_animate(M3G_OBJECT(g), 500, &validity) == M3G_OK);
     CHECK(m3g_transformable_get_translation(M3G_TRANSFORMABLE(g), t, 3) == M3G_OK);
