@@ -42,6 +42,16 @@
  * release); on EGL each such call makes current again what was current on
  * the calling thread before it, so bind, render and release may run on
  * different threads.
+ *
+ * Feature options (CMakeLists.txt): M3G_WITH_EGL / M3G_WITH_OSMESA=OFF
+ * leave a backend out (m3g_backend_is_built says 0; creating a context on it
+ * fails as described at m3g_graphics3d_create_reason). A library built with
+ * M3G_WITH_RENDER=OFF has every call below, but m3g_graphics3d_create(_reason)
+ * fails with M3G_INVALID_OPERATION for every backend, the reason "the
+ * renderer is not built into this library (M3G_WITH_RENDER=OFF)"
+ * (M3G_NULL_POINTER and M3G_INVALID_VALUE still come first), so no context
+ * exists; m3g_graphics3d_get_properties and m3g_backend_name answer as in a
+ * full build.
  */
 #ifndef M3G_GRAPHICS3D_H
 #define M3G_GRAPHICS3D_H

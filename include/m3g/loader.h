@@ -13,6 +13,15 @@
  * UncompressedLength of 0 and a whole zlib stream of nothing) is legal and
  * holds no objects; a zlib stream that inflates to more or fewer bytes than
  * declared is an error.
+ *
+ * Feature options (CMakeLists.txt): a library built with
+ * M3G_WITH_LOADER=OFF has every call below, but m3g_loader_load and
+ * m3g_loader_load_file fail with M3G_IO and the message "the .m3g loader is
+ * not built into this library (M3G_WITH_LOADER=OFF)" (M3G_NULL_POINTER still
+ * comes first); m3g_loader_options_init and m3g_loader_free_roots work as
+ * always. With M3G_WITH_PNG=OFF (no libpng) a PNG, loaded directly or as an
+ * external reference, fails the load with M3G_IO and "PNG images are not
+ * built into this library (M3G_WITH_PNG=OFF)" in the message.
  */
 #ifndef M3G_LOADER_H
 #define M3G_LOADER_H

@@ -34,6 +34,13 @@
  * setDuration refuses it), a Node aligned to an object that must come
  * after it (its own ancestor: a reference cycle in file order), duplicate
  * user parameter ids, a file past 4 GiB.
+ *
+ * A library built with M3G_WITH_WRITER=OFF (CMakeLists.txt) has every call
+ * below, but m3g_writer_write and m3g_writer_write_file fail with
+ * M3G_INVALID_OPERATION and the message "the .m3g writer is not built into
+ * this library (M3G_WITH_WRITER=OFF)" (M3G_NULL_POINTER still comes first;
+ * no file is created); m3g_writer_options_init and m3g_writer_free work as
+ * always.
  */
 #ifndef M3G_WRITER_H
 #define M3G_WRITER_H
