@@ -122,6 +122,21 @@ endforeach()
 # library hides them; whoever links the static one links them too.
 target_link_libraries(m3g PRIVATE ${M3G_EXTERNAL_LIBS})
 target_link_libraries(m3g_static PUBLIC ${M3G_EXTERNAL_LIBS})
+# The glTF importer's C++ runtime, named for an installed m3g::m3g_static:
+# a C-only project that imports it links with the C compiler (in this tree
+# the C++ objects make CMake link with the C++ compiler by itself).
+set(M3G_CXX_RUNTIME_LIBS "")
+if(M3G_WITH_GLTF)
+  foreach(lib ${CMAKE_CXX_IMPLICIT_LINK_LIBRARIES})
+    if(NOT lib IN_LIST CMAKE_C_IMPLICIT_LINK_LIBRARIES)
+      list(APPEND M3G_CXX_RUNTIME_LIBS ${lib})
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES M3G_CXX_RUNTIME_LIBS)
+  foreach(lib ${M3G_CXX_RUNTIME_LIBS})
+    target_link_libraries(m3g_static PUBLIC $<INSTALL_INTERFACE:${lib}>)
+  endforeach()
+endif()
 set_target_properties(m3g PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION ${M3G_LIB_ABI_VERSION})
 # Only the m3g_ API leaves the shared library, versioned by the ABI
 # (cmake/m3g.map.in; tests/packaging checks the exported symbols).

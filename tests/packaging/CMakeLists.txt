@@ -17,7 +17,8 @@ set(_consumer ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
 set(_work ${CMAKE_CURRENT_BINARY_DIR})
 set(_prefix ${_work}/prefix)
 # What the consumer checks beyond animation and the version: a real file with
-# zlib sections and an external PNG (robot.m3g), and a zlib write read back.
+# zlib sections and an external PNG (robot.m3g), a zlib write read back, and
+# a glTF import (C++).
 set(_args "")
 if(M3G_WITH_LOADER AND M3G_WITH_PNG)
   list(APPEND _args --load ${PROJECT_SOURCE_DIR}/tests/data/m3g/robot.m3g)
@@ -25,7 +26,13 @@ endif()
 if(M3G_WITH_WRITER)
   list(APPEND _args --write)
 endif()
+set(_args_nogltf ${_args})
+if(M3G_WITH_GLTF)
+  list(APPEND _args --gltf
+       ${PROJECT_SOURCE_DIR}/tests/data/gltf/khronos/AnimatedTriangle/AnimatedTriangle.gltf)
+endif()
 string(REPLACE ";" "," _args_escaped "${_args}")
+string(REPLACE ";" "," _args_nogltf "${_args_nogltf}")
 
 if(NOT CMAKE_CROSSCOMPILING)
   add_test(NAME packaging_install
@@ -56,7 +63,7 @@ if(NOT CMAKE_CROSSCOMPILING)
     COMMAND ${CMAKE_COMMAND} -DMODE=fetchcontent -DCONSUMER=${_consumer}
             -DWORK=${_work}/fetchcontent -DM3G_SOURCE_DIR=${PROJECT_SOURCE_DIR}
             -DGENERATOR=${CMAKE_GENERATOR} -DOBJDUMP=${CMAKE_OBJDUMP}
-            "-DCACHE=M3G_WITH_GLTF=OFF" "-DARGS=${_args_escaped}"
+            "-DCACHE=M3G_WITH_GLTF=OFF" "-DARGS=${_args_nogltf}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
   set_tests_properties(packaging_fetchcontent PROPERTIES TIMEOUT 1500)
 endif()

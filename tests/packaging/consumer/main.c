@@ -1,9 +1,12 @@
 /* A program that uses the installed (or embedded) library as an outside
  * project would: the README's animation example, the version API, and with
  * --load FILE a .m3g file (zlib sections, external PNG images beside it),
- * with --write a zlib-compressed write read back. Exit status 0 when every
+ * with --write a zlib-compressed write read back, with --gltf FILE a glTF
+ * import (the importer's C++ runtime must come with the library). Exit
+ * status 0 when every
  * check holds; each failure is printed. */
 #include <m3g/m3g.h>
+#include <m3g/gltf.h>
 #include <m3g/m3g_version.h>
 
 #include <stdio.h>
@@ -69,6 +72,18 @@ static void load(const char *path)
     m3g_loader_free_roots(roots, n);
 }
 
+static void import_gltf(const char *path)
+{
+    m3g_object **roots = NULL;
+    int n = 0;
+    char err[256] = "";
+    m3g_status st = m3g_gltf_import_file(path, NULL, &roots, &n, NULL, err, sizeof err);
+    if (st != M3G_OK)
+        fprintf(stderr, "consumer: %s: %s\n", path, err);
+    CHECK(st == M3G_OK && n >= 1 && m3g_as_world(roots[0]) != NULL); /* the World first */
+    m3g_loader_free_roots(roots, n);
+}
+
 /* zlib both ways: a Group written compressed, loaded back with its user ID. */
 static void write_and_load(int can_load)
 {
@@ -104,10 +119,12 @@ int main(int argc, char **argv)
         if (strcmp(argv[i], "--load") == 0 && i + 1 < argc) {
             load(argv[++i]);
             loads = 1;
+        } else if (strcmp(argv[i], "--gltf") == 0 && i + 1 < argc) {
+            import_gltf(argv[++i]);
         } else if (strcmp(argv[i], "--write") == 0) {
             writes = 1;
         } else {
-            fprintf(stderr, "usage: consumer [--load FILE.m3g] [--write]\n");
+            fprintf(stderr, "usage: consumer [--load FILE.m3g] [--gltf FILE.gltf] [--write]\n");
             return 2;
         }
     }
