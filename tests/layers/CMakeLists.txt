@@ -18,6 +18,7 @@ add_test(NAME layer_calls
 add_library(layer_probe_up OBJECT EXCLUDE_FROM_ALL ${CMAKE_CURRENT_SOURCE_DIR}/scene_includes_render.c)
 target_link_libraries(layer_probe_up PRIVATE m3g_scene)
 target_include_directories(layer_probe_up PRIVATE ${CGLM_INCLUDE_DIR})
+# (--build takes the top of the build tree, also when this project is a part of another)
 add_test(NAME layer_includes_up
-  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target layer_probe_up)
+  COMMAND ${CMAKE_COMMAND} --build ${CMAKE_BINARY_DIR} --target layer_probe_up)
 set_tests_properties(layer_includes_up PROPERTIES WILL_FAIL TRUE)
