@@ -77,7 +77,7 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang")
   if(TARGET m3gjni)
     add_test(NAME exports_m3gjni
       COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DLIB=$<TARGET_FILE:m3gjni>
-              "-DALLOWED=^(Java_javax_microedition_m3g_Native_|JNI_OnLoad$)"
+              "-DALLOWED=^(Java_javax_microedition_m3g_Native_|JNI_OnLoad$|JNI_OnUnload$)"
               "-DREQUIRED=JNI_OnLoad,Java_javax_microedition_m3g_Native_groupCreate"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/check_exports.cmake)
   endif()
