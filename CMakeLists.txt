@@ -144,6 +144,12 @@ if(CMAKE_C_COMPILER_ID MATCHES "GNU|Clang" AND NOT APPLE AND NOT WIN32)
   configure_file(cmake/m3g.map.in ${PROJECT_BINARY_DIR}/m3g.map @ONLY)
   target_link_options(m3g PRIVATE "LINKER:--version-script=${PROJECT_BINARY_DIR}/m3g.map")
   set_property(TARGET m3g APPEND PROPERTY LINK_DEPENDS ${PROJECT_BINARY_DIR}/m3g.map)
+  # Every feature set must be complete (a stub per feature left out): a
+  # missing symbol fails the link, not the first program that loads it
+  # (sanitizer runtimes are left to the executable, so not with them).
+  if(NOT M3G_SANITIZE)
+    target_link_options(m3g PRIVATE "LINKER:--no-undefined")
+  endif()
 endif()
 
 if(M3G_INSTALL)
