@@ -1,5 +1,5 @@
 # The Java peers (javax.microedition.m3g + org.openm3g.desktop) built into
-# ${CMAKE_BINARY_DIR}/m3g.jar with libm3gjni packed inside, and the demo jar.
+# ${PROJECT_BINARY_DIR}/m3g.jar with libm3gjni packed inside, and the demo jar.
 find_package(Java 1.8 REQUIRED COMPONENTS Development)
 include(UseJava)
 
@@ -34,7 +34,7 @@ set(M3G_JAR_EXTRA_JNI "" CACHE STRING
 set(_m3g_lib_name ${CMAKE_SHARED_LIBRARY_PREFIX}m3gjni${CMAKE_SHARED_LIBRARY_SUFFIX})
 set(_m3g_extra_libs "")
 foreach(x IN LISTS M3G_JAR_EXTRA_JNI)
-  get_filename_component(x "${x}" ABSOLUTE BASE_DIR ${CMAKE_BINARY_DIR})
+  get_filename_component(x "${x}" ABSOLUTE BASE_DIR ${PROJECT_BINARY_DIR})
   if(IS_DIRECTORY "${x}")
     set(x "${x}/${_m3g_lib_name}")
   endif()
@@ -46,7 +46,7 @@ foreach(x IN LISTS M3G_JAR_EXTRA_JNI)
 endforeach()
 # The staged tree is kept: pom.xml packs the same native/ folder.
 set(M3G_JAR_STAGE ${CMAKE_CURRENT_BINARY_DIR}/native-stage)
-set(M3G_JAR ${CMAKE_BINARY_DIR}/m3g.jar)
+set(M3G_JAR ${PROJECT_BINARY_DIR}/m3g.jar)
 set(_m3g_pack_libs "$<TARGET_FILE:m3gjni>" ${_m3g_extra_libs})
 list(JOIN _m3g_pack_libs "|" _m3g_pack_libs)
 add_custom_command(
@@ -74,5 +74,5 @@ add_jar(m3g_demo
   INCLUDE_JARS m3g_classes
   MANIFEST ${CMAKE_CURRENT_BINARY_DIR}/demo-MANIFEST.MF
   OUTPUT_NAME m3g-demo
-  OUTPUT_DIR ${CMAKE_BINARY_DIR})
+  OUTPUT_DIR ${PROJECT_BINARY_DIR})
 add_dependencies(m3g_demo m3g_jar)

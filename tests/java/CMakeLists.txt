@@ -1,4 +1,4 @@
-# JUnit 4 tests of the Java API, run against ${CMAKE_BINARY_DIR}/m3g.jar with
+# JUnit 4 tests of the Java API, run against ${PROJECT_BINARY_DIR}/m3g.jar with
 # no java.library.path: the jar must find libm3gjni by itself.
 find_package(Java 1.8 REQUIRED COMPONENTS Runtime Development)
 include(UseJava)
@@ -27,7 +27,7 @@ set(_cp "${_m3g_jar}:${_tests_jar}:${CMAKE_CURRENT_SOURCE_DIR}/resources:${JUNIT
 # GltfAnimationTest writes its imports to .m3g with the m3g-convert tool (the
 # writer) for the round trip: -Dm3g.convert names it.
 set(_m3g_convert "")
-if(EXISTS ${PROJECT_SOURCE_DIR}/tools/CMakeLists.txt)
+if(M3G_BUILD_TOOLS AND EXISTS ${PROJECT_SOURCE_DIR}/tools/CMakeLists.txt)
   set(_m3g_convert "$<TARGET_FILE:m3g-convert>")
 endif()
 # The glTF tests need the importer; GltfAbsentTest checks a build without it.
@@ -63,7 +63,7 @@ add_test(NAME java_jar_standalone
          COMMAND ${CMAKE_COMMAND}
                  -DJAVA=${Java_JAVA_EXECUTABLE}
                  -DM3G_JAR=${_m3g_jar}
-                 -DDEMO_JAR=${CMAKE_BINARY_DIR}/m3g-demo.jar
+                 -DDEMO_JAR=${PROJECT_BINARY_DIR}/m3g-demo.jar
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/standalone
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/standalone_jar.cmake)
 set_tests_properties(java_jar_standalone PROPERTIES TIMEOUT 120 LABELS java)
@@ -100,7 +100,7 @@ if(M3G_MVN)
 endif()
 add_test(NAME java_maven_install
          COMMAND ${CMAKE_COMMAND} -DMVN=${_mvn} -DPOM=${PROJECT_SOURCE_DIR}/pom.xml
-                 -DBUILD_DIR=${CMAKE_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/maven
+                 -DBUILD_DIR=${PROJECT_BINARY_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/maven
                  -DHEADER=${PROJECT_SOURCE_DIR}/include/m3g/m3g_version.h
                  -DJNI_LIB=$<TARGET_FILE:m3gjni>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/maven_install.cmake)
