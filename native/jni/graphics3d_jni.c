@@ -596,17 +596,12 @@ JNIEXPORT void JNICALL M3GJNI_FN(graphics3dRenderWorld)(JNIEnv *env, jclass cls,
     if (failed(env)) {
         return;
     }
-    m3g_status s = m3g_graphics3d_render_world(c->g, w);
+    m3g_reason why = M3G_REASON_NONE;
+    m3g_status s = m3g_graphics3d_render_world_ex(c->g, w, &why);
     if (s == M3G_NULL_POINTER) {
         m3gjni_check(env, s, where, "world is null");
-    } else if (s == M3G_INVALID_OPERATION) {
-        m3gjni_check(env, s, where,
-                     m3g_graphics3d_has_target(c->g)
-                         ? "no active camera in the World, a background image of the wrong "
-                           "format, or vertex data that cannot be drawn"
-                         : "no target is bound");
-    } else {
-        m3gjni_check(env, s, where, NULL);
+    } else if (s != M3G_OK) {
+        m3gjni_check_why(env, s, why, where);
     }
 }
 

@@ -241,6 +241,22 @@ public class ExceptionsTest {
         }
     }
 
+    @Test
+    public void renderWorldMessagesAreTheCoresReasons() {
+        final Graphics3D g = Graphics3D.getInstance();
+        g.releaseTarget();
+        final World w = new World();
+        says(expect(IllegalStateException.class, () -> g.render(w)),
+             "Graphics3D.render: no target is bound");
+        try {
+            g.bindTarget(new BufferedImage(4, 4, BufferedImage.TYPE_INT_ARGB));
+            says(expect(IllegalStateException.class, () -> g.render(w)),
+                 "Graphics3D.render: the World has no active camera");
+        } finally {
+            g.releaseTarget();
+        }
+    }
+
     private static void says(Throwable e, String expected) {
         assertEquals(expected, e.getMessage());
     }
