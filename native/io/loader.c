@@ -9,6 +9,200 @@
 #include <stdio.h>
 #include <zlib.h>
 
+/* ---- section data ----------------------------------------------------------------
+ *
+ * The object data of one section, handed out object by object. A raw
+ * section's bytes are read in place. A zlib section is inflated while it is
+ * parsed, into a window that holds at least the current object: the loader
+ * holds the largest object, not the whole inflated section (issue 14). The
+ * budget is still charged with the whole UncompressedLength for the
+ * section's time, so that the allocation limit refuses the same files.
+ */
+
+#define WINDOW_CHUNK ((size_t)32 * 1024) /* inflated per refill at least */
+
+typedef struct section_in {
+    const uint8_t *p; /* raw: the stored bytes; zlib: the window */
+    size_t n;         /* bytes valid at p */
+    size_t pos;       /* next unread byte at p */
+    size_t total;     /* the section's object bytes (UncompressedLength) */
+    size_t dropped;   /* zlib: bytes handed out and dropped before p */
+    int zlib;
+    int zlib_started; /* zs needs inflateEnd */
+    int ended;        /* zlib: Z_STREAM_END seen */
+    z_stream zs;
+    uint8_t *buf; /* the window (p), cap bytes */
+    size_t cap;
+} section_in;
+
+static size_t sec_left(const section_in *s)
+{
+    return s->total - s->dropped - s->pos;
+}
+
+static m3g_status sec_corrupt(file_ctx *fc, const section_in *s)
+{
+    return m3g_rd_fail(fc, "Objects", "zlib data is corrupt or truncated (%s)",
+                       s->zs.msg ? s->zs.msg : "inflate error");
+}
+
+static m3g_status sec_open_zlib(file_ctx *fc, section_in *s, const uint8_t *src, size_t n,
+                                size_t total)
+{
+    int zr;
+    memset(s, 0, sizeof *s);
+    s->zlib = 1;
+    s->total = total;
+    s->zs.zalloc = m3g_io_zalloc;
+    s->zs.zfree = m3g_io_zfree;
+    zr = inflateInit(&s->zs);
+    if (zr == Z_MEM_ERROR)
+        return m3g_rd_fail_mem(fc, "Objects", "starting zlib");
+    if (zr != Z_OK)
+        return m3g_rd_fail(fc, "Objects", "zlib could not start (%d)", zr);
+    s->zlib_started = 1;
+    s->zs.next_in = (Bytef *)src;
+    s->zs.avail_in = (uInt)n;
+    return M3G_OK;
+}
+
+static void sec_close(section_in *s)
+{
+    if (s->zlib_started)
+        inflateEnd(&s->zs);
+    if (s->buf)
+        m3g_free(s->buf, s->cap);
+    s->zlib_started = 0;
+    s->buf = NULL;
+    s->cap = 0;
+}
+
+/* Inflates into buf + n until n >= want (never past the declared total). */
+static m3g_status sec_inflate(file_ctx *fc, section_in *s, uint8_t *buf, size_t cap,
+                              size_t *n, size_t want)
+{
+    while (*n < want) {
+        size_t room = cap - *n, rest = s->total - s->dropped - *n;
+        int zr;
+        if (room > rest)
+            room = rest;
+        if (s->ended)
+            return m3g_rd_fail(fc, "UncompressedLength", "decompressed to %zu bytes, %zu declared",
+                               s->dropped + *n, s->total);
+        s->zs.next_out = buf + *n;
+        s->zs.avail_out = (uInt)room;
+        zr = inflate(&s->zs, Z_NO_FLUSH);
+        *n += room - s->zs.avail_out;
+        if (zr == Z_STREAM_END)
+            s->ended = 1;
+        else if (zr == Z_MEM_ERROR)
+            return m3g_rd_fail_mem(fc, "Objects", "decompressing the section");
+        else if (zr != Z_OK && !(zr == Z_BUF_ERROR && s->zs.avail_out < room))
+            return sec_corrupt(fc, s); /* corrupt, or no progress: the input ran out */
+    }
+    return M3G_OK;
+}
+
+/* Makes `want` bytes (at most sec_left) readable at s->p + s->pos. */
+static m3g_status sec_need(file_ctx *fc, section_in *s, size_t want)
+{
+    size_t keep = s->n - s->pos, target;
+    uint8_t *buf = s->buf;
+    if (keep >= want)
+        return M3G_OK;
+    /* The window: the object, or a chunk of the rest when that is more;
+     * shrunk again after a large object. */
+    target = s->total - s->dropped - s->pos;
+    if (target > WINDOW_CHUNK)
+        target = WINDOW_CHUNK;
+    if (target < want)
+        target = want;
+    if (s->cap < want || s->cap > 2 * target) {
+        buf = m3g_alloc(target);
+        if (!buf)
+            return m3g_rd_fail_mem(fc, "UncompressedLength", "allocating the section buffer");
+        if (keep)
+            memcpy(buf, s->p + s->pos, keep);
+        if (s->buf)
+            m3g_free(s->buf, s->cap);
+        s->buf = buf;
+        s->cap = target;
+    } else if (keep && s->pos) {
+        memmove(buf, buf + s->pos, keep);
+    }
+    s->dropped += s->pos;
+    s->pos = 0;
+    s->p = buf;
+    s->n = keep;
+    return sec_inflate(fc, s, buf, s->cap, &s->n, want);
+}
+
+/* After the last object: the stream must end there, with no bytes after it. */
+static m3g_status sec_finish(file_ctx *fc, section_in *s)
+{
+    uint8_t extra;
+    int zr = Z_STREAM_END;
+    if (!s->ended) {
+        s->zs.next_out = &extra;
+        s->zs.avail_out = 1;
+        zr = inflate(&s->zs, Z_FINISH);
+        if (zr == Z_MEM_ERROR)
+            return m3g_rd_fail_mem(fc, "Objects", "decompressing the section");
+        if (s->zs.avail_out == 0)
+            return m3g_rd_fail(fc, "UncompressedLength",
+                               "the data decompresses to more than the declared %zu bytes",
+                               s->total);
+    }
+    if (zr != Z_STREAM_END)
+        return sec_corrupt(fc, s);
+    s->ended = 1;
+    if (s->zs.avail_in != 0)
+        return m3g_rd_fail(fc, "Objects", "%u bytes after the end of the zlib stream",
+                           (unsigned)s->zs.avail_in);
+    return M3G_OK;
+}
+
+/* An object failed in a zlib section. Inflating the whole section first
+ * would have found a bad stream before any object: when the rest of the
+ * stream is bad, its failure is the one reported, placed at the section. */
+static void sec_check_rest(file_ctx *fc, section_in *s)
+{
+    uint8_t scratch[1024];
+    char msg[256];
+    shared_state *sh = fc->sh;
+    char *err = sh->err;
+    size_t err_size = sh->err_size;
+    int err_set = sh->err_set;
+    m3g_status status = sh->status, st = M3G_OK;
+    if (!s->zlib_started)
+        return;
+    msg[0] = 0;
+    sh->err = msg; /* record the probe's failure aside */
+    sh->err_size = sizeof msg;
+    sh->err_set = 0;
+    sh->status = M3G_OK;
+    fc->object_index = 0;
+    fc->type_name = NULL;
+    while (st == M3G_OK && s->total - s->dropped - s->n > 0) {
+        size_t rest;
+        s->dropped += s->n;
+        s->n = s->pos = 0;
+        rest = s->total - s->dropped;
+        st = sec_inflate(fc, s, scratch, sizeof scratch, &s->n,
+                         rest < sizeof scratch ? rest : sizeof scratch);
+    }
+    if (st == M3G_OK)
+        st = sec_finish(fc, s);
+    sh->err = err;
+    sh->err_size = err_size;
+    if (st == M3G_OK) {
+        sh->err_set = err_set;
+        sh->status = status;
+    } else if (err && err_size) {
+        snprintf(err, err_size, "%s", msg);
+    }
+}
+
 /* ---- objects ------------------------------------------------------------------- */
 
 static m3g_status rd_header(file_ctx *fc, rd *r, size_t file_size)
@@ -50,27 +244,33 @@ static m3g_status add_entry(file_ctx *fc, m3g_object *obj, int external)
     return M3G_OK;
 }
 
-static m3g_status rd_objects(file_ctx *fc, const uint8_t *p, size_t n, size_t file_size)
+static m3g_status rd_objects(file_ctx *fc, section_in *s, size_t file_size)
 {
-    size_t pos = 0;
     int in_section = 0;
-    while (pos < n) {
+    size_t left;
+    while ((left = sec_left(s)) > 0) {
         uint8_t type;
         uint32_t len;
+        const uint8_t *p;
         rd r;
         m3g_object *obj = NULL;
         m3g_status st;
         fc->object_index = fc->count + 1;
         fc->type_name = NULL;
-        if (n - pos < M3G_IO_OBJECT_HEAD)
-            return m3g_rd_fail(fc, "object header", "%zu bytes left, an object needs 5", n - pos);
-        type = p[pos];
-        len = m3g_io_get_le32(p + pos + 1);
+        if (left < M3G_IO_OBJECT_HEAD)
+            return m3g_rd_fail(fc, "object header", "%zu bytes left, an object needs 5", left);
+        if (sec_need(fc, s, M3G_IO_OBJECT_HEAD))
+            return M3G_IO;
+        p = s->p + s->pos;
+        type = p[0];
+        len = m3g_io_get_le32(p + 1);
         fc->type_name = m3g_io_type_name(type);
-        if (len > n - pos - M3G_IO_OBJECT_HEAD)
+        if (len > left - M3G_IO_OBJECT_HEAD)
             return m3g_rd_fail(fc, "Length", "length %u runs past the section (%zu bytes left)",
-                               len, n - pos - M3G_IO_OBJECT_HEAD);
-        r.p = p + pos + M3G_IO_OBJECT_HEAD;
+                               len, left - M3G_IO_OBJECT_HEAD);
+        if (sec_need(fc, s, M3G_IO_OBJECT_HEAD + (size_t)len))
+            return M3G_IO;
+        r.p = s->p + s->pos + M3G_IO_OBJECT_HEAD;
         r.n = len;
         r.pos = 0;
         if (fc->section == 0 && (type != M3G_IO_TYPE_HEADER || in_section > 0))
@@ -98,67 +298,37 @@ static m3g_status rd_objects(file_ctx *fc, const uint8_t *p, size_t n, size_t fi
         if (add_entry(fc, obj, type == M3G_IO_TYPE_EXTERNAL_REFERENCE))
             return M3G_IO;
         in_section++;
-        pos += M3G_IO_OBJECT_HEAD + (size_t)len;
+        s->pos += M3G_IO_OBJECT_HEAD + (size_t)len;
     }
     return M3G_OK;
 }
 
-/* ---- sections ------------------------------------------------------------------ */
-
-static m3g_status inflate_section(file_ctx *fc, const uint8_t *src, size_t n, uint8_t *dst,
-                                  size_t out_n)
+/* The objects of a raw section (in place) or a zlib one (inflated as read). */
+static m3g_status rd_section(file_ctx *fc, int scheme, const uint8_t *stored, size_t stored_n,
+                             size_t ulen, size_t file_size)
 {
-    z_stream zs;
-    int zr;
-    memset(&zs, 0, sizeof zs);
-    zs.zalloc = m3g_io_zalloc;
-    zs.zfree = m3g_io_zfree;
-    zr = inflateInit(&zs);
-    if (zr == Z_MEM_ERROR)
-        return m3g_rd_fail_mem(fc, "Objects", "starting zlib");
-    if (zr != Z_OK)
-        return m3g_rd_fail(fc, "Objects", "zlib could not start (%d)", zr);
-    zs.next_in = (Bytef *)src;
-    zs.avail_in = (uInt)n;
-    zs.next_out = dst;
-    zs.avail_out = (uInt)out_n;
-    zr = inflate(&zs, Z_FINISH);
-    if (zr == Z_MEM_ERROR) {
-        inflateEnd(&zs);
-        return m3g_rd_fail_mem(fc, "Objects", "decompressing the section");
+    section_in s;
+    m3g_status st;
+    if (scheme == M3G_IO_SCHEME_NONE) {
+        memset(&s, 0, sizeof s);
+        s.p = stored;
+        s.n = s.total = stored_n;
+        return rd_objects(fc, &s, file_size);
     }
-    if (zr == Z_BUF_ERROR && zs.avail_out == 0) {
-        /* The output is full: one more byte tells "more data" from a stream
-         * cut right at the declared length. */
-        uint8_t extra;
-        zs.next_out = &extra;
-        zs.avail_out = 1;
-        zr = inflate(&zs, Z_FINISH);
-        if (zr == Z_MEM_ERROR) {
-            inflateEnd(&zs);
-            return m3g_rd_fail_mem(fc, "Objects", "decompressing the section");
-        }
-        if (zs.avail_out == 0) {
-            inflateEnd(&zs);
-            return m3g_rd_fail(fc, "UncompressedLength",
-                               "the data decompresses to more than the declared %zu bytes", out_n);
-        }
-        if (zr == Z_STREAM_END) /* only the stream's end (no data) was left */
-            zs.avail_out = 0;
+    /* Charged for the section's time, as the whole inflated section was. */
+    if (ulen && m3g_rd_charge(fc, "UncompressedLength", ulen))
+        return M3G_IO;
+    st = sec_open_zlib(fc, &s, stored, stored_n, ulen);
+    if (st == M3G_OK) {
+        st = rd_objects(fc, &s, file_size);
+        if (st == M3G_OK)
+            st = sec_finish(fc, &s);
+        else
+            sec_check_rest(fc, &s);
     }
-    if (zr != Z_STREAM_END) {
-        inflateEnd(&zs);
-        return m3g_rd_fail(fc, "Objects", "zlib data is corrupt or truncated (%s)",
-                           zs.msg ? zs.msg : "inflate error");
-    }
-    inflateEnd(&zs);
-    if (zs.avail_out != 0)
-        return m3g_rd_fail(fc, "UncompressedLength", "decompressed to %zu bytes, %zu declared",
-                           out_n - zs.avail_out, out_n);
-    if (zs.avail_in != 0)
-        return m3g_rd_fail(fc, "Objects", "%u bytes after the end of the zlib stream",
-                           (unsigned)zs.avail_in);
-    return M3G_OK;
+    sec_close(&s);
+    fc->sh->used -= ulen;
+    return st;
 }
 
 static void free_file(file_ctx *fc)
@@ -188,7 +358,6 @@ static m3g_status load_m3g(file_ctx *fc, const uint8_t *data, size_t size)
         uint32_t total, ulen, sum;
         const uint8_t *stored;
         size_t stored_n;
-        uint8_t *buf = NULL;
         m3g_status st;
         fc->object_index = 0;
         fc->type_name = NULL;
@@ -211,25 +380,9 @@ static m3g_status load_m3g(file_ctx *fc, const uint8_t *data, size_t size)
             return m3g_rd_fail(fc, "UncompressedLength", "%u declared, %zu stored", ulen, stored_n);
         if (fc->section == 0 && scheme != M3G_IO_SCHEME_NONE)
             return m3g_rd_fail(fc, "CompressionScheme", "section 0 must not be compressed");
-        if (scheme == M3G_IO_SCHEME_ZLIB && ulen == 0) {
-            /* An empty section (exporters write them): its stream must
-             * still be a whole zlib stream that inflates to nothing. */
-            uint8_t none;
-            st = inflate_section(fc, stored, stored_n, &none, 0);
-        } else if (scheme == M3G_IO_SCHEME_ZLIB) {
-            if (m3g_rd_charge(fc, "UncompressedLength", ulen))
-                return M3G_IO;
-            buf = m3g_alloc(ulen);
-            if (!buf)
-                return m3g_rd_fail_mem(fc, "UncompressedLength", "allocating the section buffer");
-            st = inflate_section(fc, stored, stored_n, buf, ulen);
-            if (st == M3G_OK)
-                st = rd_objects(fc, buf, ulen, size);
-            m3g_free(buf, ulen);
-            fc->sh->used -= ulen; /* the buffer is gone again */
-        } else {
-            st = rd_objects(fc, stored, stored_n, size);
-        }
+        /* An empty zlib section (exporters write them) must still be a
+         * whole zlib stream that inflates to nothing. */
+        st = rd_section(fc, scheme, stored, stored_n, ulen, size);
         if (st != M3G_OK)
             return M3G_IO;
         if (fc->section == 0 && !fc->header_seen) {
