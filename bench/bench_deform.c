@@ -578,13 +578,23 @@ static void report_error(const char *what, m3g_status st, int *failures)
     (*failures)++;
 }
 
+/* --skin=K: only the skinning cells with K influences (for profiling one). */
+static int parse_skin_only(const char *arg, void *ctx)
+{
+    if (strncmp(arg, "--skin=", 7) != 0)
+        return 1;
+    *(int *)ctx = atoi(arg + 7);
+    return *(int *)ctx >= 1 && *(int *)ctx <= 4 ? 0 : 1;
+}
+
 int main(int argc, char **argv)
 {
     bench_install_allocator();
     bench_options o;
-    int pr = bench_parse(argc, argv, &o, NULL, NULL);
+    int skin_only = 0;
+    int pr = bench_parse(argc, argv, &o, parse_skin_only, &skin_only);
     if (pr != 0) {
-        bench_usage(argv[0], NULL);
+        bench_usage(argv[0], " [--skin=K]\n  --skin=K     only the skinning cells with K influences");
         return pr > 0 ? 0 : 2;
     }
     static const int sizes[2] = {10000, 100000};
@@ -603,6 +613,8 @@ int main(int argc, char **argv)
             skin_cell c;
             timing t;
             m3g_status st = M3G_OK;
+            if (skin_only && skin_only != influences[ki])
+                continue;
             memset(&c, 0, sizeof c);
             c.parts = parts;
             for (int p = 0; st == M3G_OK && p < parts; p++)
@@ -617,7 +629,7 @@ int main(int argc, char **argv)
                        t.best_ns / n, t.ns_call / 1e6, t.allocs_per_call);
             skin_free(&c);
         }
-        for (int ti = 0; ti < 2; ti++) {
+        for (int ti = 0; ti < 2 && !skin_only; ti++) {
             morph_cell c;
             timing t;
             m3g_status st = M3G_OK;
@@ -637,10 +649,11 @@ int main(int argc, char **argv)
         }
     }
 
-    printf("\n%-8s %8s %8s %12s %10s %10s %10s\n", "animate", "groups", "tracks", "ns/animate",
+    if (!skin_only)
+        printf("\n%-8s %8s %8s %12s %10s %10s %10s\n", "animate", "groups", "tracks", "ns/animate",
            "ns/track", "best", "alloc/call");
     static const int world_sizes[2] = {16, 256};
-    for (int wi = 0; wi < 2; wi++) {
+    for (int wi = 0; wi < 2 && !skin_only; wi++) {
         world_cell w;
         timing t;
         m3g_status st = world_build(world_sizes[wi], &w);

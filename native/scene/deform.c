@@ -39,11 +39,28 @@ void m3g_deform_colors(const void *raw, int comps, int vertex_count, float *out)
 
 /* --- skinning ---------------------------------------------------------------- */
 
+/* Layout of one matrix slot (M3G_SKIN_MATRIX_FLOATS floats): 4-lane
+ * columns (lane 3 is 0) paired into 8-lane rows, so that the blend and the
+ * transform are 8- or 4-wide vector operations:
+ *   [0..7]   P columns 0 | 1        [8..15]  P column 2 | the translation
+ *   [16..23] N columns 0 | 1        [24..31] N column 2 | 0 */
+#define P_AT(c, r) (4 * (c) + (r))
+#define N_AT(c, r) (16 + 4 * (c) + (r))
+
+/* Unrolls the short constant loops of the kernel completely, so the blend
+ * stays in vector registers (GCC and Clang; others ignore it). */
+#if defined(__GNUC__)
+#define UNROLL_ALL _Pragma("GCC unroll 8")
+#else
+#define UNROLL_ALL
+#endif
+
 void m3g_deform_bone_matrices(const float mb[16], float scale, const float bias[3], float *out)
 {
     /* mb column-major: element (r, c) = mb[4c + r]. */
     float a[9], inv[9], det;
     int r, c;
+    memset(out, 0, M3G_SKIN_MATRIX_FLOATS * sizeof *out);
     for (c = 0; c < 3; c++)
         for (r = 0; r < 3; r++)
             a[3 * c + r] = mb[4 * c + r];
@@ -51,9 +68,9 @@ void m3g_deform_bone_matrices(const float mb[16], float scale, const float bias[
      * (M B)_3x3 bias + t. */
     for (c = 0; c < 3; c++)
         for (r = 0; r < 3; r++)
-            out[3 * c + r] = a[3 * c + r] * scale;
+            out[P_AT(c, r)] = a[3 * c + r] * scale;
     for (r = 0; r < 3; r++)
-        out[9 + r] = a[r] * bias[0] + a[3 + r] * bias[1] + a[6 + r] * bias[2] + mb[12 + r];
+        out[P_AT(3, r)] = a[r] * bias[0] + a[3 + r] * bias[1] + a[6 + r] * bias[2] + mb[12 + r];
     /* N = inverse transpose of A = cofactor(A) / det(A). The cofactor matrix
      * C has C(r,c) = (-1)^(r+c) minor(r,c); (A^-1)^T = C / det. */
 #define A(r, c) a[3 * (c) + (r)]
@@ -68,28 +85,32 @@ void m3g_deform_bone_matrices(const float mb[16], float scale, const float bias[
     inv[8] = A(0, 0) * A(1, 1) - A(0, 1) * A(1, 0); /* C(2,2) */
 #undef A
     det = a[0] * inv[0] + a[3] * inv[3] + a[6] * inv[6];
-    for (c = 0; c < 9; c++)
-        out[12 + c] = det != 0.0f ? inv[c] / det : inv[c];
+    for (c = 0; c < 3; c++)
+        for (r = 0; r < 3; r++)
+            out[N_AT(c, r)] = det != 0.0f ? inv[3 * c + r] / det : inv[3 * c + r];
 }
 
-/* out = sum over the influences, 3 floats. */
-static inline void blend_position(const float *m, float w, float x, float y, float z, float *acc)
+void m3g_deform_fixed_matrices(float scale, const float bias[3], float *zero, float *identity)
 {
-    acc[0] += w * (m[0] * x + m[3] * y + m[6] * z + m[9]);
-    acc[1] += w * (m[1] * x + m[4] * y + m[7] * z + m[10]);
-    acc[2] += w * (m[2] * x + m[5] * y + m[8] * z + m[11]);
-}
-
-static inline void blend_normal(const float *n, float w, float x, float y, float z, float *acc)
-{
-    acc[0] += w * (n[0] * x + n[3] * y + n[6] * z);
-    acc[1] += w * (n[1] * x + n[4] * y + n[7] * z);
-    acc[2] += w * (n[2] * x + n[5] * y + n[8] * z);
+    int r;
+    memset(zero, 0, M3G_SKIN_MATRIX_FLOATS * sizeof *zero);
+    memset(identity, 0, M3G_SKIN_MATRIX_FLOATS * sizeof *identity);
+    for (r = 0; r < 3; r++) {
+        identity[P_AT(r, r)] = scale;
+        identity[P_AT(3, r)] = bias[r];
+        identity[N_AT(r, r)] = 1.0f;
+    }
 }
 
 /* The skinning loop for one layout: has_p / has_n say whether positions /
  * normals are computed, ps / ns their component sizes. Called with
- * constants, so each layout gets its own branch-free loop. */
+ * constants, so each layout gets its own loop. Per vertex the four slots'
+ * matrices are blended (unused slots point at the zero matrix with weight
+ * 0, so there is no branch on the influence count), then the blend is
+ * applied once, 4 lanes wide. Every loop has a constant trip count of 8 or
+ * 4 lanes, which the compiler turns into vector operations; stores are 4
+ * lanes wide, the 4th overwritten by the next vertex (the last vertex is
+ * stored as 3). */
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
@@ -97,63 +118,70 @@ static inline void skin_layout(const m3g_skin_job *job, int has_p, int ps, int h
 {
     const int n = job->vertex_count;
     const int weighted = job->weighted_count < n ? job->weighted_count : n;
-    const float s = job->scale;
-    const float *b = job->bias;
+    const int lo = has_p ? 0 : 16, hi = has_n ? M3G_SKIN_MATRIX_FLOATS : 16;
     const float *mats = job->matrices;
     const void *rp = job->raw_positions, *rn = job->raw_normals;
     float *op = job->out_positions, *on = job->out_normals;
-    int v;
-    for (v = 0; v < n; v++) {
-        const int k = v < weighted ? job->counts[v] : 0;
+    int v, e, r;
+    for (v = 0; v < weighted; v++) {
+        const uint32_t *sl = job->slots + 4 * (size_t)v;
+        const float *w = job->weights + 4 * (size_t)v;
+        const float *m0 = mats + M3G_SKIN_MATRIX_FLOATS * (size_t)sl[0];
+        const float *m1 = mats + M3G_SKIN_MATRIX_FLOATS * (size_t)sl[1];
+        const float *m2 = mats + M3G_SKIN_MATRIX_FLOATS * (size_t)sl[2];
+        const float *m3 = mats + M3G_SKIN_MATRIX_FLOATS * (size_t)sl[3];
+        const float w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3];
         const size_t i = (size_t)v * 3;
-        float px = 0, py = 0, pz = 0, nx = 0, ny = 0, nz = 0;
+        const int last = v == n - 1;
+        float acc[M3G_SKIN_MATRIX_FLOATS], o[4];
+        UNROLL_ALL
+        for (e = lo; e < hi; e += 8)
+            for (r = e; r < e + 8; r++)
+                acc[r] = w0 * m0[r] + w1 * m1[r] + w2 * m2[r] + w3 * m3[r];
         if (has_p) {
-            px = raw_at(rp, ps, i);
-            py = raw_at(rp, ps, i + 1);
-            pz = raw_at(rp, ps, i + 2);
+            const float x = raw_at(rp, ps, i), y = raw_at(rp, ps, i + 1),
+                        z = raw_at(rp, ps, i + 2);
+            for (r = 0; r < 4; r++)
+                o[r] = acc[P_AT(0, r)] * x + acc[P_AT(1, r)] * y + acc[P_AT(2, r)] * z +
+                       acc[P_AT(3, r)];
+            if (!last)
+                for (r = 0; r < 4; r++)
+                    op[i + r] = o[r];
+            else
+                for (r = 0; r < 3; r++)
+                    op[i + r] = o[r];
         }
         if (has_n) {
-            nx = raw_at(rn, ns, i);
-            ny = raw_at(rn, ns, i + 1);
-            nz = raw_at(rn, ns, i + 2);
+            const float x = raw_at(rn, ns, i), y = raw_at(rn, ns, i + 1),
+                        z = raw_at(rn, ns, i + 2);
+            for (r = 0; r < 4; r++)
+                o[r] = acc[N_AT(0, r)] * x + acc[N_AT(1, r)] * y + acc[N_AT(2, r)] * z;
+            if (!last)
+                for (r = 0; r < 4; r++)
+                    on[i + r] = o[r];
+            else
+                for (r = 0; r < 3; r++)
+                    on[i + r] = o[r];
         }
-        if (k == 0) {
-            if (has_p) {
-                op[i] = s * px + b[0];
-                op[i + 1] = s * py + b[1];
-                op[i + 2] = s * pz + b[2];
-            }
-            if (has_n) {
-                on[i] = nx;
-                on[i + 1] = ny;
-                on[i + 2] = nz;
-            }
-        } else {
-            const uint16_t *bones = job->bones + 4 * (size_t)v;
-            const float *w = job->weights + 4 * (size_t)v;
-            float pa[3] = {0, 0, 0}, na[3] = {0, 0, 0};
-            int j;
-            for (j = 0; j < k; j++) {
-                const float *m = mats + 21 * (size_t)bones[j];
-                if (has_p)
-                    blend_position(m, w[j], px, py, pz, pa);
-                if (has_n)
-                    blend_normal(m + 12, w[j], nx, ny, nz, na);
-            }
-            if (has_p) {
-                op[i] = pa[0];
-                op[i + 1] = pa[1];
-                op[i + 2] = pa[2];
-            }
-            if (has_n) {
-                on[i] = na[0];
-                on[i + 1] = na[1];
-                on[i + 2] = na[2];
-            }
+    }
+    /* The vertices past the influence data are not skinned. */
+    for (; v < n; v++) {
+        const size_t i = (size_t)v * 3;
+        for (r = 0; r < 3; r++) {
+            if (has_p)
+                op[i + r] = job->scale * raw_at(rp, ps, i + r) + job->bias[r];
+            if (has_n)
+                on[i + r] = raw_at(rn, ns, i + r);
         }
     }
 }
 
+/* On x86-64 glibc an AVX2 copy of the kernel is picked at load time (8-lane
+ * rows in one register); the arithmetic is the same C, without FMA, so both
+ * copies give the same bits. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__GLIBC__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void m3g_deform_skin(const m3g_skin_job *job)
 {
     const int has_p = job->out_positions != NULL, has_n = job->raw_normals != NULL;

@@ -221,12 +221,15 @@ struct m3g_skinned_mesh {
     int weighted_count, weighted_capacity;
     uint16_t *influence_bone;
     uint32_t *influence_weight; /* summed addTransform weights, saturating */
-    /* Derived from the above when weights_dirty: slots used and the
-     * normalised weights W / sum W. */
-    uint8_t *influence_count;
+    /* Derived from the above when weights_dirty, for m3g_deform_skin: the
+     * matrix slot of each influence slot and the normalised weights
+     * W / sum W (unused: the zero slot, 0; none: the identity slot, 1). */
+    uint32_t *influence_slot; /* up to bone_count + 1 = 65536 */
     float *influence_norm;
     int weights_dirty;
-    float *bone_matrices; /* scratch: 21 floats per bone (deform.c layout) */
+    /* scratch: M3G_SKIN_MATRIX_FLOATS floats per bone, then the zero and the
+     * identity slot (deform.c layout) */
+    float *bone_matrices;
     int bone_matrices_cap;
 };
 
@@ -315,20 +318,28 @@ void m3g_deform_convert(const void *raw, int size, int comps, int vertex_count, 
 void m3g_deform_colors(const void *raw, int comps, int vertex_count, float *out);
 
 /*
- * Per-bone matrices of one skinning pass, 21 floats per bone:
- *   [0..11]  P = (M B) S as a 3x4 affine matrix, column-major 3 rows
- *            (S: the position scale and bias, so P maps raw positions);
- *   [12..20] N = the inverse transpose of the upper 3x3 of M B, column-major
- *            (its cofactor matrix, i.e. det times that, when M B is singular).
+ * Per-bone matrices of one skinning pass, M3G_SKIN_MATRIX_FLOATS floats per
+ * bone (deform.c's layout: columns padded to 4 lanes):
+ *   P = (M B) S as a 3x4 affine matrix (S: the position scale and bias, so
+ *       P maps raw positions);
+ *   N = the inverse transpose of the upper 3x3 of M B (its cofactor matrix,
+ *       i.e. det times that, when M B is singular).
  * `mb` is M B, column-major 4x4.
  */
+#define M3G_SKIN_MATRIX_FLOATS 32
 void m3g_deform_bone_matrices(const float mb[16], float scale, const float bias[3], float *out);
+/* The two slots after the bones: `zero` (all 0: what unused influence slots
+ * point at) and `identity` (P = S, N = I: the slot of a vertex without
+ * influences, weight 1). */
+void m3g_deform_fixed_matrices(float scale, const float bias[3], float *zero, float *identity);
 
 /*
- * Skinning: for each vertex v, with k = counts[v] influences (bones[4v+j],
- * normalised weights[4v+j]):
- *   k == 0: position = scale * raw + bias, normal = raw normal;
- *   else:   position = sum_j w_j P_bone raw, normal = sum_j w_j N_bone raw.
+ * Skinning: for each vertex v < weighted_count, with matrix slots
+ * slots[4v+j] and weights weights[4v+j] (unused slots: the zero matrix,
+ * weight 0; no influence: the identity slot, weight 1):
+ *   position = (sum_j w_j P_j) raw, normal = (sum_j w_j N_j) raw;
+ * for the vertices past weighted_count: position = scale * raw + bias,
+ * normal = raw normal.
  * raw_normals NULL: no normals (out_normals unused). Outputs 3 floats per
  * vertex; out_positions NULL: positions not computed.
  */
@@ -337,11 +348,10 @@ typedef struct m3g_skin_job {
     const void *raw_positions; int position_size; /* 3 components */
     float scale; const float *bias;
     const void *raw_normals; int normal_size;     /* 3 components */
-    const uint8_t *counts;
-    const uint16_t *bones;
+    const uint32_t *slots;
     const float *weights;
     int weighted_count;                           /* vertices with influence data */
-    const float *matrices;                        /* 21 per bone */
+    const float *matrices;                        /* M3G_SKIN_MATRIX_FLOATS per slot */
     float *out_positions;
     float *out_normals;
 } m3g_skin_job;

@@ -21,11 +21,11 @@ static void free_vertex_data(m3g_skinned_mesh *sm)
     m3g_free_array(sm->influence_bone, cap * SLOTS, sizeof *sm->influence_bone);
     m3g_free_array(sm->influence_weight, cap * SLOTS, sizeof *sm->influence_weight);
     m3g_free_array(sm->influence_norm, cap * SLOTS, sizeof *sm->influence_norm);
-    m3g_free_array(sm->influence_count, cap, sizeof *sm->influence_count);
+    m3g_free_array(sm->influence_slot, cap * SLOTS, sizeof *sm->influence_slot);
     sm->influence_bone = NULL;
     sm->influence_weight = NULL;
     sm->influence_norm = NULL;
-    sm->influence_count = NULL;
+    sm->influence_slot = NULL;
     sm->weighted_capacity = sm->weighted_count = 0;
 }
 
@@ -59,19 +59,19 @@ static m3g_status grow_vertex_data(m3g_skinned_mesh *sm, int cap)
     uint16_t *bones = (uint16_t *)m3g_alloc_array(n * SLOTS, sizeof *bones);
     uint32_t *weights = (uint32_t *)m3g_alloc_array(n * SLOTS, sizeof *weights);
     float *norm = (float *)m3g_alloc_array(n * SLOTS, sizeof *norm);
-    uint8_t *counts = (uint8_t *)m3g_alloc_array(n, sizeof *counts);
-    if (!bones || !weights || !norm || !counts) {
+    uint32_t *slots = (uint32_t *)m3g_alloc_array(n * SLOTS, sizeof *slots);
+    if (!bones || !weights || !norm || !slots) {
         m3g_free_array(bones, n * SLOTS, sizeof *bones);
         m3g_free_array(weights, n * SLOTS, sizeof *weights);
         m3g_free_array(norm, n * SLOTS, sizeof *norm);
-        m3g_free_array(counts, n, sizeof *counts);
+        m3g_free_array(slots, n * SLOTS, sizeof *slots);
         return M3G_NO_MEMORY;
     }
     if (keep) {
         memcpy(bones, sm->influence_bone, keep * SLOTS * sizeof *bones);
         memcpy(weights, sm->influence_weight, keep * SLOTS * sizeof *weights);
         memcpy(norm, sm->influence_norm, keep * SLOTS * sizeof *norm);
-        memcpy(counts, sm->influence_count, keep * sizeof *counts);
+        memcpy(slots, sm->influence_slot, keep * SLOTS * sizeof *slots);
     }
     {
         int count = sm->weighted_count;
@@ -81,7 +81,7 @@ static m3g_status grow_vertex_data(m3g_skinned_mesh *sm, int cap)
     sm->influence_bone = bones;
     sm->influence_weight = weights;
     sm->influence_norm = norm;
-    sm->influence_count = counts;
+    sm->influence_slot = slots;
     sm->weighted_capacity = cap;
     return M3G_OK;
 }
@@ -111,7 +111,7 @@ static m3g_status skinned_mesh_duplicate(m3g_object *src_obj, m3g_object *dst_ob
     dst->influence_bone = NULL;
     dst->influence_weight = NULL;
     dst->influence_norm = NULL;
-    dst->influence_count = NULL;
+    dst->influence_slot = NULL;
     dst->weighted_count = dst->weighted_capacity = 0;
     dst->bone_matrices = NULL;
     dst->bone_matrices_cap = 0;
@@ -461,19 +461,30 @@ m3g_status m3g_skinned_mesh_get_bone_vertices(const m3g_skinned_mesh *sm, m3g_no
 
 /* --- skinning ----------------------------------------------------------------- */
 
+/* The skinning kernel's slots and weights (geometry_internal.h). The zero
+ * and identity matrices sit after the bones, so their slots move with
+ * bone_count; adding a bone sets weights_dirty. */
 static void normalize_weights(m3g_skinned_mesh *sm)
 {
+    const uint32_t zero = (uint32_t)sm->bone_count, identity = zero + 1;
     int v, j;
     for (v = 0; v < sm->weighted_count; v++) {
         const uint32_t *wt = sm->influence_weight + (size_t)v * SLOTS;
+        const uint16_t *b = sm->influence_bone + (size_t)v * SLOTS;
         float *nw = sm->influence_norm + (size_t)v * SLOTS;
+        uint32_t *sl = sm->influence_slot + (size_t)v * SLOTS;
         double sum = 0.0;
         int k = 0;
         for (j = 0; j < SLOTS && wt[j] > 0; j++, k++)
             sum += wt[j];
-        for (j = 0; j < SLOTS; j++)
-            nw[j] = j < k ? (float)(wt[j] / sum) : 0.0f; /* k == 0: no influence */
-        sm->influence_count[v] = (uint8_t)k;
+        for (j = 0; j < SLOTS; j++) {
+            nw[j] = j < k ? (float)(wt[j] / sum) : 0.0f;
+            sl[j] = j < k ? b[j] : zero;
+        }
+        if (k == 0) {
+            nw[0] = 1.0f;
+            sl[0] = identity;
+        }
     }
     sm->weights_dirty = 0;
 }
@@ -511,7 +522,7 @@ static m3g_status skin(m3g_skinned_mesh *sm, int positions, int normals, float *
             return st;
     }
     st = m3g_vertex_cache_reserve(&sm->bone_matrices, &sm->bone_matrices_cap,
-                                  21 * sm->bone_count);
+                                  M3G_SKIN_MATRIX_FLOATS * (sm->bone_count + 2));
     if (st != M3G_OK)
         return st;
     if (sm->weights_dirty)
@@ -527,8 +538,12 @@ static m3g_status skin(m3g_skinned_mesh *sm, int positions, int normals, float *
         if (!found)
             m3g_transform_set_identity(&mb); /* unreachable: bones stay below the mesh */
         m3g_transform_post_multiply(&mb, &sm->bones[i].at_rest);
-        m3g_deform_bone_matrices(mb.m, scale, bias, sm->bone_matrices + 21 * (size_t)i);
+        m3g_deform_bone_matrices(mb.m, scale, bias,
+                                 sm->bone_matrices + M3G_SKIN_MATRIX_FLOATS * (size_t)i);
     }
+    m3g_deform_fixed_matrices(scale, bias,
+                              sm->bone_matrices + M3G_SKIN_MATRIX_FLOATS * (size_t)i,
+                              sm->bone_matrices + M3G_SKIN_MATRIX_FLOATS * (size_t)(i + 1));
 
     job.vertex_count = n;
     job.raw_positions = pa ? pa->data : NULL;
@@ -537,8 +552,7 @@ static m3g_status skin(m3g_skinned_mesh *sm, int positions, int normals, float *
     job.bias = bias;
     job.raw_normals = na ? na->data : NULL;
     job.normal_size = na ? na->component_size : 1;
-    job.counts = sm->influence_count;
-    job.bones = sm->influence_bone;
+    job.slots = sm->influence_slot;
     job.weights = sm->influence_norm;
     job.weighted_count = sm->weighted_count;
     job.matrices = sm->bone_matrices;
