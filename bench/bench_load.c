@@ -87,14 +87,14 @@ int main(int argc, char **argv)
     bench_install_allocator();
     printf("m3g_loader_load from memory, median of %d runs%s\n", o.runs,
            o.quick ? "  [--quick: figures are NOT meaningful]" : "");
-    printf("%-18s %9s %8s %10s %10s %12s %14s\n", "file", "bytes", "objects", "us/load",
-           "MB/s", "objects/s", "peak heap/MB");
+    printf("%-18s %9s %8s %10s %10s %10s %12s %9s %9s %9s\n", "file", "bytes", "objects",
+           "us/load", "MB/s", "best MB/s", "objects/s", "peak/MB", "kept/MB", "extra/MB");
     for (f = 0; f < (int)(sizeof files / sizeof files[0]); f++) {
         size_t size;
         uint8_t *data = read_file(files[f], &size);
         double runs[101];
         int r, objects = 0, calls = 0;
-        int64_t peak = 0;
+        int64_t peak = 0, kept = 0;
         char err[256];
         if (!data) {
             printf("%-18s missing\n", files[f]);
@@ -116,6 +116,7 @@ int main(int argc, char **argv)
                 }
                 if (bench_alloc.peak_bytes - base > peak)
                     peak = bench_alloc.peak_bytes - base;
+                kept = bench_alloc.live_bytes - base;
                 if (!objects)
                     objects = count_objects(roots, count);
                 m3g_loader_free_roots(roots, count);
@@ -128,15 +129,21 @@ int main(int argc, char **argv)
             calls += n;
         }
         if (!status && calls > 0) {
-            double ns = bench_median(runs, o.runs);
-            double mb = (double)size / (1024.0 * 1024.0);
-            printf("%-18s %9zu %8d %10.1f %10.1f %12.0f %14.1f\n", files[f], size, objects,
-                   ns / 1e3, mb / (ns * 1e-9), objects / (ns * 1e-9),
-                   (double)peak / (1024.0 * 1024.0) / mb);
+            double ns = bench_median(runs, o.runs), best = runs[0];
+            double mb = (double)size / (1024.0 * 1024.0), per = 1024.0 * 1024.0 * mb;
+            for (r = 1; r < o.runs; r++)
+                if (runs[r] < best)
+                    best = runs[r];
+            printf("%-18s %9zu %8d %10.1f %10.1f %10.1f %12.0f %9.2f %9.2f %9.2f\n", files[f],
+                   size, objects, ns / 1e3, mb / (ns * 1e-9), mb / (best * 1e-9),
+                   objects / (ns * 1e-9), (double)peak / per, (double)kept / per,
+                   (double)(peak - kept) / per);
         }
         free(data);
     }
-    printf("peak heap/MB = the most the loader had allocated at once, in MB per MB of file\n");
+    printf("peak/MB = the most allocated at once during one load, in MB per MB of file; kept/MB =\n"
+           "what the loaded objects hold afterwards; extra/MB = peak - kept, the loader's own\n"
+           "working memory at its peak\n");
     status |= bench_report_allocator();
     return status;
 }

@@ -567,6 +567,18 @@ static m3g_status rd_world(file_ctx *fc, rd *r, common_data *c, m3g_object **out
     return M3G_OK;
 }
 
+typedef struct fill_ctx {
+    file_ctx *fc;
+    rd *r;
+} fill_ctx;
+
+/* A streamed image's pixels, read into the new image (m3g_image2d_create_filled). */
+static m3g_status fill_pixels(void *ctx, uint8_t *pixels, size_t bytes)
+{
+    fill_ctx *f = (fill_ctx *)ctx;
+    return m3g_rd_bulk(f->fc, f->r, pixels, bytes);
+}
+
 static m3g_status rd_image2d(file_ctx *fc, rd *r, common_data *c, m3g_object **out)
 {
     uint8_t format;
@@ -586,13 +598,21 @@ static m3g_status rd_image2d(file_ctx *fc, rd *r, common_data *c, m3g_object **o
         return m3g_rd_fail(fc, "width/height", "bad image size %ux%u", w, h);
     if (!is_mutable) {
         TRY(m3g_rd_u32(fc, r, "paletteLength", &plen));
+        /* a streamed object (large, in a zlib section): the palette and the
+         * indices are held together, so all of it is made resident */
+        if (plen && m3g_rd_streamed(r))
+            TRY(m3g_io_rd_resident(fc, r));
         TRY(m3g_rd_need(fc, r, "palette", plen));
         palette = r->p + r->pos;
         r->pos += plen;
         TRY(m3g_rd_u32(fc, r, "pixelsLength", &pxlen));
-        TRY(m3g_rd_need(fc, r, "pixels", pxlen));
-        pixels = r->p + r->pos;
-        r->pos += pxlen;
+        if (m3g_rd_streamed(r)) {
+            TRY(m3g_rd_check(fc, r, "pixels", pxlen)); /* read into the image below */
+        } else {
+            TRY(m3g_rd_need(fc, r, "pixels", pxlen));
+            pixels = r->p + r->pos;
+            r->pos += pxlen;
+        }
     }
     bytes = (uint64_t)w * h * (uint64_t)m3g_image2d_format_bytes_per_pixel(format);
     if (bytes > (uint64_t)SIZE_MAX / 2)
@@ -607,6 +627,10 @@ static m3g_status rd_image2d(file_ctx *fc, rd *r, common_data *c, m3g_object **o
     TRY(m3g_rd_charge(fc, "pixels", (size_t)bytes));
     if (is_mutable)
         SET(m3g_image2d_create(format, (int)w, (int)h, &img), "Image2D");
+    else if (!pixels)
+        SET(m3g_image2d_create_filled(format, (int)w, (int)h, fill_pixels, &(fill_ctx){fc, r},
+                                      &img),
+            "pixels");
     else if (plen)
         SET(m3g_image2d_create_from_palette(format, (int)w, (int)h, palette, (int)plen, pixels,
                                             (int)pxlen, &img),

@@ -33,6 +33,7 @@ typedef struct section_in {
     z_stream zs;
     uint8_t *buf; /* the window (p), cap bytes */
     size_t cap;
+    int bulk; /* the current object's pixels went past the window (m3g_io_rd_inflate) */
 } section_in;
 
 static size_t sec_left(const section_in *s)
@@ -255,6 +256,7 @@ static m3g_status rd_objects(file_ctx *fc, section_in *s, size_t file_size)
         rd r;
         m3g_object *obj = NULL;
         m3g_status st;
+        int streamed;
         fc->object_index = fc->count + 1;
         fc->type_name = NULL;
         if (left < M3G_IO_OBJECT_HEAD)
@@ -268,11 +270,18 @@ static m3g_status rd_objects(file_ctx *fc, section_in *s, size_t file_size)
         if (len > left - M3G_IO_OBJECT_HEAD)
             return m3g_rd_fail(fc, "Length", "length %u runs past the section (%zu bytes left)",
                                len, left - M3G_IO_OBJECT_HEAD);
-        if (sec_need(fc, s, M3G_IO_OBJECT_HEAD + (size_t)len))
+        /* A large image in a zlib section streams: its pixels are inflated
+         * into the image, not held in the window too. */
+        streamed = s->zlib && type == M3G_CLASS_IMAGE2D && len > WINDOW_CHUNK;
+        if (sec_need(fc, s, M3G_IO_OBJECT_HEAD + (streamed ? WINDOW_CHUNK : (size_t)len)))
             return M3G_IO;
         r.p = s->p + s->pos + M3G_IO_OBJECT_HEAD;
         r.n = len;
         r.pos = 0;
+        r.have = s->n - s->pos - M3G_IO_OBJECT_HEAD;
+        if (r.have > len)
+            r.have = len;
+        r.src = r.have < len ? s : NULL;
         if (fc->section == 0 && (type != M3G_IO_TYPE_HEADER || in_section > 0))
             return m3g_rd_fail(fc, NULL, "section 0 must hold only the header");
         if (fc->section > 0 && type == M3G_IO_TYPE_HEADER)
@@ -298,8 +307,47 @@ static m3g_status rd_objects(file_ctx *fc, section_in *s, size_t file_size)
         if (add_entry(fc, obj, type == M3G_IO_TYPE_EXTERNAL_REFERENCE))
             return M3G_IO;
         in_section++;
-        s->pos += M3G_IO_OBJECT_HEAD + (size_t)len;
+        if (s->bulk) /* the stream is at the object's end already, the window empty */
+            s->bulk = 0;
+        else
+            s->pos += M3G_IO_OBJECT_HEAD + (size_t)len;
     }
+    return M3G_OK;
+}
+
+m3g_status m3g_io_rd_resident(file_ctx *fc, rd *r)
+{
+    section_in *s = r->src;
+    if (!s)
+        return M3G_OK;
+    /* Unreachable: the one streamed reader (Image2D) reads nothing after its
+     * pixels; say so rather than read a window that was given up. */
+    if (s->bulk)
+        return m3g_rd_fail(fc, NULL, "object read on after its streamed pixels");
+    /* The object starts at s->pos: the window grows to all of it. */
+    if (sec_need(fc, s, M3G_IO_OBJECT_HEAD + r->n))
+        return M3G_IO;
+    r->p = s->p + s->pos + M3G_IO_OBJECT_HEAD;
+    r->have = r->n;
+    r->src = NULL;
+    return M3G_OK;
+}
+
+m3g_status m3g_io_rd_inflate(file_ctx *fc, rd *r, uint8_t *dst, size_t len)
+{
+    section_in *s = r->src;
+    size_t got = 0;
+    /* The window ends where the resident part of the object does: drop it
+     * all, then inflate the rest straight into dst. */
+    s->dropped += s->n;
+    s->n = s->pos = 0;
+    s->p = s->buf;
+    s->bulk = 1;
+    if (sec_inflate(fc, s, dst, len, &got, len))
+        return M3G_IO;
+    s->dropped += got;
+    r->pos += len;
+    r->have = r->pos;
     return M3G_OK;
 }
 

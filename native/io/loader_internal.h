@@ -77,11 +77,18 @@ typedef struct file_ctx {
     int header_seen;
 } file_ctx;
 
-/* The data of the object being read. */
+/* The data of the object being read: n bytes, of which the first `have`
+ * are at p. have < n only for a large Image2D in a zlib section, whose
+ * pixels are inflated straight into the image (m3g_rd_bulk); any other read
+ * past `have` first makes the whole object resident (m3g_rd_need), which
+ * moves p, so readers hold no pointer into the data across a read. */
+struct section_in;
 typedef struct rd {
     const uint8_t *p;
     size_t n;
     size_t pos;
+    size_t have;
+    struct section_in *src; /* where the rest comes from (have < n), else NULL */
 } rd;
 
 /* ---- failures (reader.c) -----------------------------------------------------
@@ -118,7 +125,17 @@ static inline size_t m3g_rd_left(const rd *r)
     return r->n - r->pos;
 }
 
+/* `bytes` are left in the object: they are then at r->p + r->pos. */
 m3g_status m3g_rd_need(file_ctx *fc, rd *r, const char *field, size_t bytes);
+/* `bytes` are left in the object (they may not be resident). */
+m3g_status m3g_rd_check(file_ctx *fc, rd *r, const char *field, size_t bytes);
+/* Copies the next len bytes (checked with m3g_rd_check) to dst. */
+m3g_status m3g_rd_bulk(file_ctx *fc, rd *r, uint8_t *dst, size_t len);
+/* 1 when the object is not all resident (a streamed Image2D). */
+static inline int m3g_rd_streamed(const rd *r)
+{
+    return r->have < r->n;
+}
 /* count elements of at least `each` bytes still fit in the object data */
 m3g_status m3g_rd_need_count(file_ctx *fc, rd *r, const char *field, uint32_t count, size_t each);
 m3g_status m3g_rd_u8(file_ctx *fc, rd *r, const char *field, uint8_t *out);
@@ -152,6 +169,12 @@ m3g_status m3g_rd_weak_ref(file_ctx *fc, rd *r, const char *field, m3g_class_id 
 /* Reads one object of scene type `type` (1 .. M3G_IO_LAST_SCENE_TYPE) from r
  * into *out (a new reference), or fails (load_objects.c). */
 m3g_status m3g_io_read_object(file_ctx *fc, rd *r, unsigned type, m3g_object **out);
+
+/* The loader's side of a streamed object (loader.c): makes the rest of the
+ * object resident (r->p moves), or inflates the next len bytes of it, which
+ * are past the resident part, into dst. */
+m3g_status m3g_io_rd_resident(file_ctx *fc, rd *r);
+m3g_status m3g_io_rd_inflate(file_ctx *fc, rd *r, uint8_t *dst, size_t len);
 
 /* Reads an ExternalReference and loads (or takes from the cache) what it
  * names into *out, a new reference (references.c). */

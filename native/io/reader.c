@@ -83,11 +83,32 @@ m3g_status m3g_rd_charge(file_ctx *fc, const char *field, size_t bytes)
     return M3G_OK;
 }
 
-m3g_status m3g_rd_need(file_ctx *fc, rd *r, const char *field, size_t bytes)
+m3g_status m3g_rd_check(file_ctx *fc, rd *r, const char *field, size_t bytes)
 {
     if (m3g_rd_left(r) < bytes)
         return m3g_rd_fail(fc, field, "object data ends early (%zu bytes needed, %zu left)",
                            bytes, m3g_rd_left(r));
+    return M3G_OK;
+}
+
+m3g_status m3g_rd_need(file_ctx *fc, rd *r, const char *field, size_t bytes)
+{
+    if (m3g_rd_check(fc, r, field, bytes))
+        return M3G_IO;
+    if (r->pos + bytes > r->have && m3g_io_rd_resident(fc, r))
+        return M3G_IO;
+    return M3G_OK;
+}
+
+m3g_status m3g_rd_bulk(file_ctx *fc, rd *r, uint8_t *dst, size_t len)
+{
+    size_t k = r->have > r->pos ? r->have - r->pos : 0;
+    if (k > len)
+        k = len;
+    memcpy(dst, r->p + r->pos, k);
+    r->pos += k;
+    if (k < len && m3g_io_rd_inflate(fc, r, dst + k, len - k))
+        return M3G_IO;
     return M3G_OK;
 }
 
@@ -186,7 +207,10 @@ m3g_status m3g_rd_rgba(file_ctx *fc, rd *r, const char *field, uint32_t *out)
 
 m3g_status m3g_rd_string(file_ctx *fc, rd *r, const char *field, const char **out, size_t *len)
 {
-    const uint8_t *end = memchr(r->p + r->pos, 0, m3g_rd_left(r));
+    const uint8_t *end;
+    if (m3g_rd_streamed(r) && m3g_io_rd_resident(fc, r))
+        return M3G_IO;
+    end = memchr(r->p + r->pos, 0, m3g_rd_left(r));
     if (!end)
         return m3g_rd_fail(fc, field, "string is not terminated inside the object");
     *out = (const char *)(r->p + r->pos);

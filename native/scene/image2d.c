@@ -143,6 +143,28 @@ m3g_status m3g_image2d_create_from_pixels_ex(int format, int width, int height,
     return M3G_OK;
 }
 
+m3g_status m3g_image2d_create_filled(int format, int width, int height,
+                                     m3g_status (*fill)(void *ctx, uint8_t *pixels, size_t bytes),
+                                     void *ctx, m3g_image2d **out)
+{
+    size_t bytes;
+    m3g_image2d *img;
+    m3g_status st;
+    *out = NULL;
+    st = check_size(format, width, height, &bytes, NULL);
+    if (st == M3G_OK)
+        st = new_image(format, width, height, bytes, 0, &img);
+    if (st != M3G_OK)
+        return st;
+    st = fill(ctx, img->pixels, bytes);
+    if (st != M3G_OK) {
+        m3g_object_unref(&img->base);
+        return st;
+    }
+    *out = img;
+    return M3G_OK;
+}
+
 m3g_status m3g_image2d_create_from_palette(int format, int width, int height,
                                            const uint8_t *palette, int palette_count,
                                            const uint8_t *indices, int index_count,

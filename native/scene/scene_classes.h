@@ -37,4 +37,12 @@
 #include <m3g/sprite3d.h>
 #include <m3g/ray_intersection.h>
 
+/* Not public: an immutable Image2D whose pixels `fill` writes in place
+ * (the loader inflates a large image straight into it instead of holding a
+ * copy). The errors of m3g_image2d_create_from_pixels, or fill's status
+ * (the image is released then). */
+m3g_status m3g_image2d_create_filled(int format, int width, int height,
+                                     m3g_status (*fill)(void *ctx, uint8_t *pixels, size_t bytes),
+                                     void *ctx, m3g_image2d **out);
+
 #endif
