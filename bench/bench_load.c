@@ -75,13 +75,23 @@ static int count_objects(m3g_object **roots, int n)
     return seen_n;
 }
 
+/* --file=NAME: only that file (for profiling one load). */
+static int parse_file_only(const char *arg, void *ctx)
+{
+    if (strncmp(arg, "--file=", 7) != 0)
+        return 1;
+    *(const char **)ctx = arg + 7;
+    return 0;
+}
+
 int main(int argc, char **argv)
 {
     bench_options o;
     int f, status = 0;
-    int rc = bench_parse(argc, argv, &o, NULL, NULL);
+    const char *only = NULL;
+    int rc = bench_parse(argc, argv, &o, parse_file_only, &only);
     if (rc) {
-        bench_usage(argv[0], NULL);
+        bench_usage(argv[0], " [--file=NAME]\n  --file=NAME  only that file of the list");
         return rc > 0 ? 0 : 2;
     }
     bench_install_allocator();
@@ -96,6 +106,10 @@ int main(int argc, char **argv)
         int r, objects = 0, calls = 0;
         int64_t peak = 0, kept = 0;
         char err[256];
+        if (only && strcmp(only, files[f]) != 0) {
+            free(data);
+            continue;
+        }
         if (!data) {
             printf("%-18s missing\n", files[f]);
             status = 1;
