@@ -138,11 +138,62 @@ static inline int m3g_rd_streamed(const rd *r)
 }
 /* count elements of at least `each` bytes still fit in the object data */
 m3g_status m3g_rd_need_count(file_ctx *fc, rd *r, const char *field, uint32_t count, size_t each);
-m3g_status m3g_rd_u8(file_ctx *fc, rd *r, const char *field, uint8_t *out);
-m3g_status m3g_rd_u16(file_ctx *fc, rd *r, const char *field, uint16_t *out);
-m3g_status m3g_rd_u32(file_ctx *fc, rd *r, const char *field, uint32_t *out);
-m3g_status m3g_rd_i32(file_ctx *fc, rd *r, const char *field, int32_t *out);
-m3g_status m3g_rd_f32(file_ctx *fc, rd *r, const char *field, float *out);
+/* The fixed-size fields are inline (they are most of the reading): the
+ * bytes are resident (r->pos <= r->have always), else m3g_rd_need fails or
+ * makes them so. */
+#define M3G_RD_TAKE(fc, r, field, bytes)                                                  \
+    do {                                                                               \
+        if ((r)->have - (r)->pos < (bytes) && m3g_rd_need(fc, r, field, bytes))         \
+            return M3G_IO;                                                             \
+    } while (0)
+
+static inline m3g_status m3g_rd_u8(file_ctx *fc, rd *r, const char *field, uint8_t *out)
+{
+    M3G_RD_TAKE(fc, r, field, 1);
+    *out = r->p[r->pos++];
+    return M3G_OK;
+}
+
+static inline m3g_status m3g_rd_u16(file_ctx *fc, rd *r, const char *field, uint16_t *out)
+{
+    M3G_RD_TAKE(fc, r, field, 2);
+    *out = m3g_io_get_le16(r->p + r->pos);
+    r->pos += 2;
+    return M3G_OK;
+}
+
+static inline m3g_status m3g_rd_u32(file_ctx *fc, rd *r, const char *field, uint32_t *out)
+{
+    M3G_RD_TAKE(fc, r, field, 4);
+    *out = m3g_io_get_le32(r->p + r->pos);
+    r->pos += 4;
+    return M3G_OK;
+}
+
+static inline m3g_status m3g_rd_i32(file_ctx *fc, rd *r, const char *field, int32_t *out)
+{
+    uint32_t u;
+    M3G_RD_TAKE(fc, r, field, 4);
+    u = m3g_io_get_le32(r->p + r->pos);
+    r->pos += 4;
+    memcpy(out, &u, 4);
+    return M3G_OK;
+}
+
+/* The failure of a float that is not normal or +0. */
+m3g_status m3g_rd_bad_float(file_ctx *fc, const char *field, uint32_t u);
+
+static inline m3g_status m3g_rd_f32(file_ctx *fc, rd *r, const char *field, float *out)
+{
+    uint32_t u;
+    M3G_RD_TAKE(fc, r, field, 4);
+    u = m3g_io_get_le32(r->p + r->pos);
+    r->pos += 4;
+    if (!m3g_io_float_bits_ok(u))
+        return m3g_rd_bad_float(fc, field, u);
+    memcpy(out, &u, 4);
+    return M3G_OK;
+}
 m3g_status m3g_rd_floats(file_ctx *fc, rd *r, const char *field, float *out, int n);
 m3g_status m3g_rd_bool(file_ctx *fc, rd *r, const char *field, int *out);
 /* ColorRGB -> 0x00RRGGBB; ColorRGBA -> 0xAARRGGBB */

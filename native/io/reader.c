@@ -120,51 +120,10 @@ m3g_status m3g_rd_need_count(file_ctx *fc, rd *r, const char *field, uint32_t co
     return M3G_OK;
 }
 
-m3g_status m3g_rd_u8(file_ctx *fc, rd *r, const char *field, uint8_t *out)
+m3g_status m3g_rd_bad_float(file_ctx *fc, const char *field, uint32_t u)
 {
-    if (m3g_rd_need(fc, r, field, 1))
-        return M3G_IO;
-    *out = r->p[r->pos++];
-    return M3G_OK;
-}
-
-m3g_status m3g_rd_u16(file_ctx *fc, rd *r, const char *field, uint16_t *out)
-{
-    if (m3g_rd_need(fc, r, field, 2))
-        return M3G_IO;
-    *out = m3g_io_get_le16(r->p + r->pos);
-    r->pos += 2;
-    return M3G_OK;
-}
-
-m3g_status m3g_rd_u32(file_ctx *fc, rd *r, const char *field, uint32_t *out)
-{
-    if (m3g_rd_need(fc, r, field, 4))
-        return M3G_IO;
-    *out = m3g_io_get_le32(r->p + r->pos);
-    r->pos += 4;
-    return M3G_OK;
-}
-
-m3g_status m3g_rd_i32(file_ctx *fc, rd *r, const char *field, int32_t *out)
-{
-    uint32_t u;
-    if (m3g_rd_u32(fc, r, field, &u))
-        return M3G_IO;
-    memcpy(out, &u, 4);
-    return M3G_OK;
-}
-
-m3g_status m3g_rd_f32(file_ctx *fc, rd *r, const char *field, float *out)
-{
-    uint32_t u;
-    if (m3g_rd_u32(fc, r, field, &u))
-        return M3G_IO;
-    if (!m3g_io_float_bits_ok(u))
-        return m3g_rd_fail(fc, field, "float is %s (0x%08X)",
-                           ((u >> 23) & 0xFF) == 0xFF ? "NaN or infinite" : "denormal or -0", u);
-    memcpy(out, &u, 4);
-    return M3G_OK;
+    return m3g_rd_fail(fc, field, "float is %s (0x%08X)",
+                       ((u >> 23) & 0xFF) == 0xFF ? "NaN or infinite" : "denormal or -0", u);
 }
 
 m3g_status m3g_rd_floats(file_ctx *fc, rd *r, const char *field, float *out, int n)
