@@ -369,8 +369,11 @@ static m3g_status rd_section(file_ctx *fc, int scheme, const uint8_t *stored, si
     st = sec_open_zlib(fc, &s, stored, stored_n, ulen);
     if (st == M3G_OK) {
         st = rd_objects(fc, &s, file_size);
-        if (st == M3G_OK)
+        if (st == M3G_OK) {
+            fc->object_index = 0; /* the stream's failure is the section's */
+            fc->type_name = NULL;
             st = sec_finish(fc, &s);
+        }
         else
             sec_check_rest(fc, &s);
     }

@@ -39,10 +39,12 @@ struct AllocStats {
     long foreign_releases;
     long fail_countdown; /* allocations left before one fails; -1: never */
     long failed_allocs;
+    size_t live_bytes;   /* asked sizes of the live blocks */
+    size_t peak_bytes;   /* the most live_bytes reached (a test may reset it) */
 };
 
 inline AllocStats &alloc_stats() {
-    static AllocStats s = {0, 0, 0, 0, -1, 0};
+    static AllocStats s = {0, 0, 0, 0, -1, 0, 0, 0};
     return s;
 }
 
@@ -116,6 +118,9 @@ inline void *counting_alloc(void *ctx, size_t size) {
     h->magic = kBlockMagic;
     alloc_stats().live_blocks++;
     alloc_stats().total_allocs++;
+    alloc_stats().live_bytes += size;
+    if (alloc_stats().live_bytes > alloc_stats().peak_bytes)
+        alloc_stats().peak_bytes = alloc_stats().live_bytes;
     return h + 1;
 }
 
@@ -133,6 +138,7 @@ inline void counting_release(void *ctx, void *block, size_t size) {
     if (h->size != size) alloc_stats().size_mismatches++;
     h->magic = 0;
     alloc_stats().live_blocks--;
+    alloc_stats().live_bytes -= h->size;
     std::free(h);
 }
 

@@ -21,6 +21,8 @@ extern "C" {
 #include <thread>
 #include <unistd.h>
 #include <fstream>
+#include <functional>
+#include <algorithm>
 #include <map>
 #include <set>
 #include <string>
@@ -1680,6 +1682,241 @@ TEST_F(Loader, AllocationLimitRefusalIsIONotNoMemory) {
         expect_refused(l, "load_file");
     }
     EXPECT_EQ(failed_allocations(), failed_before);
+}
+
+
+/* ---- zlib sections inflated while parsed (issue 14) ------------------------------ */
+
+/* The loader's own memory at its peak (the peak of the counting allocator
+ * during the load less what the loaded objects still hold after it). */
+size_t loader_extra_bytes(const std::vector<uint8_t> &d, Loaded &l) {
+    alloc_stats().peak_bytes = alloc_stats().live_bytes;
+    size_t before = alloc_stats().live_bytes;
+    load(l, d);
+    size_t peak = alloc_stats().peak_bytes - before, kept = alloc_stats().live_bytes - before;
+    return peak - kept;
+}
+
+TEST_F(Loader, ZlibFilesAreParsedWithUnderTwiceTheFileSizeOfWorkingMemory) {
+    /* The whole inflated section was held while the objects were built:
+     * kitune-miko.m3g (235 KiB, a 768 KiB image inside) needed 3.9x its size
+     * beyond the objects, test.m3g 2.1x. Now only the current object (a
+     * large image not even that) and zlib's state are (about 40 KiB, so a
+     * file of a few KiB, m3x_teapot.m3g, is over 2x). */
+    for (const char *name : {"kitune-miko.m3g", "test.m3g"}) {
+        std::vector<uint8_t> d = read_bytes(name);
+        Loaded l;
+        size_t extra = loader_extra_bytes(d, l);
+        ASSERT_EQ(l.st, M3G_OK) << name << ": " << l.err;
+        EXPECT_LE(extra, 2 * d.size()) << name;
+    }
+}
+
+/* An immutable Image2D object (types 10) of w x h `format` with the given
+ * pixels, or palette + indices. */
+std::vector<uint8_t> image_obj(int format, uint32_t w, uint32_t h,
+                               const std::vector<uint8_t> &palette,
+                               const std::vector<uint8_t> &pixels, Bytes o3d = obj3d()) {
+    Bytes b = o3d;
+    b.u8(format).u8(0).u32(w).u32(h).u32((uint32_t)palette.size()).raw(palette);
+    b.u32((uint32_t)pixels.size()).raw(pixels);
+    return object(10, b);
+}
+
+std::vector<uint8_t> pattern(size_t n, unsigned mul) {
+    std::vector<uint8_t> v(n);
+    for (size_t i = 0; i < n; i++) v[i] = (uint8_t)(i * mul + i / 251);
+    return v;
+}
+
+TEST_F(Loader, LargeImagesInZlibSectionsLoadTheirPixels) {
+    /* 128 x 128 RGB is 48 KiB of pixels, more than the loader inflates at a
+     * time: they go straight into the image. A palette image, and one whose
+     * user parameter alone is that large, are read whole instead. */
+    std::vector<uint8_t> rgb = pattern(128 * 128 * 3, 7);
+    std::vector<uint8_t> palette = pattern(256 * 4, 13), indices = pattern(256 * 256, 5);
+    Bytes big_param;
+    std::vector<uint8_t> param = pattern(40000, 3);
+    big_param.u32(0).u32(0).u32(1).u32(7).u32((uint32_t)param.size()).raw(param);
+    struct Case {
+        const char *what;
+        std::vector<uint8_t> obj;
+        int format, w, h;
+        std::vector<uint8_t> want;
+    } cases[] = {
+        {"RGB", image_obj(M3G_RGB, 128, 128, {}, rgb), M3G_RGB, 128, 128, rgb},
+        {"RGBA", image_obj(M3G_RGBA, 128, 96, {}, pattern(128 * 96 * 4, 11)), M3G_RGBA, 128, 96,
+         pattern(128 * 96 * 4, 11)},
+        {"palette", image_obj(M3G_RGBA, 256, 256, palette, indices), M3G_RGBA, 256, 256, {}},
+        {"large user parameter", image_obj(M3G_RGB, 128, 128, {}, rgb, big_param), M3G_RGB, 128,
+         128, rgb},
+    };
+    for (Case &c : cases) {
+        SCOPED_TRACE(c.what);
+        if (c.want.empty()) /* palette entry of each index */
+            for (uint8_t i : indices) c.want.insert(c.want.end(), &palette[4 * i], &palette[4 * i + 4]);
+        for (bool compress : {false, true}) {
+            Loaded l;
+            load(l, make_file(cat({c.obj, group_obj(3)}), compress));
+            ASSERT_EQ(l.st, M3G_OK) << l.err;
+            ASSERT_EQ(l.count, 2);
+            m3g_image2d *img = m3g_as_image2d(l.roots[0]);
+            ASSERT_NE(img, nullptr);
+            EXPECT_FALSE(m3g_image2d_is_mutable(img));
+            EXPECT_EQ(m3g_image2d_get_format(img), c.format);
+            ASSERT_EQ(m3g_image2d_get_width(img), c.w);
+            ASSERT_EQ(m3g_image2d_get_height(img), c.h);
+            const uint8_t *px = m3g_image2d_get_pixels(img);
+            EXPECT_TRUE(std::equal(c.want.begin(), c.want.end(), px)) << "compressed " << compress;
+            EXPECT_EQ(m3g_object_get_user_id(l.roots[1]), 3);
+        }
+    }
+    /* still wrong when streamed: pixels past the object, bytes after them */
+    Bytes short_px = obj3d();
+    short_px.u8(M3G_RGB).u8(0).u32(128).u32(128).u32(0).u32((uint32_t)rgb.size());
+    short_px.raw(std::vector<uint8_t>(rgb.begin(), rgb.end() - 1));
+    Bytes trailing = obj3d();
+    trailing.u8(M3G_RGB).u8(0).u32(128).u32(128).u32(0).u32((uint32_t)rgb.size()).raw(rgb).u8(0);
+    struct Bad {
+        const char *what;
+        std::vector<uint8_t> obj;
+        const char *msg;
+    } bad[] = {
+        {"pixels past the object", object(10, short_px), "object data ends early"},
+        {"a byte after the pixels", object(10, trailing), "its fields take"},
+    };
+    for (const Bad &b : bad) {
+        SCOPED_TRACE(b.what);
+        for (bool compress : {false, true}) {
+            Loaded l;
+            load(l, make_file(cat({b.obj, group_obj(3)}), compress));
+            EXPECT_EQ(l.st, M3G_IO);
+            EXPECT_NE(std::string(l.err).find(b.msg), std::string::npos) << l.err;
+            EXPECT_NE(std::string(l.err).find("object 2 (Image2D)"), std::string::npos) << l.err;
+        }
+    }
+}
+
+TEST_F(Loader, AStreamFailureIsReportedBeforeAnObjectFailure) {
+    /* The section used to be inflated whole before any object was read, so
+     * a bad stream was what a file with both was refused for; it still is. */
+    std::vector<uint8_t> objs = cat({group_obj(1), object(250, Bytes()), group_obj(2)});
+    std::vector<uint8_t> z = zlib_stream(objs);
+    std::vector<uint8_t> cut(z.begin(), z.end() - 4); /* no Adler-32 */
+    Loaded a;
+    load(a, make_file_of_sections({raw_section(1, cut, (uint32_t)objs.size())}));
+    EXPECT_EQ(a.st, M3G_IO);
+    EXPECT_NE(std::string(a.err).find("corrupt or truncated"), std::string::npos) << a.err;
+    EXPECT_EQ(std::string(a.err).find("object"), std::string::npos) << a.err;
+    Loaded more; /* declares one byte less than it inflates to */
+    load(more, make_file_of_sections({raw_section(1, z, (uint32_t)objs.size() - 1)}));
+    EXPECT_EQ(more.st, M3G_IO);
+    EXPECT_NE(std::string(more.err).find("UncompressedLength"), std::string::npos) << more.err;
+    /* with a whole stream, the object's failure */
+    Loaded b;
+    load(b, make_file(objs, true));
+    EXPECT_EQ(b.st, M3G_IO);
+    EXPECT_NE(std::string(b.err).find("unknown object type 250"), std::string::npos) << b.err;
+}
+
+/* kitune-miko.m3g with its zlib section's stream changed by `edit` (the
+ * lengths, checksum and TotalFileSize fixed up), and what the section declares. */
+std::vector<uint8_t> edit_zlib_section(const std::vector<uint8_t> &d,
+                                       const std::function<void(std::vector<uint8_t> &, uint32_t &)> &edit) {
+    size_t pos = 12;
+    std::vector<std::vector<uint8_t>> sections;
+    while (pos + 13 <= d.size()) {
+        uint32_t total = d[pos + 1] | d[pos + 2] << 8 | d[pos + 3] << 16 | (uint32_t)d[pos + 4] << 24;
+        uint32_t ulen = d[pos + 5] | d[pos + 6] << 8 | d[pos + 7] << 16 | (uint32_t)d[pos + 8] << 24;
+        std::vector<uint8_t> stored(&d[pos + 9], &d[pos + total - 4]);
+        if (d[pos] == 1) {
+            edit(stored, ulen);
+            sections.push_back(raw_section(1, stored, ulen));
+        } else if (pos > 12) {
+            sections.push_back(raw_section(0, stored, ulen));
+        }
+        pos += total;
+    }
+    return make_file_of_sections(sections);
+}
+
+TEST_F(Loader, TruncatedOrCorruptZlibStreamsOfARealFileFailWithTheirReasons) {
+    std::vector<uint8_t> d = read_bytes("kitune-miko.m3g");
+    /* the real file's header (not the test's) is lost by make_file_of_sections;
+     * its objects are the same: it loads */
+    {
+        Loaded ok;
+        load(ok, edit_zlib_section(d, [](std::vector<uint8_t> &, uint32_t &) {}));
+        ASSERT_EQ(ok.st, M3G_OK) << ok.err;
+    }
+    struct Bad {
+        std::string what;
+        std::vector<uint8_t> file;
+        const char *msg;
+    };
+    std::vector<Bad> bad;
+    for (double at : {0.001, 0.3, 0.6, 0.9, 0.9999}) /* the image is in the middle */
+        bad.push_back({"cut at " + std::to_string(at),
+                       edit_zlib_section(d, [at](std::vector<uint8_t> &s, uint32_t &) {
+                           s.resize((size_t)(s.size() * at));
+                       }),
+                       "zlib data is corrupt or truncated"});
+    for (double at : {0.01, 0.35, 0.7})
+        bad.push_back({"garbage at " + std::to_string(at),
+                       edit_zlib_section(d, [at](std::vector<uint8_t> &s, uint32_t &) {
+                           size_t i = (size_t)(s.size() * at);
+                           for (size_t k = i; k < i + 64; k++) s[k] = (uint8_t)(k * 37);
+                       }),
+                       /* corrupt, or inflating to another length: a stream's reason */
+                       "section 1, field "});
+    bad.push_back({"declares a byte more",
+                   edit_zlib_section(d, [](std::vector<uint8_t> &, uint32_t &u) { u++; }),
+                   "UncompressedLength"});
+    bad.push_back({"declares a byte less",
+                   edit_zlib_section(d, [](std::vector<uint8_t> &, uint32_t &u) { u--; }),
+                   "UncompressedLength"});
+    bad.push_back({"a byte after the stream",
+                   edit_zlib_section(d, [](std::vector<uint8_t> &s, uint32_t &) { s.push_back(0); }),
+                   "after the end of the zlib stream"});
+    for (const Bad &b : bad) {
+        SCOPED_TRACE(b.what);
+        std::string reason;
+        {
+            Loaded l;
+            load(l, b.file);
+            ASSERT_EQ(l.st, M3G_IO);
+            ASSERT_NE(std::string(l.err).find(b.msg), std::string::npos) << l.err;
+            EXPECT_EQ(std::string(l.err).find("object"), std::string::npos) << l.err;
+            EXPECT_EQ(l.roots, nullptr);
+            reason = l.err;
+        }
+        /* Every allocation failing in turn: out of memory, or the same
+         * refusal when the failure came after it; never a leak. */
+        const long baseline = alloc_stats().live_blocks;
+        long n = 0, ran_out = 0;
+        for (;; n++) {
+            const long failed_before = failed_allocations();
+            Loaded l;
+            fail_allocation_after(n);
+            load(l, b.file);
+            stop_failing_allocations();
+            bool hit = failed_allocations() > failed_before;
+            if (hit && l.st == M3G_NO_MEMORY) {
+                ran_out++;
+                EXPECT_NE(std::string(l.err).find("out of memory while"), std::string::npos) << l.err;
+            } else {
+                ASSERT_EQ(l.st, M3G_IO) << "allocation " << n;
+                ASSERT_EQ(std::string(l.err), reason) << "allocation " << n;
+            }
+            EXPECT_EQ(l.roots, nullptr);
+            m3g_loader_free_roots(l.roots, l.count);
+            l.roots = nullptr;
+            l.count = 0;
+            ASSERT_EQ(alloc_stats().live_blocks, baseline) << "allocation " << n << " leaked";
+            if (!hit) break;
+        }
+        EXPECT_GT(ran_out, 0);
+    }
 }
 
 } // namespace
