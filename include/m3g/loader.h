@@ -12,7 +12,9 @@
  * and nothing leaks. An empty section (raw with no bytes, or zlib with an
  * UncompressedLength of 0 and a whole zlib stream of nothing) is legal and
  * holds no objects; a zlib stream that inflates to more or fewer bytes than
- * declared is an error.
+ * declared is an error. A zlib section is inflated while its objects are
+ * read (the loader holds the current object, not the whole section); a bad
+ * stream is still reported before a bad object in it.
  */
 #ifndef M3G_LOADER_H
 #define M3G_LOADER_H
@@ -81,7 +83,8 @@ typedef struct m3g_loader_options {
     m3g_loader_user_parameters_fn user_parameters; /* NULL: parameters are dropped */
     void *user_parameters_ctx;
     /* Cap on the bytes the file may make the loader allocate (decompressed
-     * sections, arrays, images), over all referenced files. 0: default. */
+     * sections, arrays, images), over all referenced files; a zlib section
+     * counts with its whole UncompressedLength while it is read. 0: default. */
     size_t allocation_limit;
     /* Maximum nesting of external references (file -> file -> ...). 0: default. */
     int max_depth;
