@@ -83,11 +83,32 @@ m3g_status m3g_rd_charge(file_ctx *fc, const char *field, size_t bytes)
     return M3G_OK;
 }
 
-m3g_status m3g_rd_need(file_ctx *fc, rd *r, const char *field, size_t bytes)
+m3g_status m3g_rd_check(file_ctx *fc, rd *r, const char *field, size_t bytes)
 {
     if (m3g_rd_left(r) < bytes)
         return m3g_rd_fail(fc, field, "object data ends early (%zu bytes needed, %zu left)",
                            bytes, m3g_rd_left(r));
+    return M3G_OK;
+}
+
+m3g_status m3g_rd_need(file_ctx *fc, rd *r, const char *field, size_t bytes)
+{
+    if (m3g_rd_check(fc, r, field, bytes))
+        return M3G_IO;
+    if (r->pos + bytes > r->have && m3g_io_rd_resident(fc, r))
+        return M3G_IO;
+    return M3G_OK;
+}
+
+m3g_status m3g_rd_bulk(file_ctx *fc, rd *r, uint8_t *dst, size_t len)
+{
+    size_t k = r->have > r->pos ? r->have - r->pos : 0;
+    if (k > len)
+        k = len;
+    memcpy(dst, r->p + r->pos, k);
+    r->pos += k;
+    if (k < len && m3g_io_rd_inflate(fc, r, dst + k, len - k))
+        return M3G_IO;
     return M3G_OK;
 }
 
@@ -99,51 +120,10 @@ m3g_status m3g_rd_need_count(file_ctx *fc, rd *r, const char *field, uint32_t co
     return M3G_OK;
 }
 
-m3g_status m3g_rd_u8(file_ctx *fc, rd *r, const char *field, uint8_t *out)
+m3g_status m3g_rd_bad_float(file_ctx *fc, const char *field, uint32_t u)
 {
-    if (m3g_rd_need(fc, r, field, 1))
-        return M3G_IO;
-    *out = r->p[r->pos++];
-    return M3G_OK;
-}
-
-m3g_status m3g_rd_u16(file_ctx *fc, rd *r, const char *field, uint16_t *out)
-{
-    if (m3g_rd_need(fc, r, field, 2))
-        return M3G_IO;
-    *out = m3g_io_get_le16(r->p + r->pos);
-    r->pos += 2;
-    return M3G_OK;
-}
-
-m3g_status m3g_rd_u32(file_ctx *fc, rd *r, const char *field, uint32_t *out)
-{
-    if (m3g_rd_need(fc, r, field, 4))
-        return M3G_IO;
-    *out = m3g_io_get_le32(r->p + r->pos);
-    r->pos += 4;
-    return M3G_OK;
-}
-
-m3g_status m3g_rd_i32(file_ctx *fc, rd *r, const char *field, int32_t *out)
-{
-    uint32_t u;
-    if (m3g_rd_u32(fc, r, field, &u))
-        return M3G_IO;
-    memcpy(out, &u, 4);
-    return M3G_OK;
-}
-
-m3g_status m3g_rd_f32(file_ctx *fc, rd *r, const char *field, float *out)
-{
-    uint32_t u;
-    if (m3g_rd_u32(fc, r, field, &u))
-        return M3G_IO;
-    if (!m3g_io_float_bits_ok(u))
-        return m3g_rd_fail(fc, field, "float is %s (0x%08X)",
-                           ((u >> 23) & 0xFF) == 0xFF ? "NaN or infinite" : "denormal or -0", u);
-    memcpy(out, &u, 4);
-    return M3G_OK;
+    return m3g_rd_fail(fc, field, "float is %s (0x%08X)",
+                       ((u >> 23) & 0xFF) == 0xFF ? "NaN or infinite" : "denormal or -0", u);
 }
 
 m3g_status m3g_rd_floats(file_ctx *fc, rd *r, const char *field, float *out, int n)
@@ -186,7 +166,10 @@ m3g_status m3g_rd_rgba(file_ctx *fc, rd *r, const char *field, uint32_t *out)
 
 m3g_status m3g_rd_string(file_ctx *fc, rd *r, const char *field, const char **out, size_t *len)
 {
-    const uint8_t *end = memchr(r->p + r->pos, 0, m3g_rd_left(r));
+    const uint8_t *end;
+    if (m3g_rd_streamed(r) && m3g_io_rd_resident(fc, r))
+        return M3G_IO;
+    end = memchr(r->p + r->pos, 0, m3g_rd_left(r));
     if (!end)
         return m3g_rd_fail(fc, field, "string is not terminated inside the object");
     *out = (const char *)(r->p + r->pos);
