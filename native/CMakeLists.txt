@@ -52,7 +52,7 @@ endif()
 m3g_layer(core SOURCES memory.c object3d.c status.c version.c LIBS ${_m3g_libm})
 
 m3g_layer(anim DEPENDS core SOURCES
-  animate.c animation_controller.c animation_track.c keyframe_sequence.c)
+  anim_plan.c animate.c animation_controller.c animation_track.c keyframe_sequence.c)
 
 m3g_layer(scene DEPENDS anim SOURCES
   appearance.c background.c camera.c compositing_mode.c deform.c fog.c group.c image2d.c

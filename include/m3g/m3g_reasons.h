@@ -68,6 +68,13 @@ extern "C" {
       "first or last is outside [0, getKeyframeCount())")                                       \
     X(M3G_REASON_DURATION, M3G_INVALID_VALUE, "duration <= 0")                                  \
     X(M3G_REASON_REPEAT_MODE, M3G_INVALID_VALUE, "mode is neither CONSTANT nor LOOP")           \
+    /* Object3D.animate: an invalid KeyframeSequence was reached (which check) */              \
+    X(M3G_REASON_ANIMATE_TIMES_DECREASE, M3G_INVALID_OPERATION,                                 \
+      "a reached KeyframeSequence's keyframe times decrease in valid-range order")              \
+    X(M3G_REASON_ANIMATE_PAST_DURATION, M3G_INVALID_OPERATION,                                  \
+      "a reached KeyframeSequence's last valid keyframe time is greater than its duration")     \
+    X(M3G_REASON_ANIMATE_LOOP_NO_DURATION, M3G_INVALID_OPERATION,                               \
+      "a reached KeyframeSequence is LOOP with no duration set")                                \
     /* VertexArray */                                                                           \
     X(M3G_REASON_VERTEX_COUNT, M3G_INVALID_VALUE, "numVertices is outside 1..65535")            \
     X(M3G_REASON_VERTEX_COMPONENTS, M3G_INVALID_VALUE, "numComponents is outside 2..4")        \

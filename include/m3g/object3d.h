@@ -85,10 +85,20 @@ M3G_API m3g_status m3g_object_get_animation_track_ex(const m3g_object *obj, int 
  * M3G_NO_MEMORY (the first sample of a sequence after a change could not
  * build its caches, or the walk's stack could not grow: the graph is walked
  * without recursion, so any depth works, and a graph deeper than 16 levels
- * needs a block for it; values already written stay written). Nothing else
- * allocates here.
+ * needs a block for it; values already written stay written).
+ *
+ * The first call on a root, and the first after any change to what it
+ * reaches (tracks, controllers set on them, sequences, animated references),
+ * builds the root's animation plan, which the root owns and frees; the calls
+ * after it allocate nothing. When the plan cannot be built for lack of
+ * memory, the call animates without it (the same values; it fails only as
+ * described above) and tries again on the next call.
  */
 M3G_API m3g_status m3g_object_animate(m3g_object *obj, int32_t world_time, int32_t *validity);
+/* The same; *why (may be NULL) names the failure: M3G_REASON_ANIMATE_* for
+ * an invalid KeyframeSequence (which check failed), M3G_REASON_NO_MEMORY. */
+M3G_API m3g_status m3g_object_animate_ex(m3g_object *obj, int32_t world_time, int32_t *validity,
+                                         m3g_reason *why);
 
 /* *out <- borrowed pointer to obj or the first object reachable from it with
  * that user ID (depth first, references in getReferences order), or NULL when

@@ -79,6 +79,7 @@ struct m3g_keyframe_sequence {
      * record layout above). vtimes aliases times when the valid range is the
      * whole sequence in order. */
     int state;
+    m3g_reason invalid_reason; /* KS_INVALID: which check failed */
     int valid_count;
     const int32_t *vtimes;
     int32_t *range_times; /* keyframe_count, allocated when needed */
@@ -149,7 +150,29 @@ extern const m3g_class m3g_class_animation_controller;
 extern const m3g_class m3g_class_animation_track;
 
 /* Applies obj's own tracks, then animates its animated references (section
- * 4). *validity is lowered, never raised. */
-m3g_status m3g_animate_object(m3g_object *obj, int32_t world_time, int32_t *validity);
+ * 4), through obj's flattened plan (anim_plan.c). *validity is lowered, never
+ * raised. Errors (*why): those of m3g_object_animate_ex. */
+m3g_status m3g_animate_object(m3g_object *obj, int32_t world_time, int32_t *validity,
+                              m3g_reason *why);
+
+/* The same through the straightforward walk, with no plan: the reference
+ * the plan is tested against, and its fallback. */
+m3g_status m3g_animate_reference(m3g_object *obj, int32_t world_time, int32_t *validity,
+                                 m3g_reason *why);
+
+/* Visits root, then depth first every object reachable through the animated
+ * references (section 4), each before the ones it refers to, with an explicit
+ * stack (any depth). An object reached twice is visited twice. Stops at the
+ * first visit that fails. Errors: the visit's, M3G_NO_MEMORY (the stack). */
+typedef m3g_status (*m3g_anim_visit)(void *ctx, m3g_object *obj, m3g_reason *why);
+m3g_status m3g_anim_walk(m3g_object *root, m3g_anim_visit visit, void *ctx, m3g_reason *why);
+
+/* Fills c's per-world-time cache (sequence time and MAPPING_* class) for t. */
+void m3g_controller_at(m3g_animation_controller *c, int32_t t);
+/* World validity of a sample constant for seq_validity sequence ms from c's
+ * cached sequence time at t (after m3g_controller_at(c, t)), bounded by the
+ * end of c's active interval. */
+int32_t m3g_controller_validity(const m3g_animation_controller *c, int32_t t,
+                                int32_t seq_validity);
 
 #endif

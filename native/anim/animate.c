@@ -1,7 +1,10 @@
 /*
- * animate.c - the animation part of Object3D: the sorted track list and
- * animate(): per property, the weighted sum of the active tracks' samples,
- * handed to the class's apply entry; then the referenced objects.
+ * animate.c - the animation part of Object3D: the sorted track list, the
+ * controller mapping and validity shared by both animate() paths, and the
+ * straightforward path: the walk over the animated references, per property
+ * the weighted sum of the active tracks' samples handed to the class's apply
+ * entry. animate() itself replays the root's flattened plan (anim_plan.c);
+ * this path is its reference (tests) and its fallback.
  */
 #include "keyframe_sampler.h"
 
@@ -140,6 +143,16 @@ static int mapping_class(const m3g_animation_controller *c, int32_t t)
     return MAPPING_GENERAL;
 }
 
+void m3g_controller_at(m3g_animation_controller *c, int32_t t)
+{
+    if (!c->cache_valid || c->cached_world_time != t) {
+        c->cached_sequence_time = sequence_time(c, t);
+        c->cached_world_time = t;
+        c->cached_mapping = mapping_class(c, t);
+        c->cache_valid = 1;
+    }
+}
+
 static int32_t world_validity(const m3g_animation_controller *c, int32_t t, int32_t r,
                               int32_t seq_validity)
 {
@@ -188,12 +201,21 @@ static int32_t world_validity(const m3g_animation_controller *c, int32_t t, int3
     return clamp_validity(v);
 }
 
+int32_t m3g_controller_validity(const m3g_animation_controller *c, int32_t t,
+                                int32_t seq_validity)
+{
+    int32_t v = world_validity(c, t, c->cached_sequence_time, seq_validity);
+    if (c->start != c->end)
+        v = m3g_min_i32(v, clamp_validity((int64_t)c->end - t));
+    return v;
+}
+
 /* One track's weighted sample into acc (section 3 and 4). */
 static m3g_status contribute(m3g_animation_track *track, int32_t t, float *acc, float *weight_sum,
-                             int32_t *validity)
+                             int32_t *validity, m3g_reason *why)
 {
-    const m3g_animation_controller *c = track->controller;
-    int32_t seq_time, seq_validity, v;
+    m3g_animation_controller *c = track->controller;
+    int32_t seq_validity;
     m3g_status st;
 
     if (!c)
@@ -208,27 +230,17 @@ static m3g_status contribute(m3g_animation_track *track, int32_t t, float *acc, 
     }
     if (!(c->weight > 0.0f))
         return M3G_OK;
-    if (!c->cache_valid || c->cached_world_time != t) {
-        m3g_animation_controller *mc = track->controller;
-        mc->cached_sequence_time = sequence_time(c, t);
-        mc->cached_world_time = t;
-        mc->cached_mapping = mapping_class(c, t);
-        mc->cache_valid = 1;
-    }
-    seq_time = c->cached_sequence_time;
-    st = m3g_keyframe_sequence_accumulate(track->sequence, seq_time, c->weight, acc,
-                                          &track->cursor, &seq_validity);
+    m3g_controller_at(c, t);
+    st = m3g_keyframe_sequence_accumulate(track->sequence, c->cached_sequence_time, c->weight, acc,
+                                          &track->cursor, &seq_validity, why);
     if (st != M3G_OK)
         return st;
     *weight_sum += c->weight;
-    v = world_validity(c, t, seq_time, seq_validity);
-    if (c->start != c->end)
-        v = m3g_min_i32(v, clamp_validity((int64_t)c->end - t));
-    *validity = m3g_min_i32(*validity, v);
+    *validity = m3g_min_i32(*validity, m3g_controller_validity(c, t, seq_validity));
     return M3G_OK;
 }
 
-static m3g_status apply_tracks(m3g_object *obj, int32_t t, int32_t *validity)
+static m3g_status apply_tracks(m3g_object *obj, int32_t t, int32_t *validity, m3g_reason *why)
 {
     float stack_acc[M3G_STACK_COMPONENTS];
     int i = 0, n = obj->track_count;
@@ -244,7 +256,7 @@ static m3g_status apply_tracks(m3g_object *obj, int32_t t, int32_t *validity)
         for (k = 4; k < count; k++)
             acc[k] = 0.0f;
         for (; i < n && obj->tracks[i]->property == property; i++) {
-            m3g_status st = contribute(obj->tracks[i], t, acc, &weight_sum, validity);
+            m3g_status st = contribute(obj->tracks[i], t, acc, &weight_sum, validity, why);
             if (st != M3G_OK)
                 return st;
         }
@@ -260,40 +272,18 @@ typedef struct anim_frame {
     int next; /* the next animated reference to follow */
 } anim_frame;
 
-/* Appends obj to root's plan. Errors: M3G_NO_MEMORY. */
-static m3g_status plan_append(m3g_object *root, m3g_object *obj)
-{
-    m3g_anim_plan_entry *p = (m3g_anim_plan_entry *)m3g_array_grow(
-        root->anim_plan, &root->anim_plan_capacity, root->anim_plan_count, sizeof *p);
-    if (!p)
-        return M3G_NO_MEMORY;
-    root->anim_plan = p;
-    p[root->anim_plan_count].obj = obj;
-    p[root->anim_plan_count].generation = obj->generation;
-    root->anim_plan_count++;
-    return M3G_OK;
-}
-
-/*
- * Gathers root's plan: the objects animate() visits (section 4), depth first
- * over the animated references, each object before the ones it refers to,
- * with an explicit stack (scene graphs can be any depth). An object reached
- * twice (an Appearance shared by two Meshes) is listed twice: it is animated
- * twice, as the walk does. On failure the plan is left empty (stale).
- */
-static m3g_status plan_gather(m3g_object *root)
+m3g_status m3g_anim_walk(m3g_object *root, m3g_anim_visit visit, void *ctx, m3g_reason *why)
 {
     anim_frame local[16];
     m3g_stack stack;
     anim_frame *f;
     m3g_status st;
 
-    root->anim_plan_count = 0;
     m3g_stack_init(&stack, local, (int)(sizeof local / sizeof local[0]), sizeof local[0]);
     f = (anim_frame *)m3g_stack_push(&stack);
     f->obj = root;
     f->next = 0;
-    st = plan_append(root, root);
+    st = visit(ctx, root, why);
     while (st == M3G_OK && stack.count) {
         const m3g_class *cls;
         m3g_object *ref;
@@ -308,70 +298,51 @@ static m3g_status plan_gather(m3g_object *root)
             continue;
         f = (anim_frame *)m3g_stack_push(&stack);
         if (!f) {
-            st = M3G_NO_MEMORY;
+            st = m3g_fail(why, M3G_REASON_NO_MEMORY);
             break;
         }
         f->obj = ref;
         f->next = 0;
-        st = plan_append(root, ref);
+        st = visit(ctx, ref, why);
     }
     m3g_stack_release(&stack);
-    if (st != M3G_OK)
-        root->anim_plan_count = 0;
     return st;
 }
 
-/*
- * Whether root's plan still lists what the walk would visit: no listed object
- * has been touched since (m3g_object_touch covers the tracks and every
- * animated reference). Checked in visiting order, stopping at the first
- * change: every object reaches the plan through objects listed before it, so
- * while those are unchanged it is still referenced, hence alive, and reading
- * its generation is safe; past a change it may be gone.
- */
-static int plan_is_current(const m3g_object *root)
+typedef struct reference_ctx {
+    int32_t world_time;
+    int32_t *validity;
+} reference_ctx;
+
+static m3g_status reference_visit(void *ctx, m3g_object *obj, m3g_reason *why)
 {
-    const m3g_anim_plan_entry *p = root->anim_plan;
-    int i, n = root->anim_plan_count;
-    if (n == 0)
-        return 0;
-    for (i = 0; i < n; i++)
-        if (p[i].obj->generation != p[i].generation)
-            return 0;
-    return 1;
+    reference_ctx *r = (reference_ctx *)ctx;
+    return obj->track_count ? apply_tracks(obj, r->world_time, r->validity, why) : M3G_OK;
 }
 
-m3g_status m3g_animate_object(m3g_object *obj, int32_t world_time, int32_t *validity)
+m3g_status m3g_animate_reference(m3g_object *obj, int32_t world_time, int32_t *validity,
+                                 m3g_reason *why)
 {
-    const m3g_anim_plan_entry *p;
-    int i, n;
-
-    /* Gathered once, then reused until the structure changes: a call on an
-     * unchanged scene allocates nothing and follows no reference. */
-    if (!plan_is_current(obj)) {
-        m3g_status st = plan_gather(obj);
-        if (st != M3G_OK)
-            return st;
-    }
-    p = obj->anim_plan;
-    n = obj->anim_plan_count;
-    for (i = 0; i < n; i++) {
-        m3g_object *o = p[i].obj;
-        if (o->track_count) {
-            m3g_status st = apply_tracks(o, world_time, validity);
-            if (st != M3G_OK)
-                return st;
-        }
-    }
-    return M3G_OK;
+    reference_ctx r;
+    m3g_why_clear(why);
+    r.world_time = world_time;
+    r.validity = validity;
+    return m3g_anim_walk(obj, reference_visit, &r, why);
 }
 
 m3g_status m3g_object_animate(m3g_object *obj, int32_t world_time, int32_t *validity)
 {
+    return m3g_object_animate_ex(obj, world_time, validity, NULL);
+}
+
+m3g_status m3g_object_animate_ex(m3g_object *obj, int32_t world_time, int32_t *validity,
+                                 m3g_reason *why)
+{
     int32_t v = M3G_VALIDITY_INFINITE;
     m3g_status st;
     M3G_ASSERT(obj);
-    st = m3g_animate_object(obj, world_time, &v);
+    m3g_why_clear(why);
+    st = m3g_animate_object(obj, world_time, &v, why);
     if (validity)
         *validity = v;
     return st;

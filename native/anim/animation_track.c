@@ -111,6 +111,7 @@ void m3g_animation_track_set_controller(m3g_animation_track *t,
     m3g_object_ref((m3g_object *)controller);
     m3g_object_unref((m3g_object *)t->controller);
     t->controller = controller;
+    m3g_object_touch(&t->base); /* animation plans list the track's controller */
 }
 
 m3g_animation_controller *m3g_animation_track_get_controller(const m3g_animation_track *t)

@@ -11,8 +11,10 @@
 #include <math.h>
 
 /* Validates the sequence and rebuilds its caches after a change.
- * Errors: M3G_INVALID_OPERATION (invalid sequence), M3G_NO_MEMORY. */
-m3g_status m3g_keyframe_sequence_prepare(m3g_keyframe_sequence *ks);
+ * Errors (*why, may be NULL): M3G_INVALID_OPERATION (invalid sequence: the
+ * M3G_REASON_ANIMATE_* row saying which check failed, kept while the
+ * sequence is unchanged), M3G_NO_MEMORY. */
+m3g_status m3g_keyframe_sequence_prepare(m3g_keyframe_sequence *ks, m3g_reason *why);
 
 /* The slerp set-ups of valid key k (SLERP, SQUAD). */
 static inline m3g_slerp *ks_slerps(const m3g_keyframe_sequence *ks, int k)
@@ -133,6 +135,27 @@ static inline int32_t clamp_validity(int64_t v)
     return v >= M3G_VALIDITY_INFINITE ? M3G_VALIDITY_INFINITE - 1 : (int32_t)v;
 }
 
+/* LOOP: the looped time of `time`, in [t_0, t_0 + D); cursor->loop_offset
+ * (time minus it) spares the division while playback stays within one
+ * period. */
+static inline int64_t loop_time(const m3g_keyframe_sequence *ks, int32_t time,
+                                m3g_ks_cursor *cursor)
+{
+    const int32_t *vt = ks->vtimes;
+    int64_t d = ks->duration;
+    int64_t t = (int64_t)time - cursor->loop_offset;
+    if (t < vt[0] || t >= vt[0] + d || cursor->loop_period != ks->duration) {
+        t = (int64_t)time % d;
+        if (t < 0)
+            t += d;
+        if (t < vt[0])
+            t += d;
+        cursor->loop_offset = (int64_t)time - t;
+        cursor->loop_period = ks->duration;
+    }
+    return t;
+}
+
 /* acc += w v, unrolled for the common widths (3: vectors, 4: quaternions). */
 static inline void add_scaled(float *acc, const float *v, float w, int c)
 {
@@ -166,16 +189,50 @@ static inline void add_lerp(float *acc, const float *a, const float *b, float s,
     }
 }
 
+/* acc += w hermite(a, b, t_out, t_in; s): key a's outgoing tangent, key b's
+ * incoming one (section 1.5). */
+static inline void add_spline(float *acc, const float *a, const float *b, const float *t_out,
+                              const float *t_in, float s, float w, int c)
+{
+    float s2 = s * s, s3 = s2 * s;
+    float h00 = 2 * s3 - 3 * s2 + 1, h01 = -2 * s3 + 3 * s2;
+    float h10 = s3 - 2 * s2 + s, h11 = s3 - s2;
+    int k;
+    for (k = 0; k < c; k++)
+        acc[k] += w * (h00 * a[k] + h01 * b[k] + h10 * t_out[k] + h11 * t_in[k]);
+}
+
+/* acc += w slerp(a, b; s) with the segment's set-up. */
+static inline void add_slerp(float *acc, const float *a, const float *b, const m3g_slerp *setup,
+                             float s, float w)
+{
+    float q[4];
+    slerp_apply(a, b, s, setup, q);
+    add_scaled(acc, q, w, 4);
+}
+
+/* acc += w squad(a, b, inner a of a, inner b of b; s). */
+static inline void add_squad(float *acc, const float *a, const float *b, const float *qa,
+                             const float *qb, const m3g_slerp *keys, const m3g_slerp *inner,
+                             float s, float w)
+{
+    float q1[4], q2[4], q[4];
+    slerp_apply(a, b, s, keys, q1);
+    slerp_apply(qa, qb, s, inner, q2);
+    quat_slerp(q1, q2, 2.0f * s * (1.0f - s), q);
+    add_scaled(acc, q, w, 4);
+}
+
 /*
  * acc[0..C-1] += weight * value(time) (section 1.4-1.5). *cursor is the
  * track's coherence state (any value is safe). *validity receives the time in
- * sequence units the value stays constant. Errors: those of
+ * sequence units the value stays constant. Errors (*why): those of
  * m3g_keyframe_sequence_prepare, on the first sample after a change.
  */
 static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence *ks, int32_t time,
                                                           float weight, float *acc,
                                                           m3g_ks_cursor *cursor,
-                                                          int32_t *validity)
+                                                          int32_t *validity, m3g_reason *why)
 {
     const int32_t *vt;
     const float *ri, *rj;
@@ -184,7 +241,7 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
     float s;
 
     if (ks->state != KS_VALID) {
-        m3g_status st = m3g_keyframe_sequence_prepare(ks);
+        m3g_status st = m3g_keyframe_sequence_prepare(ks, why);
         if (st != M3G_OK)
             return st;
     }
@@ -194,19 +251,7 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
     stride = ks->record_stride;
 
     if (ks->repeat_mode == M3G_LOOP) {
-        /* Looped time in [t_0, t_0 + D); the cursor's offset spares the
-         * division while playback stays within one period. */
-        int64_t d = ks->duration;
-        t = (int64_t)time - cursor->loop_offset;
-        if (t < vt[0] || t >= vt[0] + d || cursor->loop_period != ks->duration) {
-            t = (int64_t)time % d;
-            if (t < 0)
-                t += d;
-            if (t < vt[0])
-                t += d;
-            cursor->loop_offset = (int64_t)time - t;
-            cursor->loop_period = ks->duration;
-        }
+        t = loop_time(ks, time, cursor);
     } else {
         t = time;
         if (t < vt[0]) {
@@ -240,31 +285,17 @@ static inline m3g_status m3g_keyframe_sequence_accumulate(m3g_keyframe_sequence 
     case M3G_LINEAR:
         add_lerp(acc, ri + KR_VALUE, rj + KR_VALUE, s, weight, c);
         break;
-    case M3G_SPLINE: {
-        const float *a = ri + KR_VALUE, *b = rj + KR_VALUE;
-        const float *t_out = ri + KR_TANGENT_OUT(c); /* outgoing tangent of key i */
-        const float *t_in = rj + KR_TANGENT_IN(c);   /* incoming tangent of key j */
-        float s2 = s * s, s3 = s2 * s;
-        float h00 = 2 * s3 - 3 * s2 + 1, h01 = -2 * s3 + 3 * s2;
-        float h10 = s3 - 2 * s2 + s, h11 = s3 - s2;
-        int k;
-        for (k = 0; k < c; k++)
-            acc[k] += weight * (h00 * a[k] + h01 * b[k] + h10 * t_out[k] + h11 * t_in[k]);
+    case M3G_SPLINE:
+        add_spline(acc, ri + KR_VALUE, rj + KR_VALUE, ri + KR_TANGENT_OUT(c), rj + KR_TANGENT_IN(c),
+                   s, weight, c);
         break;
-    }
-    case M3G_SLERP: {
-        float q[4];
-        slerp_apply(ri + KR_VALUE, rj + KR_VALUE, s, ks_slerps(ks, i) + KS_SLERP_KEYS, q);
-        add_scaled(acc, q, weight, 4);
+    case M3G_SLERP:
+        add_slerp(acc, ri + KR_VALUE, rj + KR_VALUE, ks_slerps(ks, i) + KS_SLERP_KEYS, s, weight);
         break;
-    }
     case M3G_SQUAD: {
         const m3g_slerp *setup = ks_slerps(ks, i);
-        float q1[4], q2[4], q[4];
-        slerp_apply(ri + KR_VALUE, rj + KR_VALUE, s, setup + KS_SLERP_KEYS, q1);
-        slerp_apply(ri + KR_SQUAD_A, rj + KR_SQUAD_B, s, setup + KS_SLERP_INNER, q2);
-        quat_slerp(q1, q2, 2.0f * s * (1.0f - s), q);
-        add_scaled(acc, q, weight, 4);
+        add_squad(acc, ri + KR_VALUE, rj + KR_VALUE, ri + KR_SQUAD_A, rj + KR_SQUAD_B,
+                  setup + KS_SLERP_KEYS, setup + KS_SLERP_INNER, s, weight);
         break;
     }
     }

@@ -11,6 +11,15 @@
 
 /* --- object plumbing ------------------------------------------------------- */
 
+/* After any change to the keys, the range, the duration or the mode: the
+ * caches are rebuilt on the next sample, and the generation tells the
+ * animation plans that copied segments of this sequence (anim_plan.c). */
+static void ks_changed(m3g_keyframe_sequence *ks)
+{
+    ks->state = KS_DIRTY;
+    m3g_object_touch(&ks->base);
+}
+
 static size_t value_floats(const m3g_keyframe_sequence *ks)
 {
     return (size_t)ks->keyframe_count * (size_t)ks->component_count;
@@ -206,7 +215,7 @@ m3g_status m3g_keyframe_sequence_set_keyframe_ex(m3g_keyframe_sequence *ks, int 
     if (ks->interpolation == M3G_SLERP || ks->interpolation == M3G_SQUAD)
         m3g_quat_normalize(dst);
     ks->times[index] = time;
-    ks->state = KS_DIRTY;
+    ks_changed(ks);
     return M3G_OK;
 }
 
@@ -247,7 +256,7 @@ m3g_status m3g_keyframe_sequence_set_valid_range_ex(m3g_keyframe_sequence *ks, i
         return m3g_fail(why, M3G_REASON_VALID_RANGE);
     ks->first = first;
     ks->last = last;
-    ks->state = KS_DIRTY;
+    ks_changed(ks);
     return M3G_OK;
 }
 int m3g_keyframe_sequence_get_valid_range_first(const m3g_keyframe_sequence *ks)
@@ -271,7 +280,7 @@ m3g_status m3g_keyframe_sequence_set_duration_ex(m3g_keyframe_sequence *ks, int 
     if (duration <= 0)
         return m3g_fail(why, M3G_REASON_DURATION);
     ks->duration = duration;
-    ks->state = KS_DIRTY;
+    ks_changed(ks);
     return M3G_OK;
 }
 int m3g_keyframe_sequence_get_duration(const m3g_keyframe_sequence *ks)
@@ -291,7 +300,7 @@ m3g_status m3g_keyframe_sequence_set_repeat_mode_ex(m3g_keyframe_sequence *ks, i
     if (mode != M3G_CONSTANT && mode != M3G_LOOP)
         return m3g_fail(why, M3G_REASON_REPEAT_MODE);
     ks->repeat_mode = mode;
-    ks->state = KS_DIRTY; /* end tangents differ between the modes */
+    ks_changed(ks); /* end tangents differ between the modes */
     return M3G_OK;
 }
 int m3g_keyframe_sequence_get_repeat_mode(const m3g_keyframe_sequence *ks)
@@ -436,42 +445,46 @@ static void build_segments(m3g_keyframe_sequence *ks)
 
 /* Validates and (re)builds the caches. Allocation happens here at most once
  * per sequence; the buffers are sized for the whole sequence and reused. */
-m3g_status m3g_keyframe_sequence_prepare(m3g_keyframe_sequence *ks)
+static m3g_status ks_invalid(m3g_keyframe_sequence *ks, m3g_reason reason, m3g_reason *why)
+{
+    ks->state = KS_INVALID;
+    ks->invalid_reason = reason;
+    return m3g_fail(why, reason);
+}
+
+m3g_status m3g_keyframe_sequence_prepare(m3g_keyframe_sequence *ks, m3g_reason *why)
 {
     int n = ks->keyframe_count, c = ks->component_count;
     int i, k, count;
     int32_t prev;
 
     if (ks->state == KS_INVALID)
-        return M3G_INVALID_OPERATION;
+        return m3g_fail(why, ks->invalid_reason);
     /* Walk the valid range in order: times must never decrease. */
     i = ks->first;
     prev = ks->times[i];
     count = 1;
     while (i != ks->last) {
         i = next_index(ks, i);
-        if (ks->times[i] < prev) {
-            ks->state = KS_INVALID;
-            return M3G_INVALID_OPERATION;
-        }
+        if (ks->times[i] < prev)
+            return ks_invalid(ks, M3G_REASON_ANIMATE_TIMES_DECREASE, why);
         prev = ks->times[i];
         count++;
     }
-    if (ks->times[ks->last] > ks->duration ||
-        (ks->repeat_mode == M3G_LOOP && ks->duration <= 0)) {
-        ks->state = KS_INVALID;
-        return M3G_INVALID_OPERATION;
-    }
+    if (ks->repeat_mode == M3G_LOOP && ks->duration <= 0)
+        return ks_invalid(ks, M3G_REASON_ANIMATE_LOOP_NO_DURATION, why);
+    if (ks->times[ks->last] > ks->duration)
+        return ks_invalid(ks, M3G_REASON_ANIMATE_PAST_DURATION, why);
 
     if (!ks->records) {
         ks->records = (float *)m3g_alloc_array(record_floats(ks), sizeof(float));
         if (!ks->records)
-            return M3G_NO_MEMORY;
+            return m3g_fail(why, M3G_REASON_NO_MEMORY);
     }
     if (ks->slerps_per_key && !ks->slerps) {
         ks->slerps = (m3g_slerp *)m3g_alloc_array(slerp_count(ks), sizeof *ks->slerps);
         if (!ks->slerps)
-            return M3G_NO_MEMORY;
+            return m3g_fail(why, M3G_REASON_NO_MEMORY);
     }
     if (ks->first == 0 && ks->last == n - 1) {
         ks->vtimes = ks->times;
@@ -479,7 +492,7 @@ m3g_status m3g_keyframe_sequence_prepare(m3g_keyframe_sequence *ks)
         if (!ks->range_times) {
             ks->range_times = (int32_t *)m3g_alloc_array((size_t)n, sizeof(int32_t));
             if (!ks->range_times)
-                return M3G_NO_MEMORY;
+                return m3g_fail(why, M3G_REASON_NO_MEMORY);
         }
         for (k = 0, i = ks->first; k < count; k++, i = next_index(ks, i))
             ks->range_times[k] = ks->times[i];
@@ -508,7 +521,8 @@ m3g_status m3g_keyframe_sequence_sample(m3g_keyframe_sequence *ks, int32_t time,
         return M3G_INVALID_VALUE;
     memset(out, 0, (size_t)ks->component_count * sizeof(float));
     {
-        m3g_status st = m3g_keyframe_sequence_accumulate(ks, time, 1.0f, out, &ks->cursor, &v);
+        m3g_status st =
+            m3g_keyframe_sequence_accumulate(ks, time, 1.0f, out, &ks->cursor, &v, NULL);
         if (st != M3G_OK)
             return st;
     }

@@ -139,12 +139,12 @@ struct m3g_class {
 
 /* --- object header -------------------------------------------------------- */
 
-/* One object animate() visits from a root, with its generation when the root's
- * plan was gathered (native/anim/animate.c). */
-typedef struct m3g_anim_plan_entry {
-    m3g_object *obj; /* borrowed: kept alive by the references that led to it */
-    uint32_t generation;
-} m3g_anim_plan_entry;
+/* animate()'s flattened plan for one root: the header of a block the
+ * animation layer (native/anim/anim_plan.c) owns and frees through
+ * `release`, so that the core does not link against that layer. */
+typedef struct m3g_anim_plan {
+    void (*release)(struct m3g_anim_plan *plan);
+} m3g_anim_plan;
 
 struct m3g_object {
     const m3g_class *cls;
@@ -158,11 +158,9 @@ struct m3g_object {
     void *user_object;
     void *peer;
     uint32_t generation; /* bumped by m3g_object_touch */
-    /* animate()'s plan when this object is animated as a root: every object
-     * it visits, in visiting order. Owned; count 0 = not gathered. */
-    m3g_anim_plan_entry *anim_plan;
-    int anim_plan_count;
-    int anim_plan_capacity;
+    /* animate()'s plan when this object is animated as a root (owned; NULL:
+     * not built yet). */
+    m3g_anim_plan *anim_plan;
     m3g_object *dying_next; /* m3g_object_unref's list of objects to destroy */
 };
 

@@ -60,7 +60,8 @@ static void destroy_object(m3g_object *obj)
         m3g_object_unref((m3g_object *)obj->tracks[i]);
     m3g_free_array(obj->tracks, (size_t)obj->track_capacity, sizeof *obj->tracks);
     m3g_free_array(obj->anim_scratch, (size_t)obj->anim_scratch_size, sizeof(float));
-    m3g_free_array(obj->anim_plan, (size_t)obj->anim_plan_capacity, sizeof *obj->anim_plan);
+    if (obj->anim_plan)
+        obj->anim_plan->release(obj->anim_plan);
     release_user_object(obj->user_object);
     m3g_free(obj, obj->cls->size);
 }
@@ -250,8 +251,7 @@ static m3g_status copy_one(m3g_object *obj, m3g_object **out)
     dst->track_count = dst->track_capacity = 0;
     dst->anim_scratch = NULL;
     dst->anim_scratch_size = 0;
-    dst->anim_plan = NULL; /* gathered again on its first animate() */
-    dst->anim_plan_count = dst->anim_plan_capacity = 0;
+    dst->anim_plan = NULL; /* built again on its first animate() */
     dst->user_object = NULL;
     st = obj->cls->duplicate ? obj->cls->duplicate(obj, dst) : M3G_OK;
     if (st == M3G_OK && obj->track_count > 0) {

@@ -67,13 +67,9 @@ JNIEXPORT jint JNICALL M3GJNI_FN(object3dAnimate)(JNIEnv *env, jclass cls, jobje
         return 0;
     }
     int32_t validity = 0;
-    m3g_status s = m3g_object_animate(o, world_time, &validity);
-    if (!m3gjni_check(env, s, "Object3D.animate",
-                      s == M3G_INVALID_OPERATION
-                          ? "an invalid KeyframeSequence was reached: valid keyframe times "
-                            "decrease in valid-range order, or the last valid time exceeds "
-                            "the duration"
-                          : NULL)) {
+    m3g_reason why;
+    m3g_status s = m3g_object_animate_ex(o, world_time, &validity, &why);
+    if (!m3gjni_check_why(env, s, why, "Object3D.animate")) {
         return 0;
     }
     return validity;

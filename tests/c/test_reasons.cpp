@@ -227,6 +227,47 @@ TEST_F(ReasonTest, KeyframeSequenceSetters) {
     expect_ok(m3g_keyframe_sequence_set_repeat_mode_ex(ks, M3G_LOOP, &why));
 }
 
+/* Object3D.animate: which check an invalid KeyframeSequence failed
+ * (include/m3g/keyframe_sequence.h: times in valid-range order never
+ * decrease, the last valid time is at most the duration, LOOP needs a
+ * duration). Each sequence is reached from a Group through a track with a
+ * controller. */
+TEST_F(ReasonTest, AnimateNamesTheInvalidSequencesCheck) {
+    struct Case {
+        int t0, t1, duration, mode;
+        m3g_reason reason;
+    };
+    const Case cases[] = {
+        {10, 5, 20, M3G_CONSTANT, M3G_REASON_ANIMATE_TIMES_DECREASE},
+        {0, 30, 20, M3G_CONSTANT, M3G_REASON_ANIMATE_PAST_DURATION},
+        {0, 0, 0, M3G_LOOP, M3G_REASON_ANIMATE_LOOP_NO_DURATION},
+        {0, 10, 20, M3G_LOOP, M3G_REASON_NONE},
+    };
+    for (const Case &c : cases) {
+        Ref<m3g_group> g = make_group();
+        Ref<m3g_keyframe_sequence> ks = make_seq(2, 3, M3G_LINEAR);
+        Ref<m3g_animation_controller> ctrl = make_controller();
+        key(ks, 0, c.t0, {0, 0, 0});
+        key(ks, 1, c.t1, {1, 1, 1});
+        if (c.duration > 0) expect_ok(m3g_keyframe_sequence_set_duration_ex(ks, c.duration, &why));
+        expect_ok(m3g_keyframe_sequence_set_repeat_mode_ex(ks, c.mode, &why));
+        Ref<m3g_animation_track> t = make_track(ks, M3G_TRANSLATION, ctrl);
+        expect_ok(m3g_object_add_animation_track_ex(g.obj(), t, &why));
+        int32_t validity = -3;
+        m3g_status st = m3g_object_animate_ex(g.obj(), 5, &validity, &why);
+        if (c.reason == M3G_REASON_NONE)
+            expect_ok(st);
+        else
+            expect(st, M3G_INVALID_OPERATION, c.reason);
+        /* the reason is kept while the sequence is unchanged */
+        st = m3g_object_animate_ex(g.obj(), 6, &validity, &why);
+        if (c.reason == M3G_REASON_NONE)
+            expect_ok(st);
+        else
+            expect(st, M3G_INVALID_OPERATION, c.reason);
+    }
+}
+
 /* ---- VertexArray --------------------------------------------------------- */
 
 TEST_F(ReasonTest, VertexArrayCreate) {
