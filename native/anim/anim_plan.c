@@ -107,7 +107,12 @@ typedef struct plan {
     int group_count;
     plan_slot *slots;
     int slot_count, slot_capacity;
-    unsigned char *active; /* per slot: some track contributed this call */
+    /* Per slot: the call that last added to it. A slot whose stamp is not
+     * this call's holds nothing yet: the first sample is added to a zero
+     * (0 + x, as the walk's cleared blend buffer does: -0 becomes +0), so
+     * nothing is cleared per call. */
+    uint32_t *stamp;
+    uint32_t call;
     float *acc;
     int acc_count;
 } plan;
@@ -126,7 +131,7 @@ static void plan_release(m3g_anim_plan *head)
     m3g_free_array(p->checks, (size_t)p->check_capacity, sizeof *p->checks);
     m3g_free_array(p->ctls, (size_t)p->ctl_count, sizeof *p->ctls);
     m3g_free_array(p->slots, (size_t)p->slot_capacity, sizeof *p->slots);
-    m3g_free_array(p->active, (size_t)p->slot_count, 1);
+    m3g_free_array(p->stamp, (size_t)p->slot_count, sizeof *p->stamp);
     m3g_free_array(p->acc, (size_t)p->acc_count, sizeof(float));
     m3g_free(p, sizeof *p);
 }
@@ -406,9 +411,9 @@ static m3g_status plan_build(m3g_object *root, plan **out, m3g_reason *why)
         if (st == M3G_OK)
             st = make_groups(&b);
         if (st == M3G_OK && p->slot_count) {
-            p->active = (unsigned char *)m3g_alloc_array((size_t)p->slot_count, 1);
+            p->stamp = (uint32_t *)m3g_alloc_array((size_t)p->slot_count, sizeof *p->stamp);
             p->acc = (float *)m3g_alloc_array((size_t)p->acc_count, sizeof(float));
-            if (!p->active || !p->acc)
+            if (!p->stamp || !p->acc)
                 st = M3G_NO_MEMORY;
         }
     }
@@ -531,17 +536,29 @@ typedef struct run_state {
     int32_t validity;
 } run_state;
 
+/* The accumulator of s's slot for this call, cleared on its first use. */
+static inline float *take_slot(plan *p, const plan_seg *s, int count)
+{
+    float *o = p->acc + s->acc;
+    if (p->stamp[s->slot] != p->call) {
+        int k;
+        p->stamp[s->slot] = p->call;
+        for (k = 0; k < count; k++)
+            o[k] = 0.0f;
+    }
+    return o;
+}
+
 /* A track with no window: through the sequence, with its own validity. */
 static m3g_status sample_slow(run_state *r, const plan_seg *s, plan_cold *cold,
                               const plan_ctl *k)
 {
     int32_t seq_validity;
-    m3g_status st = m3g_keyframe_sequence_accumulate(cold->ks, k->seq_time, k->weight,
-                                                     r->p->acc + s->acc, &cold->cursor,
-                                                     &seq_validity, NULL);
+    float *o = take_slot(r->p, s, cold->ks->component_count);
+    m3g_status st = m3g_keyframe_sequence_accumulate(cold->ks, k->seq_time, k->weight, o,
+                                                     &cold->cursor, &seq_validity, NULL);
     if (st != M3G_OK)
         return st; /* not reached: every sequence was prepared, and a change rebuilds */
-    r->p->active[s->slot] = 1;
     r->validity = m3g_min_i32(r->validity,
                               m3g_controller_validity(k->c, r->world_time, seq_validity));
     return M3G_OK;
@@ -557,8 +574,6 @@ static m3g_status run_group(run_state *r, plan_group *g)
 {
     plan *p = r->p;
     plan_ctl *ctls = p->ctls;
-    float *acc = p->acc;
-    unsigned char *active = p->active;
     const int c = g->count, family = g->family;
     char *hot = (char *)g->hot;
     const size_t size = g->hot_size;
@@ -582,9 +597,8 @@ static m3g_status run_group(run_state *r, plan_group *g)
             d = (int64_t)k->seq_time - s->lo;
         }
         k->sampled = 1;
-        active[s->slot] = 1;
         w = k->weight;
-        o = acc + s->acc;
+        o = take_slot(p, s, c);
         t = (float)d * s->inv_span; /* unused when d == 0 */
         switch (family) {
         case FAM_LINEAR: {
@@ -679,10 +693,11 @@ static m3g_status plan_run(plan *p, int32_t t, int32_t *validity)
     r.world_time = t;
     r.validity = *validity;
     map_at(&r, t);
-    if (p->acc_count)
-        memset(p->acc, 0, (size_t)p->acc_count * sizeof(float));
-    if (p->slot_count)
-        memset(p->active, 0, (size_t)p->slot_count);
+    if (++p->call == 0) { /* wrapped: no stale stamp may look current */
+        if (p->slot_count)
+            memset(p->stamp, 0, (size_t)p->slot_count * sizeof *p->stamp);
+        p->call = 1;
+    }
     for (i = 0; i < p->group_count; i++) {
         plan_group *g = &p->groups[i];
         m3g_status st = g->family == FAM_SLOW ? run_slow_group(&r, g) : run_group(&r, g);
@@ -695,7 +710,7 @@ static m3g_status plan_run(plan *p, int32_t t, int32_t *validity)
     /* Write-back: a property none of whose tracks is active keeps its value. */
     for (i = 0; i < p->slot_count; i++) {
         const plan_slot *s = &p->slots[i];
-        if (p->active[i])
+        if (p->stamp[i] == p->call)
             s->obj->cls->apply_animation(s->obj, s->property, p->acc + s->acc, s->count);
     }
     *validity = r.validity;
