@@ -230,7 +230,10 @@ static m3g_status gather_visit(void *vctx, m3g_object *obj, m3g_reason *why)
                 s[p->slot_count].property = property;
                 s[p->slot_count].count = t->sequence->component_count;
                 s[p->slot_count].acc = p->acc_count;
-                p->acc_count += t->sequence->component_count;
+                /* at least 4 floats: the hot path clears 4 at once */
+                p->acc_count += t->sequence->component_count > HOT_COMPONENTS
+                                    ? t->sequence->component_count
+                                    : HOT_COMPONENTS;
                 p->slot_count++;
             }
             g = (gathered *)m3g_array_grow(b->tracks, &b->track_capacity, b->track_count,
@@ -536,14 +539,16 @@ typedef struct run_state {
     int32_t validity;
 } run_state;
 
-/* The accumulator of s's slot for this call, cleared on its first use. */
+/* The accumulator of s's slot for this call, cleared on its first use (at
+ * least HOT_COMPONENTS floats, see gather_visit). */
 static inline float *take_slot(plan *p, const plan_seg *s, int count)
 {
     float *o = p->acc + s->acc;
     if (p->stamp[s->slot] != p->call) {
         int k;
         p->stamp[s->slot] = p->call;
-        for (k = 0; k < count; k++)
+        o[0] = o[1] = o[2] = o[3] = 0.0f;
+        for (k = HOT_COMPONENTS; k < count; k++)
             o[k] = 0.0f;
     }
     return o;
@@ -565,16 +570,16 @@ static m3g_status sample_slow(run_state *r, const plan_seg *s, plan_cold *cold,
 }
 
 /*
- * One group's tracks. The window test and the refill are per track; the
- * arithmetic is the sampler's own (add_* of keyframe_sampler.h) on the hot
- * copies of the same operands. At the window's first time the key value
- * itself is added, as the sampler does (t == t_i).
+ * One group's tracks, for one family and width (constants after inlining, so
+ * that the per-track loop has no dispatch). The window test and the refill
+ * are per track; the arithmetic is the sampler's own (keyframe_sampler.h) on
+ * the hot copies of the same operands. At the window's first time the key
+ * value itself is added, as the sampler does (t == t_i).
  */
-static m3g_status run_group(run_state *r, plan_group *g)
+static inline m3g_status run_tracks(run_state *r, plan_group *g, const int family, const int c)
 {
     plan *p = r->p;
     plan_ctl *ctls = p->ctls;
-    const int c = g->count, family = g->family;
     char *hot = (char *)g->hot;
     const size_t size = g->hot_size;
     int i;
@@ -600,8 +605,7 @@ static m3g_status run_group(run_state *r, plan_group *g)
         w = k->weight;
         o = take_slot(p, s, c);
         t = (float)d * s->inv_span; /* unused when d == 0 */
-        switch (family) {
-        case FAM_LINEAR: {
+        if (family == FAM_LINEAR) {
             const hot_linear *h = (const hot_linear *)hot;
             int m;
             if (d == 0)
@@ -609,35 +613,47 @@ static m3g_status run_group(run_state *r, plan_group *g)
             else
                 for (m = 0; m < c; m++)
                     o[m] += w * (h->a[m] + t * h->d[m]);
-            break;
-        }
-        case FAM_SPLINE: {
+        } else if (family == FAM_SPLINE) {
             const hot_spline *h = (const hot_spline *)hot;
             if (d == 0)
                 add_scaled(o, h->a, w, c);
             else
                 add_spline(o, h->a, h->b, h->t_out, h->t_in, t, w, c);
-            break;
-        }
-        case FAM_SLERP: {
+        } else if (family == FAM_SLERP) {
             const hot_slerp *h = (const hot_slerp *)hot;
             if (d == 0)
                 add_scaled(o, h->a, w, 4);
             else
                 add_slerp(o, h->a, h->b, &h->keys, t, w);
-            break;
-        }
-        default: {
+        } else {
             const hot_squad *h = (const hot_squad *)hot;
             if (d == 0)
                 add_scaled(o, h->a, w, 4);
             else
                 add_squad(o, h->a, h->b, h->qa, h->qb, &h->keys, &h->inner, t, w);
-            break;
-        }
         }
     }
     return M3G_OK;
+}
+
+static m3g_status run_group(run_state *r, plan_group *g)
+{
+    switch (g->family) {
+    case FAM_LINEAR:
+        if (g->count == 3)
+            return run_tracks(r, g, FAM_LINEAR, 3);
+        if (g->count == 4)
+            return run_tracks(r, g, FAM_LINEAR, 4);
+        return run_tracks(r, g, FAM_LINEAR, g->count);
+    case FAM_SPLINE:
+        if (g->count == 3)
+            return run_tracks(r, g, FAM_SPLINE, 3);
+        return run_tracks(r, g, FAM_SPLINE, g->count);
+    case FAM_SLERP:
+        return run_tracks(r, g, FAM_SLERP, 4);
+    default:
+        return run_tracks(r, g, FAM_SQUAD, 4);
+    }
 }
 
 /* The slow family: every track through its sequence. */
