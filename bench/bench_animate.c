@@ -25,6 +25,7 @@ typedef struct filters {
     int joints;   /* 0 = all */
     int kind;     /* -1 = all */
     int table;    /* -1 = all */
+    int passes;   /* > 0: count mode (see bench_animate_passes) */
 } filters;
 
 static int parse_other(const char *a, void *ctx)
@@ -42,6 +43,10 @@ static int parse_other(const char *a, void *ctx)
             }
         return -1;
     }
+    if (!strncmp(a, "--passes=", 9)) {
+        f->passes = atoi(a + 9);
+        return f->passes > 0 ? 0 : -1;
+    }
     if (!strncmp(a, "--table=", 8)) {
         for (int t = 0; t < M3G_BENCH_TIMES_COUNT; t++)
             if (!strcmp(a + 8, m3g_bench_times_name(t))) {
@@ -51,6 +56,27 @@ static int parse_other(const char *a, void *ctx)
         return -1;
     }
     return -1;
+}
+
+/*
+ * Count mode (--passes=K): K passes over the table, untimed, in a function of
+ * their own, after one warm-up pass, so that an instruction counter can
+ * isolate them (bench/README.md: valgrind --toggle-collect=bench_animate_passes;
+ * the figure for one call is the difference between K = 3 and K = 1 over
+ * 2 * table length calls, which cancels the plan's one-off build).
+ */
+#if defined(__clang__)
+__attribute__((noinline))
+#elif defined(__GNUC__)
+__attribute__((noinline, noipa))
+#endif
+static m3g_status bench_animate_passes(m3g_object *world, const int32_t *times, int len, int passes)
+{
+    m3g_status st = M3G_OK;
+    for (int k = 0; k < passes; k++)
+        for (int i = 0; i < len && st == M3G_OK; i++)
+            st = m3g_object_animate(world, times[i], NULL);
+    return st;
 }
 
 typedef struct cell {
@@ -251,11 +277,11 @@ int main(int argc, char **argv)
 {
     bench_install_allocator();
     bench_options o;
-    filters f = {0, -1, -1};
+    filters f = {0, -1, -1, 0};
     int pr = bench_parse(argc, argv, &o, parse_other, &f);
     if (pr != 0) {
         bench_usage(argv[0], " [--joints=N] [--kind=step|linear|spline|slerp|squad]"
-                             " [--table=forward|random|same]");
+                             " [--table=forward|random|same] [--passes=K]");
         return pr > 0 ? 0 : 2;
     }
 
@@ -298,6 +324,18 @@ int main(int argc, char **argv)
             for (int t = 0; t < M3G_BENCH_TIMES_COUNT; t++) {
                 if (f.table >= 0 && f.table != t)
                     continue;
+                if (f.passes > 0) {
+                    for (int i = 0; i < M3G_BENCH_TIME_TABLE_LENGTH && st == M3G_OK; i++)
+                        st = m3g_object_animate(M3G_OBJECT(clip.world), tables[t][i], NULL);
+                    if (st == M3G_OK)
+                        st = bench_animate_passes(M3G_OBJECT(clip.world), tables[t],
+                                                  M3G_BENCH_TIME_TABLE_LENGTH, f.passes);
+                    printf("%6d  %-7s %-8s %6d tracks: %d passes of %d calls %s\n", n,
+                           m3g_bench_kind_name(kind), m3g_bench_times_name(t), clip.track_count,
+                           f.passes, M3G_BENCH_TIME_TABLE_LENGTH, m3g_status_string(st));
+                    failures += st != M3G_OK;
+                    continue;
+                }
                 cell c;
                 st = run_cell(M3G_OBJECT(clip.world), tables[t], M3G_BENCH_TIME_TABLE_LENGTH, &o,
                               &c);

@@ -333,6 +333,8 @@ static m3g_status make_groups(build_ctx *b)
 {
     plan *p = b->p;
     int i, g, count = 0;
+    if (b->track_count == 0)
+        return M3G_OK; /* b->tracks is NULL: not even qsort may see it */
     qsort(b->tracks, (size_t)b->track_count, sizeof *b->tracks, compare_gathered);
     for (i = 0; i < b->track_count; i++)
         if (i == 0 || !same_group(&b->tracks[i - 1], &b->tracks[i]))
