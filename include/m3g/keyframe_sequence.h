@@ -6,7 +6,9 @@
  *
  * Validity is checked lazily: a sequence whose valid keyframe times decrease
  * in range order, whose last valid time exceeds the duration, or that loops
- * with duration 0, makes m3g_object_animate fail with M3G_INVALID_OPERATION.
+ * with duration 0, makes m3g_object_animate fail with M3G_INVALID_OPERATION
+ * (m3g_object_animate_ex: M3G_REASON_ANIMATE_TIMES_DECREASE,
+ * M3G_REASON_ANIMATE_PAST_DURATION, M3G_REASON_ANIMATE_LOOP_NO_DURATION).
  */
 #ifndef M3G_KEYFRAME_SEQUENCE_H
 #define M3G_KEYFRAME_SEQUENCE_H
