@@ -91,8 +91,9 @@ M3G_API m3g_status m3g_object_get_animation_track_ex(const m3g_object *obj, int 
  * reaches (tracks, controllers set on them, sequences, animated references),
  * builds the root's animation plan, which the root owns and frees; the calls
  * after it allocate nothing. When the plan cannot be built for lack of
- * memory, the call animates without it (the same values; it fails only as
- * described above) and tries again on the next call.
+ * memory (its blocks, the walk's stack, a reached sequence's caches), the
+ * call fails with M3G_NO_MEMORY before writing any value, and the next call
+ * tries again.
  */
 M3G_API m3g_status m3g_object_animate(m3g_object *obj, int32_t world_time, int32_t *validity);
 /* The same; *why (may be NULL) names the failure: M3G_REASON_ANIMATE_* for

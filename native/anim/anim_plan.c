@@ -745,10 +745,10 @@ m3g_status m3g_animate_object(m3g_object *obj, int32_t world_time, int32_t *vali
         if (p)
             plan_release(&p->head);
         obj->anim_plan = NULL;
-        /* Without memory for a plan, the straightforward walk gives the
-         * same values; the next call tries again. */
-        if (plan_build(obj, &p, NULL) != M3G_OK)
-            return m3g_animate_reference(obj, world_time, validity, why);
+        /* Without memory for a plan the call fails before writing
+         * anything; the next call tries again. */
+        if (plan_build(obj, &p, why) != M3G_OK)
+            return M3G_NO_MEMORY;
         obj->anim_plan = &p->head;
     }
     if (p->reference_only)

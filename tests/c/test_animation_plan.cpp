@@ -93,9 +93,10 @@ void add_sequence(Scene &sc, Rng &r) {
 
 void add_controller(Scene &sc, Rng &r) {
     Ref<m3g_animation_controller> c = make_controller();
-    if (r.below(3) == 0)
+    if (r.below(3) == 0) {
         ASSERT_EQ(m3g_animation_controller_set_weight(c, r.below(4) ? r.in(0.1f, 2.0f) : 0.0f),
                   M3G_OK);
+    }
     if (r.below(3) == 0) m3g_animation_controller_set_speed(c, r.in(-2.0f, 3.0f), r.below(500));
     sc.controllers.push_back(std::move(c));
 }
@@ -362,10 +363,10 @@ TEST_F(AnimationPlanTest, AKeyframeChangedBetweenCallsIsSeen) {
     EXPECT_FLOAT_EQ(s.x(), 10.0f);
 }
 
-/* Every allocation the first call makes fails in turn: the call still
- * succeeds with the values of the walk (the plan is left for the next call),
- * nothing leaks (TearDown), and the next call builds the plan. */
-TEST_F(AnimationPlanTest, NoMemoryForThePlanFallsBackToTheWalk) {
+/* Every allocation the first call makes fails in turn: the call fails with
+ * M3G_NO_MEMORY before writing any value, nothing leaks (TearDown), and the
+ * next call builds the plan and animates. */
+TEST_F(AnimationPlanTest, NoMemoryForThePlanFailsCleanly) {
     long allocations;
     {
         Ramp s;
@@ -379,15 +380,19 @@ TEST_F(AnimationPlanTest, NoMemoryForThePlanFallsBackToTheWalk) {
         fail_allocation_after(k);
         long failed = failed_allocations();
         int32_t v = -1;
-        ASSERT_EQ(m3g_object_animate(s.world.obj(), 4, &v), M3G_OK) << "allocation " << k;
+        m3g_reason why = M3G_REASON_NONE;
+        ASSERT_EQ(m3g_object_animate_ex(s.world.obj(), 4, &v, &why), M3G_NO_MEMORY)
+            << "allocation " << k;
+        EXPECT_EQ(why, M3G_REASON_NO_MEMORY);
         stop_failing_allocations();
         EXPECT_EQ(failed_allocations(), failed + 1) << "allocation " << k;
-        EXPECT_FLOAT_EQ(s.x(), 4.0f) << "allocation " << k;
-        EXPECT_EQ(v, 1);
+        EXPECT_EQ(s.x(), 0.0f) << "nothing written, allocation " << k;
         ASSERT_EQ(m3g_object_animate(s.world.obj(), 6, &v), M3G_OK);
         EXPECT_FLOAT_EQ(s.x(), 6.0f);
+        EXPECT_EQ(v, 1);
         long after = alloc_stats().total_allocs;
         ASSERT_EQ(m3g_object_animate(s.world.obj(), 7, &v), M3G_OK);
+        EXPECT_FLOAT_EQ(s.x(), 7.0f);
         EXPECT_EQ(alloc_stats().total_allocs, after) << "the plan was built by the second call";
     }
 }
