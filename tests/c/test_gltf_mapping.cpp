@@ -45,7 +45,9 @@ protected:
         m3g_mesh *m = m3g_as_mesh(im.find(1));
         EXPECT_NE(m, nullptr);
         m3g_appearance *ap = nullptr;
-        if (m) EXPECT_EQ(m3g_mesh_get_appearance(m, 0, &ap), M3G_OK);
+        if (m) {
+            EXPECT_EQ(m3g_mesh_get_appearance(m, 0, &ap), M3G_OK);
+        }
         return ap;
     }
     uint32_t color(m3g_material *mt, int target) {
