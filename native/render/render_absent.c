@@ -55,8 +55,13 @@ m3g_status m3g_graphics3d_bind_image_ex(m3g_graphics3d *g, m3g_image2d *image, i
 m3g_status m3g_graphics3d_bind_pixel_target(m3g_graphics3d *g, const m3g_pixel_target *t,
                                             int depth_buffer, int hints)
 {
+    return m3g_graphics3d_bind_pixel_target_ex(g, t, depth_buffer, hints, NULL);
+}
+m3g_status m3g_graphics3d_bind_pixel_target_ex(m3g_graphics3d *g, const m3g_pixel_target *t,
+                                               int depth_buffer, int hints, m3g_reason *why)
+{
     (void)g; (void)t; (void)depth_buffer; (void)hints;
-    return ABSENT;
+    return m3g_fail(why, M3G_REASON_INVALID_OPERATION);
 }
 m3g_status m3g_graphics3d_bind_pixels(m3g_graphics3d *g, uint32_t *pixels, int width, int height,
                                       int stride, int clip_x, int clip_y, int clip_width,
@@ -69,8 +74,13 @@ m3g_status m3g_graphics3d_bind_pixels(m3g_graphics3d *g, uint32_t *pixels, int w
 m3g_status m3g_graphics3d_bind_egl_surface(m3g_graphics3d *g, const m3g_egl_target *t,
                                            int depth_buffer, int hints)
 {
+    return m3g_graphics3d_bind_egl_surface_ex(g, t, depth_buffer, hints, NULL);
+}
+m3g_status m3g_graphics3d_bind_egl_surface_ex(m3g_graphics3d *g, const m3g_egl_target *t,
+                                              int depth_buffer, int hints, m3g_reason *why)
+{
     (void)g; (void)t; (void)depth_buffer; (void)hints;
-    return ABSENT;
+    return m3g_fail(why, M3G_REASON_INVALID_OPERATION);
 }
 m3g_status m3g_graphics3d_release_target(m3g_graphics3d *g) { (void)g; return ABSENT; }
 m3g_image2d *m3g_graphics3d_get_target_image(const m3g_graphics3d *g) { (void)g; return NULL; }
@@ -131,8 +141,12 @@ m3g_status m3g_graphics3d_clear(m3g_graphics3d *g, m3g_background *background)
 }
 m3g_status m3g_graphics3d_render_world(m3g_graphics3d *g, m3g_world *world)
 {
+    return m3g_graphics3d_render_world_ex(g, world, NULL);
+}
+m3g_status m3g_graphics3d_render_world_ex(m3g_graphics3d *g, m3g_world *world, m3g_reason *why)
+{
     (void)g; (void)world;
-    return ABSENT;
+    return m3g_fail(why, M3G_REASON_INVALID_OPERATION);
 }
 m3g_status m3g_graphics3d_render_node(m3g_graphics3d *g, m3g_node *node,
                                       const m3g_transform *transform)
