@@ -85,11 +85,12 @@ void add_key(channel_keys &k, int32_t t, const float *v)
 
 /* CUBICSPLINE: per glTF key interval, candidate keys at every millisecond.
  * From each kept key, the next one is the furthest millisecond whose chord
- * (linear, or slerp for rotations) stays within the tolerance of the curve
- * at the milliseconds between them (all of them for chords up to 64 ms,
- * else 64 evenly spaced ones), found by doubling the chord and then
- * bisecting: O(log) chord checks per kept key instead of one per
- * millisecond. */
+ * stays within the tolerance of the curve between them, found by doubling
+ * the chord and then bisecting: O(log) chord checks per kept key. Linear
+ * chords (translation, scale, weights) are checked exactly over the whole
+ * span between the first and last millisecond inside the chord; slerp
+ * chords (rotations) at those milliseconds (all of them for chords up to
+ * 64 ms, else 64 evenly spaced ones). */
 void resample_cubic(const std::vector<float> &in, const std::vector<float> &out, int comps,
                     bool rotation, channel_keys *keys)
 {
@@ -117,12 +118,12 @@ void resample_cubic(const std::vector<float> &in, const std::vector<float> &out,
             if (rotation)
                 normalise(o);
         };
-        /* the curve at every millisecond of the interval, once, unless that
-         * is more than kCubicTableFloats (an interval of hours): then each
-         * check evaluates it */
+        /* for the sampled (slerp) check: the curve at every millisecond of
+         * the interval, once, unless that is more than kCubicTableFloats (an
+         * interval of hours): then each check evaluates it */
         size_t cells = (size_t)(m1 - m0 + 1) * comps;
         table.clear();
-        if (cells <= kCubicTableFloats) {
+        if (rotation && cells <= kCubicTableFloats) {
             table.resize(cells);
             for (int ms = m0; ms <= m1; ms++)
                 eval(ms, &table[(size_t)(ms - m0) * comps]);
@@ -137,8 +138,59 @@ void resample_cubic(const std::vector<float> &in, const std::vector<float> &out,
         };
         int last = m0;
         std::copy_n(at(last, last_v.data()), comps, last_v.data());
+        /* Translation, scale, weights: inside one glTF interval the curve
+         * is a cubic polynomial in s (coefficients k[c][0..3]), so the
+         * chord's largest error over the milliseconds strictly between last
+         * and e is found exactly: at the first and last of them or where
+         * the error's derivative (a quadratic) is zero. */
+        std::vector<double> poly((size_t)comps * 4);
+        for (int c = 0; c < comps && !rotation; c++) {
+            double p0 = v0[c], p1 = dt * b0[c], q0 = v1[c], q1 = dt * a1[c];
+            poly[c * 4 + 0] = p0;
+            poly[c * 4 + 1] = p1;
+            poly[c * 4 + 2] = -3 * p0 - 2 * p1 + 3 * q0 - q1;
+            poly[c * 4 + 3] = 2 * p0 + p1 - 2 * q0 + q1;
+        }
+        auto s_of = [&](int ms) { return (ms / 1000.0 - t0) / dt; };
+        auto chord_ok_exact = [&](int e) {
+            const float *ev = at(e, end_v.data());
+            if (e - last < 2)
+                return true;
+            double sa = s_of(last), sb = s_of(e), lo_s = s_of(last + 1), hi_s = s_of(e - 1);
+            for (int c = 0; c < comps; c++) {
+                const double *k = &poly[(size_t)c * 4];
+                double slope = (ev[c] - last_v[c]) / (sb - sa);
+                auto err = [&](double x) {
+                    double curve = k[0] + x * (k[1] + x * (k[2] + x * k[3]));
+                    return std::fabs(curve - (last_v[c] + slope * (x - sa)));
+                };
+                double worst = std::max(err(lo_s), err(hi_s));
+                double A = 3 * k[3], B = 2 * k[2], C = k[1] - slope;
+                double roots[2];
+                int nr = 0;
+                if (std::fabs(A) < 1e-12) {
+                    if (B != 0)
+                        roots[nr++] = -C / B;
+                } else {
+                    double disc = B * B - 4 * A * C;
+                    if (disc >= 0) {
+                        double r = std::sqrt(disc);
+                        roots[nr++] = (-B - r) / (2 * A);
+                        roots[nr++] = (-B + r) / (2 * A);
+                    }
+                }
+                for (int j = 0; j < nr; j++)
+                    if (roots[j] > lo_s && roots[j] < hi_s)
+                        worst = std::max(worst, err(roots[j]));
+                if (worst > tol)
+                    return false;
+            }
+            return true;
+        };
         /* does the chord last -> e stay within tol? */
         auto chord_ok = [&](int e) {
+            if (!rotation && dt > 0)
+                return chord_ok_exact(e);
             const float *ev = at(e, end_v.data());
             int step = std::max(1, (e - last) / 64);
             for (int t = last + 1; t < e; t += step) {
