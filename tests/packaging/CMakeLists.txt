@@ -34,7 +34,10 @@ endif()
 string(REPLACE ";" "," _args_escaped "${_args}")
 string(REPLACE ";" "," _args_nogltf "${_args_nogltf}")
 
-if(NOT CMAKE_CROSSCOMPILING)
+# Not in a sanitizer build: a sanitized libm3g needs the sanitizer runtimes
+# in every program that links it, and the consumers link as an application
+# does. The plain builds (the README command, the smallest set) run these.
+if(NOT CMAKE_CROSSCOMPILING AND NOT M3G_SANITIZE)
   add_test(NAME packaging_install
     COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${_prefix}
             -P ${CMAKE_CURRENT_SOURCE_DIR}/install_prefix.cmake)
