@@ -92,6 +92,10 @@ typedef struct plan_slot {
     int property;
     int count;
     int32_t acc;
+    /* The class's storage for the value (animation_storage): written
+     * directly, as `how` says; NULL: through apply_animation. */
+    float *store;
+    int how;
 } plan_slot;
 
 typedef struct plan {
@@ -230,6 +234,12 @@ static m3g_status gather_visit(void *vctx, m3g_object *obj, m3g_reason *why)
                 s[p->slot_count].property = property;
                 s[p->slot_count].count = t->sequence->component_count;
                 s[p->slot_count].acc = p->acc_count;
+                s[p->slot_count].store =
+                    obj->cls->animation_storage
+                        ? obj->cls->animation_storage(obj, property,
+                                                      t->sequence->component_count,
+                                                      &s[p->slot_count].how)
+                        : NULL;
                 /* at least 4 floats: the hot path clears 4 at once */
                 p->acc_count += t->sequence->component_count > HOT_COMPONENTS
                                     ? t->sequence->component_count
@@ -435,12 +445,46 @@ static m3g_status plan_build(m3g_object *root, plan **out, m3g_reason *why)
 /* ---- sampling ----------------------------------------------------------- */
 
 /*
+ * Forward playback's miss: `time` lies in the segment after s's window,
+ * which starts where the window ends. While a window is set, cursor->key is
+ * its key and (LOOP) cursor->loop_offset its offset, so this finds what the
+ * loop time and the search would: the next key when its segment is not
+ * empty (the search skips empty ones), or the first key one period later
+ * after the wrap segment of a loop. Returns that segment's first record
+ * (*next: the record after it) with s's window moved to it, else NULL
+ * (anything else takes locate).
+ */
+static inline const float *next_segment(m3g_keyframe_sequence *ks, m3g_ks_cursor *cursor,
+                                        int32_t time, plan_seg *s, const float **next)
+{
+    int n = ks->valid_count, k = cursor->key + 1, wraps = k == n;
+    int64_t lo = s->lo + s->span, span;
+    const float *ri;
+    if (wraps && ks->repeat_mode == M3G_LOOP)
+        k = 0;
+    if (k >= n || (k == n - 1 && ks->repeat_mode != M3G_LOOP) || time < lo)
+        return NULL;
+    span = segment_length(ks, k);
+    if (span <= 0 || time - lo >= span)
+        return NULL;
+    if (wraps)
+        cursor->loop_offset += ks->duration;
+    cursor->key = k;
+    ri = ks->records + (size_t)k * (size_t)ks->record_stride;
+    s->lo = lo;
+    s->span = span;
+    s->inv_span = ri[KR_INV_SPAN];
+    *next = k + 1 < n ? ri + ks->record_stride : ks->records;
+    return ri;
+}
+
+/*
  * Finds sequence time `time` in ks as the straightforward sampler does
  * (looped time, then the segment from the cursor). When it falls inside an
  * interpolating segment, sets s's window to that segment and returns the
  * segment's first record (*next: the record after it); else returns NULL
- * (before the first or after the last key of a CONSTANT sequence), and the
- * track is sampled through the sequence.
+ * with no window (before the first or after the last key of a CONSTANT
+ * sequence), and the track is sampled through the sequence.
  */
 static const float *locate(m3g_keyframe_sequence *ks, m3g_ks_cursor *cursor, int32_t time,
                            plan_seg *s, const float **next)
@@ -449,6 +493,7 @@ static const float *locate(m3g_keyframe_sequence *ks, m3g_ks_cursor *cursor, int
     int n = ks->valid_count, i;
     int64_t t, offset = 0, span;
     const float *ri;
+    s->span = 0; /* no window until one is found: next_segment's invariant */
     if (ks->repeat_mode == M3G_LOOP) {
         t = loop_time(ks, time, cursor);
         offset = (int64_t)time - t;
@@ -484,15 +529,24 @@ static void copy4(float *dst, const float *src, int c)
         dst[k] = src[k];
 }
 
-/* Refills a track's hot data for `time`: 0 when no window applies. */
-static int refill(plan_group *g, void *hot, plan_cold *cold, int32_t time)
+/* Refills a track's hot data for `time`: 0 when no window applies. Inlined
+ * into each family's loop (family and c are constants there): half of the
+ * calls of forward playback at 60 Hz over 30 Hz keys miss the window. */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+static inline int refill(int family, int c, void *hot, plan_cold *cold, int32_t time)
 {
     plan_seg *s = (plan_seg *)hot;
-    const float *rj, *ri = locate(cold->ks, &cold->cursor, time, s, &rj);
-    int c = g->count, k;
+    const float *rj, *ri = NULL;
+    int k;
+    if (s->span > 0)
+        ri = next_segment(cold->ks, &cold->cursor, time, s, &rj);
+    if (!ri)
+        ri = locate(cold->ks, &cold->cursor, time, s, &rj);
     if (!ri)
         return 0;
-    switch (g->family) {
+    switch (family) {
     case FAM_LINEAR: {
         hot_linear *h = (hot_linear *)hot;
         for (k = 0; k < c; k++) {
@@ -511,7 +565,7 @@ static int refill(plan_group *g, void *hot, plan_cold *cold, int32_t time)
     }
     case FAM_SLERP: {
         hot_slerp *h = (hot_slerp *)hot;
-        int i = (int)((ri - cold->ks->records) / cold->ks->record_stride);
+        int i = cold->cursor.key; /* ri's key (locate) */
         copy4(h->a, ri + KR_VALUE, 4);
         copy4(h->b, rj + KR_VALUE, 4);
         h->keys = ks_slerps(cold->ks, i)[KS_SLERP_KEYS];
@@ -519,7 +573,7 @@ static int refill(plan_group *g, void *hot, plan_cold *cold, int32_t time)
     }
     case FAM_SQUAD: {
         hot_squad *h = (hot_squad *)hot;
-        int i = (int)((ri - cold->ks->records) / cold->ks->record_stride);
+        int i = cold->cursor.key; /* ri's key (locate) */
         copy4(h->a, ri + KR_VALUE, 4);
         copy4(h->b, rj + KR_VALUE, 4);
         copy4(h->qa, ri + KR_SQUAD_A, 4);
@@ -578,6 +632,9 @@ static m3g_status sample_slow(run_state *r, const plan_seg *s, plan_cold *cold,
  * the hot copies of the same operands. At the window's first time the key
  * value itself is added, as the sampler does (t == t_i).
  */
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
 static inline m3g_status run_tracks(run_state *r, plan_group *g, const int family, const int c)
 {
     plan *p = r->p;
@@ -595,7 +652,7 @@ static inline m3g_status run_tracks(run_state *r, plan_group *g, const int famil
             continue;
         d = window_offset(s, k->seq_time);
         if (d < 0) {
-            if (!refill(g, hot, &g->cold[i], k->seq_time)) {
+            if (!refill(family, c, hot, &g->cold[i], k->seq_time)) {
                 m3g_status st = sample_slow(r, s, &g->cold[i], k);
                 if (st != M3G_OK)
                     return st;
@@ -728,8 +785,22 @@ static m3g_status plan_run(plan *p, int32_t t, int32_t *validity)
     /* Write-back: a property none of whose tracks is active keeps its value. */
     for (i = 0; i < p->slot_count; i++) {
         const plan_slot *s = &p->slots[i];
-        if (p->stamp[i] == p->call)
+        if (p->stamp[i] != p->call)
+            continue;
+        if (s->store) {
+            const float *v = p->acc + s->acc;
+            float *o = s->store;
+            /* the storage has 3 or 4 floats (animation_storage) */
+            o[0] = v[0];
+            o[1] = v[1];
+            o[2] = v[2];
+            if (s->count == 4)
+                o[3] = v[3];
+            if (s->how == M3G_ANIM_STORE_QUAT)
+                m3g_quat_normalize(o);
+        } else {
             s->obj->cls->apply_animation(s->obj, s->property, p->acc + s->acc, s->count);
+        }
     }
     *validity = r.validity;
     return M3G_OK;

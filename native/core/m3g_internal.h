@@ -88,6 +88,12 @@ static inline m3g_status m3g_fail_status(m3g_reason *why, m3g_status status)
 
 /* --- class table -------------------------------------------------------- */
 
+/* How a class's animation_storage entry takes a value. */
+enum {
+    M3G_ANIM_STORE_COPY, /* the components copied */
+    M3G_ANIM_STORE_QUAT  /* 4 copied, then m3g_quat_normalize */
+};
+
 typedef struct m3g_class m3g_class;
 struct m3g_class {
     m3g_class_id id;
@@ -109,6 +115,12 @@ struct m3g_class {
     /* Writes a blended animation value (`count` components, count valid for
      * the property) with the class's clamping rules. */
     void (*apply_animation)(m3g_object *obj, int property, const float *value, int count);
+    /* Where apply_animation would only copy the value of `property`
+     * (`count` components) into the object: returns that storage and sets
+     * *how (M3G_ANIM_STORE_*), so that animate()'s plan writes it without a
+     * call; only for 3 or 4 components. NULL (or no entry): only through
+     * apply_animation. The storage lives as long as the object. */
+    float *(*animation_storage)(m3g_object *obj, int property, int count, int *how);
     /* The objects animate() follows from this one (spec section 4), in
      * order: count, then each by index (NULL entries are skipped). Whoever
      * changes what these return calls m3g_object_touch. NULL: none. */

@@ -43,6 +43,7 @@ const m3g_node_class m3g_class_camera = {
         .duplicate = m3g_node_duplicate,
         .is_compatible = camera_is_compatible,
         .apply_animation = camera_apply_animation,
+        .animation_storage = m3g_transformable_animation_storage,
     },
 };
 

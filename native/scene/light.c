@@ -51,6 +51,7 @@ const m3g_node_class m3g_class_light = {
         .duplicate = m3g_node_duplicate,
         .is_compatible = light_is_compatible,
         .apply_animation = light_apply_animation,
+        .animation_storage = m3g_transformable_animation_storage,
     },
 };
 

@@ -112,6 +112,7 @@ const m3g_mesh_class m3g_class_morphing_mesh = {
         .duplicate = morphing_mesh_duplicate,
         .is_compatible = morphing_mesh_is_compatible,
         .apply_animation = morphing_mesh_apply_animation,
+        .animation_storage = m3g_transformable_animation_storage,
         /* As Mesh: the targets are not animated (spec 4). */
         .animated_reference_count = m3g_mesh_animated_reference_count,
         .animated_reference = m3g_mesh_animated_reference,

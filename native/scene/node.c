@@ -12,6 +12,7 @@ const m3g_node_class m3g_class_node = {
         .duplicate = m3g_node_duplicate,
         .is_compatible = m3g_node_is_compatible,
         .apply_animation = m3g_node_apply_animation,
+        .animation_storage = m3g_transformable_animation_storage,
     },
 };
 

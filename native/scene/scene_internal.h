@@ -116,6 +116,7 @@ extern const m3g_node_class m3g_class_world;
 void m3g_transformable_init(m3g_transformable *t);
 int m3g_transformable_is_compatible(int property);
 void m3g_transformable_apply_animation(m3g_object *obj, int property, const float *v, int n);
+float *m3g_transformable_animation_storage(m3g_object *obj, int property, int count, int *how);
 /* out <- T R S M (no checks). */
 void m3g_transformable_composite(const m3g_transformable *t, m3g_transform *out);
 

@@ -238,6 +238,7 @@ const m3g_mesh_class m3g_class_skinned_mesh = {
         .duplicate = skinned_mesh_duplicate,
         .is_compatible = m3g_node_is_compatible,
         .apply_animation = m3g_node_apply_animation,
+        .animation_storage = m3g_transformable_animation_storage,
         .animated_reference_count = skinned_mesh_animated_reference_count,
         .animated_reference = skinned_mesh_animated_reference,
         .subnode_count = skinned_mesh_subnode_count,

@@ -83,6 +83,7 @@ const m3g_node_class m3g_class_sprite3d = {
         .duplicate = sprite_duplicate,
         .is_compatible = sprite_is_compatible,
         .apply_animation = sprite_apply_animation,
+        .animation_storage = m3g_transformable_animation_storage,
         .animated_reference_count = sprite_animated_reference_count,
         .animated_reference = sprite_animated_reference,
     },

@@ -46,6 +46,7 @@ const m3g_transformable_class m3g_class_texture2d = {
         .duplicate = texture_duplicate,
         .is_compatible = texture_is_compatible,
         .apply_animation = texture_apply_animation,
+        .animation_storage = m3g_transformable_animation_storage,
         /* animate() does not follow the image */
     },
     .general_matrix = 1,

@@ -10,6 +10,7 @@ const m3g_transformable_class m3g_class_transformable = {
         .base = &m3g_class_object3d,
         .is_compatible = m3g_transformable_is_compatible,
         .apply_animation = m3g_transformable_apply_animation,
+        .animation_storage = m3g_transformable_animation_storage,
     },
 };
 
@@ -51,6 +52,23 @@ void m3g_transformable_apply_animation(m3g_object *obj, int property, const floa
     default:
         break;
     }
+}
+
+/* The storage m3g_transformable_apply_animation copies T, R and S into
+ * (a uniform, 1-component SCALE is spread: not a plain copy). */
+float *m3g_transformable_animation_storage(m3g_object *obj, int property, int count, int *how)
+{
+    m3g_transformable *t = (m3g_transformable *)obj;
+    *how = M3G_ANIM_STORE_COPY;
+    if (property == M3G_ORIENTATION && count == 4) {
+        *how = M3G_ANIM_STORE_QUAT;
+        return t->orientation;
+    }
+    if (property == M3G_SCALE && count == 3)
+        return t->scale;
+    if (property == M3G_TRANSLATION && count == 3)
+        return t->translation;
+    return NULL;
 }
 
 /* Unit quaternion for `angle` degrees about (ax, ay, az). */
