@@ -49,6 +49,11 @@ typedef struct plan_seg {
     int32_t acc;    /* first float of the accumulator */
     int32_t ctl;    /* index into the controllers */
     int32_t slot;   /* index of the accumulator */
+    /* The only track of its property: its sample goes straight to the
+     * class's storage (plan_slot.store), as `how` says; NULL: blended in
+     * the accumulator, written back after every track. */
+    float *direct;
+    int32_t how;
 } plan_seg;
 
 /* Per family: the segment's operands, as the sampler reads them. */
@@ -96,6 +101,7 @@ typedef struct plan_slot {
      * directly, as `how` says; NULL: through apply_animation. */
     float *store;
     int how;
+    int tracks; /* tracks of the property with a controller */
 } plan_slot;
 
 typedef struct plan {
@@ -111,6 +117,8 @@ typedef struct plan {
     int group_count;
     plan_slot *slots;
     int slot_count, slot_capacity;
+    int32_t *blended; /* the slots with no direct track: written back */
+    int blended_count;
     /* Per slot: the call that last added to it. A slot whose stamp is not
      * this call's holds nothing yet: the first sample is added to a zero
      * (0 + x, as the walk's cleared blend buffer does: -0 becomes +0), so
@@ -135,6 +143,7 @@ static void plan_release(m3g_anim_plan *head)
     m3g_free_array(p->checks, (size_t)p->check_capacity, sizeof *p->checks);
     m3g_free_array(p->ctls, (size_t)p->ctl_count, sizeof *p->ctls);
     m3g_free_array(p->slots, (size_t)p->slot_capacity, sizeof *p->slots);
+    m3g_free_array(p->blended, (size_t)p->blended_count, sizeof *p->blended);
     m3g_free_array(p->stamp, (size_t)p->slot_count, sizeof *p->stamp);
     m3g_free_array(p->acc, (size_t)p->acc_count, sizeof(float));
     m3g_free(p, sizeof *p);
@@ -263,6 +272,8 @@ static m3g_status gather_visit(void *vctx, m3g_object *obj, m3g_reason *why)
             g->ctl = -1;
             b->track_count++;
         }
+        if (st == M3G_OK && rank > 0)
+            p->slots[p->slot_count - 1].tracks = rank;
     }
     return st == M3G_OK ? M3G_OK : m3g_fail(why, M3G_REASON_NO_MEMORY);
 }
@@ -293,7 +304,7 @@ static int same_group(const gathered *a, const gathered *b)
     return a->rank == b->rank && a->family == b->family && a->count == b->count;
 }
 
-static size_t hot_size(int family)
+static inline size_t hot_size(int family)
 {
     switch (family) {
     case FAM_LINEAR: return sizeof(hot_linear);
@@ -384,9 +395,29 @@ static m3g_status make_groups(build_ctx *b)
         s->acc = p->slots[t->slot].acc;
         s->ctl = t->ctl;
         s->slot = t->slot;
+        s->direct = p->slots[t->slot].tracks == 1 ? p->slots[t->slot].store : NULL;
+        s->how = p->slots[t->slot].how;
         grp->cold[grp->n].ks = t->track->sequence;
         grp->n++;
     }
+    return M3G_OK;
+}
+
+/* The slots written back after the tracks: those of two or more tracks, or
+ * of a class without animation_storage. */
+static m3g_status list_blended(plan *p)
+{
+    int i, n = 0;
+    for (i = 0; i < p->slot_count; i++)
+        n += !(p->slots[i].tracks == 1 && p->slots[i].store);
+    if (n == 0)
+        return M3G_OK;
+    p->blended = (int32_t *)m3g_alloc_array((size_t)n, sizeof *p->blended);
+    if (!p->blended)
+        return M3G_NO_MEMORY;
+    for (i = 0; i < p->slot_count; i++)
+        if (!(p->slots[i].tracks == 1 && p->slots[i].store))
+            p->blended[p->blended_count++] = i;
     return M3G_OK;
 }
 
@@ -431,6 +462,8 @@ static m3g_status plan_build(m3g_object *root, plan **out, m3g_reason *why)
             if (!p->stamp || !p->acc)
                 st = M3G_NO_MEMORY;
         }
+        if (st == M3G_OK)
+            st = list_blended(p);
     }
     m3g_free_array(b.tracks, (size_t)b.track_capacity, sizeof *b.tracks);
     m3g_free_array(b.ctls, (size_t)b.track_count, sizeof *b.ctls);
@@ -610,16 +643,32 @@ static inline float *take_slot(plan *p, const plan_seg *s, int count)
     return o;
 }
 
+/* Value v (c = 3 or 4 components: animation_storage's) into a class's
+ * storage o, as its apply_animation would write it. */
+static inline void store_value(float *o, int how, const float *v, int c)
+{
+    o[0] = v[0];
+    o[1] = v[1];
+    o[2] = v[2];
+    if (c == 4)
+        o[3] = v[3];
+    if (how == M3G_ANIM_STORE_QUAT)
+        m3g_quat_normalize(o);
+}
+
 /* A track with no window: through the sequence, with its own validity. */
 static m3g_status sample_slow(run_state *r, const plan_seg *s, plan_cold *cold,
                               const plan_ctl *k)
 {
     int32_t seq_validity;
-    float *o = take_slot(r->p, s, cold->ks->component_count);
+    float sum[HOT_COMPONENTS] = {0.0f, 0.0f, 0.0f, 0.0f};
+    float *o = s->direct ? sum : take_slot(r->p, s, cold->ks->component_count);
     m3g_status st = m3g_keyframe_sequence_accumulate(cold->ks, k->seq_time, k->weight, o,
                                                      &cold->cursor, &seq_validity, NULL);
     if (st != M3G_OK)
         return st; /* not reached: every sequence was prepared, and a change rebuilds */
+    if (s->direct)
+        store_value(s->direct, s->how, sum, cold->ks->component_count);
     r->validity = m3g_min_i32(r->validity,
                               m3g_controller_validity(k->c, r->world_time, seq_validity));
     return M3G_OK;
@@ -640,14 +689,14 @@ static inline m3g_status run_tracks(run_state *r, plan_group *g, const int famil
     plan *p = r->p;
     plan_ctl *ctls = p->ctls;
     char *hot = (char *)g->hot;
-    const size_t size = g->hot_size;
+    const size_t size = hot_size(family); /* a constant here */
     int i;
 
     for (i = 0; i < g->n; i++, hot += size) {
         plan_seg *s = (plan_seg *)hot;
         plan_ctl *k = &ctls[s->ctl];
         int64_t d;
-        float w, t, *o;
+        float w, t, *o, sum[HOT_COMPONENTS];
         if (!k->active)
             continue;
         d = window_offset(s, k->seq_time);
@@ -662,16 +711,28 @@ static inline m3g_status run_tracks(run_state *r, plan_group *g, const int famil
         }
         k->sampled = 1;
         w = k->weight;
-        o = take_slot(p, s, c);
-        t = (float)d * s->inv_span; /* unused when d == 0 */
+        if (s->direct) { /* summed from 0, as in a cleared accumulator */
+            sum[0] = sum[1] = sum[2] = sum[3] = 0.0f;
+            o = sum;
+        } else {
+            o = take_slot(p, s, c);
+        }
+        /* d < span < 2^31: the same value, hence the same float, as the
+         * sampler's int64 offset; unused when d == 0 */
+        t = (float)(int32_t)d * s->inv_span;
         if (family == FAM_LINEAR) {
             const hot_linear *h = (const hot_linear *)hot;
             int m;
-            if (d == 0)
+            if (d == 0) {
                 add_scaled(o, h->a, w, c);
-            else
+            } else if (c == 3) { /* add_lerp's formula, b - a kept in d */
+                o[0] += w * (h->a[0] + t * h->d[0]);
+                o[1] += w * (h->a[1] + t * h->d[1]);
+                o[2] += w * (h->a[2] + t * h->d[2]);
+            } else {
                 for (m = 0; m < c; m++)
                     o[m] += w * (h->a[m] + t * h->d[m]);
+            }
         } else if (family == FAM_SPLINE) {
             const hot_spline *h = (const hot_spline *)hot;
             if (d == 0)
@@ -691,6 +752,8 @@ static inline m3g_status run_tracks(run_state *r, plan_group *g, const int famil
             else
                 add_squad(o, h->a, h->b, h->qa, h->qb, &h->keys, &h->inner, t, w);
         }
+        if (s->direct)
+            store_value(s->direct, s->how, sum, c); /* summed from 0 as in an accumulator */
     }
     return M3G_OK;
 }
@@ -783,24 +846,14 @@ static m3g_status plan_run(plan *p, int32_t t, int32_t *validity)
         if (p->ctls[i].sampled)
             r.validity = m3g_min_i32(r.validity, p->ctls[i].v1);
     /* Write-back: a property none of whose tracks is active keeps its value. */
-    for (i = 0; i < p->slot_count; i++) {
-        const plan_slot *s = &p->slots[i];
-        if (p->stamp[i] != p->call)
+    for (i = 0; i < p->blended_count; i++) {
+        const plan_slot *s = &p->slots[p->blended[i]];
+        if (p->stamp[p->blended[i]] != p->call)
             continue;
-        if (s->store) {
-            const float *v = p->acc + s->acc;
-            float *o = s->store;
-            /* the storage has 3 or 4 floats (animation_storage) */
-            o[0] = v[0];
-            o[1] = v[1];
-            o[2] = v[2];
-            if (s->count == 4)
-                o[3] = v[3];
-            if (s->how == M3G_ANIM_STORE_QUAT)
-                m3g_quat_normalize(o);
-        } else {
+        if (s->store)
+            store_value(s->store, s->how, p->acc + s->acc, s->count);
+        else
             s->obj->cls->apply_animation(s->obj, s->property, p->acc + s->acc, s->count);
-        }
     }
     *validity = r.validity;
     return M3G_OK;
