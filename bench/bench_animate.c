@@ -281,7 +281,7 @@ int main(int argc, char **argv)
     int pr = bench_parse(argc, argv, &o, parse_other, &f);
     if (pr != 0) {
         bench_usage(argv[0], " [--joints=N] [--kind=step|linear|spline|slerp|squad]"
-                             " [--table=forward|random|same] [--passes=K]");
+                             " [--table=forward|random|same|onkeys] [--passes=K]");
         return pr > 0 ? 0 : 2;
     }
 
@@ -292,7 +292,7 @@ int main(int argc, char **argv)
     printf("bench_animate: m3g_object_animate(world, t) on the bench clip\n");
     printf("  %d keys/sequence at %d Hz over %d ms, LOOP; 3 tracks/joint (T,R,S) for "
            "step/linear/spline,\n  1 ORIENTATION track/joint for slerp/squad; tables of %d times "
-           "(forward = 60 Hz, random, same);\n  median of %d runs, ~%.0f ms/cell%s\n\n",
+           "(forward = 60 Hz + 7 ms, random, same, onkeys = 60 Hz);\n  median of %d runs, ~%.0f ms/cell%s\n\n",
            M3G_BENCH_KEY_COUNT, M3G_BENCH_KEY_RATE, M3G_BENCH_DURATION,
            M3G_BENCH_TIME_TABLE_LENGTH, o.runs, o.cell_ms,
            o.quick ? "  [--quick: figures are NOT meaningful]" : "");

@@ -19,7 +19,8 @@ const char *m3g_bench_kind_name(int kind)
 
 const char *m3g_bench_times_name(int table)
 {
-    static const char *const names[M3G_BENCH_TIMES_COUNT] = {"forward", "random", "same"};
+    static const char *const names[M3G_BENCH_TIMES_COUNT] = {"forward", "random", "same",
+                                                              "onkeys"};
     return (table >= 0 && table < M3G_BENCH_TIMES_COUNT) ? names[table] : "?";
 }
 
@@ -315,6 +316,9 @@ m3g_status m3g_bench_time_table(int table, int32_t *out, int count)
         switch (table) {
         case M3G_BENCH_TIMES_FORWARD:
             out[k] = M3G_BENCH_TIMES_FORWARD_PHASE + (int32_t)(((int64_t)k * 1000 + 30) / 60);
+            break;
+        case M3G_BENCH_TIMES_ON_KEYS:
+            out[k] = (int32_t)(((int64_t)k * 1000 + 30) / 60);
             break;
         case M3G_BENCH_TIMES_RANDOM:
             out[k] = span ? (int32_t)(m3g_bench_xorshift32(&rng) % span) : 0;

@@ -57,7 +57,10 @@
  *                            and skip interpolation, flattering the figure;
  *   M3G_BENCH_TIMES_RANDOM   uniform in [0, span of FORWARD) = [0, 16000) for
  *                            the standard length, fixed seed;
- *   M3G_BENCH_TIMES_SAME     one time (1234 ms, between keys) repeated.
+ *   M3G_BENCH_TIMES_SAME     one time (1234 ms, between keys) repeated;
+ *   M3G_BENCH_TIMES_ON_KEYS  FORWARD without its phase, t_k = (k * 1000 + 30) / 60:
+ *                            every other frame falls exactly on a key (the
+ *                            sampler adds the key value, no interpolation).
  */
 #ifndef M3G_BENCH_CLIP_H
 #define M3G_BENCH_CLIP_H
@@ -161,7 +164,8 @@ typedef enum m3g_bench_times {
     M3G_BENCH_TIMES_FORWARD = 0,
     M3G_BENCH_TIMES_RANDOM = 1,
     M3G_BENCH_TIMES_SAME = 2,
-    M3G_BENCH_TIMES_COUNT = 3
+    M3G_BENCH_TIMES_ON_KEYS = 3,
+    M3G_BENCH_TIMES_COUNT = 4
 } m3g_bench_times;
 
 /* Entries in each table: 4 loops of 4 s at 60 Hz. */
@@ -170,7 +174,7 @@ typedef enum m3g_bench_times {
 #define M3G_BENCH_TIMES_SAME_VALUE 1234 /* 1 ms after key 37 (1233 ms) */
 #define M3G_BENCH_TIMES_FORWARD_PHASE 7 /* ms */
 
-/* "forward", "random", "same"; "?" when out of range. */
+/* "forward", "random", "same", "onkeys"; "?" when out of range. */
 const char *m3g_bench_times_name(int table);
 
 /*

@@ -23,7 +23,8 @@ function(m3g_layer name)
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${name}>)
   target_include_directories(m3g_${name} PRIVATE ${CGLM_INCLUDE_DIR})
-  target_compile_definitions(m3g_${name} PRIVATE CGLM_ALL_UNALIGNED M3G_SHARED_BUILD)
+  target_compile_definitions(m3g_${name} PRIVATE CGLM_ALL_UNALIGNED M3G_SHARED_BUILD
+    $<$<CONFIG:MinSizeRel>:M3G_OPTIMISE_SIZE>)
   set(below "")
   foreach(d ${L_DEPENDS})
     target_link_libraries(m3g_${name} PUBLIC m3g_${d})

@@ -25,6 +25,15 @@ enum { FAM_LINEAR, FAM_SPLINE, FAM_SLERP, FAM_SQUAD, FAM_SLOW };
 
 #define HOT_COMPONENTS 4 /* widest property the hot data holds */
 
+/* The per-family loops are instantiated with constants (family, width),
+ * which only forced inlining guarantees; a build for size lets the compiler
+ * choose. */
+#if defined(__GNUC__) && !defined(M3G_OPTIMISE_SIZE)
+#define HOT_INLINE __attribute__((always_inline))
+#else
+#define HOT_INLINE
+#endif
+
 typedef struct plan_check {
     m3g_object *obj; /* borrowed; alive while every check before it holds */
     uint32_t generation;
@@ -565,9 +574,7 @@ static void copy4(float *dst, const float *src, int c)
 /* Refills a track's hot data for `time`: 0 when no window applies. Inlined
  * into each family's loop (family and c are constants there): half of the
  * calls of forward playback at 60 Hz over 30 Hz keys miss the window. */
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
+HOT_INLINE
 static inline int refill(int family, int c, void *hot, plan_cold *cold, int32_t time)
 {
     plan_seg *s = (plan_seg *)hot;
@@ -681,9 +688,7 @@ static m3g_status sample_slow(run_state *r, const plan_seg *s, plan_cold *cold,
  * the hot copies of the same operands. At the window's first time the key
  * value itself is added, as the sampler does (t == t_i).
  */
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
+HOT_INLINE
 static inline m3g_status run_tracks(run_state *r, plan_group *g, const int family, const int c)
 {
     plan *p = r->p;

@@ -5,7 +5,7 @@
  */
 #include "keyframe_sampler.h"
 
-#include <cglm/quat.h>
+#include "m3g_cglm.h"
 #include <limits.h>
 #include <stdint.h>
 

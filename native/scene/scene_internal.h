@@ -7,7 +7,7 @@
 
 #include "anim_internal.h"
 #include "scene_classes.h"
-#include <cglm/cglm.h>
+#include "m3g_cglm.h"
 
 /* A column-major m3g_transform seen as cglm's mat4. */
 #define M3G_MAT4(t) ((vec4 *)(t)->m)
