@@ -105,6 +105,7 @@ void resample_cubic(const std::vector<float> &in, const std::vector<float> &out,
     float tol = kCubicTolerance * std::max(1.0f, hi - lo);
     std::vector<float> last_v((size_t)comps), end_v((size_t)comps), mid((size_t)comps),
         lin((size_t)comps), table;
+    std::vector<double> poly((size_t)comps * 4); /* per interval, see below */
     auto value = [&](size_t i) { return &out[(i * 3 + 1) * comps]; };
     add_key(*keys, to_ms(in[0]), value(0));
     for (size_t i = 0; i + 1 < n; i++) {
@@ -143,7 +144,6 @@ void resample_cubic(const std::vector<float> &in, const std::vector<float> &out,
          * chord's largest error over the milliseconds strictly between last
          * and e is found exactly: at the first and last of them or where
          * the error's derivative (a quadratic) is zero. */
-        std::vector<double> poly((size_t)comps * 4);
         for (int c = 0; c < comps && !rotation; c++) {
             double p0 = v0[c], p1 = dt * b0[c], q0 = v1[c], q1 = dt * a1[c];
             poly[c * 4 + 0] = p0;
