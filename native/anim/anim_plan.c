@@ -35,9 +35,21 @@ enum { FAM_LINEAR, FAM_SPLINE, FAM_SLERP, FAM_SQUAD, FAM_SLOW };
 #endif
 
 typedef struct plan_check {
-    m3g_object *obj; /* borrowed; alive while every check before it holds */
+    /* The object's generation word (borrowed; the object is alive while
+     * every check before it holds). */
+    const uint32_t *word;
     uint32_t generation;
 } plan_check;
+
+/* Checks read ahead: the objects are scattered over the heap, and on a
+ * large scene their words miss the caches. A prefetch of a freed object's
+ * address is harmless (it never faults), so the read-ahead needs no check. */
+#define CHECK_AHEAD 8
+#if defined(__GNUC__)
+#define PREFETCH(addr) __builtin_prefetch(addr)
+#else
+#define PREFETCH(addr) ((void)0)
+#endif
 
 /* One controller's mapping at this call's world time. */
 typedef struct plan_ctl {
@@ -169,9 +181,12 @@ static int plan_is_current(const plan *p)
 {
     const plan_check *c = p->checks;
     int i, n = p->check_count;
-    for (i = 0; i < n; i++)
-        if (c[i].obj->generation != c[i].generation)
+    for (i = 0; i < n; i++) {
+        if (i + CHECK_AHEAD < n)
+            PREFETCH(c[i + CHECK_AHEAD].word);
+        if (*c[i].word != c[i].generation)
             return 0;
+    }
     return 1;
 }
 
@@ -199,7 +214,7 @@ static m3g_status add_check(plan *p, m3g_object *obj)
     if (!c)
         return M3G_NO_MEMORY;
     p->checks = c;
-    c[p->check_count].obj = obj;
+    c[p->check_count].word = &obj->generation;
     c[p->check_count].generation = obj->generation;
     p->check_count++;
     return M3G_OK;
