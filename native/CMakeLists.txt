@@ -99,7 +99,8 @@ m3g_layer(io DEPENDS scene LIBS ${_m3g_io_libs} SOURCES ${_m3g_io_sources})
 # M3G_WITH_RENDER=OFF: render_absent.c answers every Graphics3D call.
 if(M3G_WITH_RENDER)
   find_path(GLES_INCLUDE_DIR GLES/gl.h REQUIRED)
-  set(_m3g_render_sources properties.c backend_dl.c gl_emitter.c graphics3d.c render_queue.c)
+  set(_m3g_render_sources properties.c backend_dl.c gl_emitter.c gl_state.c graphics3d.c
+                            render_queue.c)
   set(_m3g_render_definitions "")
   set(_m3g_render_includes ${GLES_INCLUDE_DIR})
   set(_m3g_render_libs ${CMAKE_DL_LIBS})

@@ -1,7 +1,9 @@
 /*
  * gl_emitter.c - turns M3G state into fixed-function OpenGL (ES 1.1 subset)
  * calls: clears and backgrounds, appearances, lights, vertex arrays, target
- * pixels in and out. Every call goes through g->gl (render_internal.h).
+ * pixels in and out. Every call goes through g->gl (render_internal.h), and
+ * every state it sets through the state shadow (gl_state.h), which calls GL
+ * only for the values that change from draw to draw.
  */
 #include "render_internal.h"
 #include <math.h>
@@ -48,7 +50,7 @@ void m3g_gl_set_viewport(m3g_graphics3d *g)
     GLint r[4];
     int x0, y0, x1, y1;
     viewport_rect(g, r);
-    g->gl.glViewport(r[0], r[1], r[2], r[3]);
+    m3g_gls_viewport(g, r[0], r[1], r[2], r[3]);
     /* Drawing and clearing stay inside the viewport (spec: clear() clears
      * the viewport only) and the clip (the engine's own surface is the
      * clip; a caller's EGL surface is larger). */
@@ -57,30 +59,33 @@ void m3g_gl_set_viewport(m3g_graphics3d *g)
         x1 = x0;
     if (y1 < y0)
         y1 = y0;
-    g->gl.glScissor(x0, g->surface_height - y1, x1 - x0, y1 - y0);
-    g->gl.glDepthRangef(g->depth_near, g->depth_far);
+    m3g_gls_scissor(g, x0, g->surface_height - y1, x1 - x0, y1 - y0);
+    m3g_gls_depth_range(g, g->depth_near, g->depth_far);
 }
 
 void m3g_gl_begin_frame(m3g_graphics3d *g)
 {
-    const m3g_gl *gl = &g->gl;
     static const GLfloat zero[4] = {0, 0, 0, 1};
-    gl->glEnable(GL_SCISSOR_TEST);
+    m3g_gls_enable(g, M3G_CAP_SCISSOR_TEST, 1);
     m3g_gl_set_viewport(g);
-    gl->glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    gl->glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    m3g_gls_pixel_store(g, GL_UNPACK_ALIGNMENT, 1);
+    m3g_gls_pixel_store(g, GL_PACK_ALIGNMENT, 1);
     /* M3G has no global ambient light; GL's default is 0.2. */
-    gl->glLightModelfv(GL_LIGHT_MODEL_AMBIENT, zero);
+    m3g_gls_light_model_ambient(g, zero);
     /* Normals come in raw integer units and through scaled transforms. */
-    gl->glEnable(GL_NORMALIZE);
-    if (g->hints & M3G_DITHER)
-        gl->glEnable(GL_DITHER);
-    else
-        gl->glDisable(GL_DITHER);
-    gl->glEnableClientState(GL_VERTEX_ARRAY);
+    m3g_gls_enable(g, M3G_CAP_NORMALIZE, 1);
+    m3g_gls_enable(g, M3G_CAP_DITHER, (g->hints & M3G_DITHER) != 0);
+    m3g_gls_array(g, M3G_ARRAY_VERTEX, 1);
     /* vertex data is client-side: a caller's context may have buffers bound */
-    gl->glBindBuffer(GL_ARRAY_BUFFER, 0);
-    gl->glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, 0);
+    m3g_gls_bind_buffer(g, GL_ARRAY_BUFFER, 0);
+    m3g_gls_bind_buffer(g, GL_ELEMENT_ARRAY_BUFFER, 0);
+}
+
+void m3g_gl_clear_depth(m3g_graphics3d *g)
+{
+    m3g_gls_depth_mask(g, GL_TRUE);
+    m3g_gls_clear_depth(g, 1.0f);
+    g->gl.glClear(GL_DEPTH_BUFFER_BIT);
 }
 
 /* --- pixels in and out ------------------------------------------------------------ */
@@ -93,15 +98,14 @@ static int pot(int n)
     return p;
 }
 
-/* Unit 1 off, unit 0 active: the 2D copies and sprites use one texture. */
-static void single_texture_unit(const m3g_gl *gl)
+/* Units above 0 off: the 2D copies and sprites use one texture. */
+static void single_texture_unit(m3g_graphics3d *g)
 {
-    gl->glActiveTexture(GL_TEXTURE1);
-    gl->glDisable(GL_TEXTURE_2D);
-    gl->glClientActiveTexture(GL_TEXTURE1);
-    gl->glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-    gl->glActiveTexture(GL_TEXTURE0);
-    gl->glClientActiveTexture(GL_TEXTURE0);
+    int u;
+    for (u = 1; u < M3G_NUM_TEXTURE_UNITS; u++) {
+        m3g_gls_texture_2d(g, u, 0);
+        m3g_gls_array(g, M3G_ARRAY_TEXCOORD0 + u, 0);
+    }
 }
 
 /* Loads an orthographic projection mapping surface pixels (y down) to clip
@@ -110,72 +114,73 @@ static void single_texture_unit(const m3g_gl *gl)
  * state for a 2D copy. m3g_gl_set_viewport undoes the viewport. */
 static void begin_2d(m3g_graphics3d *g)
 {
-    const m3g_gl *gl = &g->gl;
+    static const GLfloat white[4] = {1, 1, 1, 1};
     float m[16] = {0};
-    gl->glViewport(0, 0, g->surface_width, g->surface_height);
+    m3g_gls_viewport(g, 0, 0, g->surface_width, g->surface_height);
     m[0] = 2.0f / (float)g->surface_width;
     m[5] = -2.0f / (float)g->surface_height;
     m[10] = 1.0f;
     m[12] = -1.0f;
     m[13] = 1.0f;
     m[15] = 1.0f;
-    gl->glMatrixMode(GL_PROJECTION);
-    gl->glLoadMatrixf(m);
-    gl->glMatrixMode(GL_MODELVIEW);
-    gl->glLoadIdentity();
-    gl->glDisable(GL_LIGHTING);
-    gl->glDisable(GL_FOG);
-    gl->glDisable(GL_BLEND);
-    gl->glDisable(GL_ALPHA_TEST);
-    gl->glDisable(GL_CULL_FACE);
-    gl->glDisable(GL_DEPTH_TEST);
-    gl->glDisable(GL_POLYGON_OFFSET_FILL);
-    gl->glDisable(GL_COLOR_MATERIAL);
-    gl->glDepthMask(GL_FALSE);
-    gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    gl->glDisableClientState(GL_NORMAL_ARRAY);
-    gl->glDisableClientState(GL_COLOR_ARRAY);
-    single_texture_unit(gl);
-    gl->glMatrixMode(GL_TEXTURE);
-    gl->glLoadIdentity();
-    gl->glMatrixMode(GL_MODELVIEW);
-    gl->glColor4f(1, 1, 1, 1);
+    m3g_gls_matrix(g, GL_PROJECTION, 0, m);
+    m3g_gls_matrix(g, GL_MODELVIEW, 0, NULL);
+    m3g_gls_enable(g, M3G_CAP_LIGHTING, 0);
+    m3g_gls_enable(g, M3G_CAP_FOG, 0);
+    m3g_gls_enable(g, M3G_CAP_BLEND, 0);
+    m3g_gls_enable(g, M3G_CAP_ALPHA_TEST, 0);
+    m3g_gls_enable(g, M3G_CAP_CULL_FACE, 0);
+    m3g_gls_enable(g, M3G_CAP_DEPTH_TEST, 0);
+    m3g_gls_enable(g, M3G_CAP_POLYGON_OFFSET_FILL, 0);
+    m3g_gls_enable(g, M3G_CAP_COLOR_MATERIAL, 0);
+    m3g_gls_depth_mask(g, GL_FALSE);
+    m3g_gls_color_mask(g, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    m3g_gls_array(g, M3G_ARRAY_NORMAL, 0);
+    m3g_gls_array(g, M3G_ARRAY_COLOR, 0);
+    single_texture_unit(g);
+    m3g_gls_matrix(g, GL_TEXTURE, 0, NULL);
+    m3g_gls_color(g, white);
+}
+
+/* Nearest sampling, clamped: texel centres copy the texels exactly. `p`:
+ * the texture's parameter cache (NULL: none). */
+static void nearest_clamped(m3g_graphics3d *g, m3g_texture_params *p)
+{
+    m3g_gls_tex_parameter(g, p, M3G_TEXPARAM_MIN_FILTER, GL_NEAREST);
+    m3g_gls_tex_parameter(g, p, M3G_TEXPARAM_MAG_FILTER, GL_NEAREST);
+    m3g_gls_tex_parameter(g, p, M3G_TEXPARAM_WRAP_S, GL_CLAMP_TO_EDGE);
+    m3g_gls_tex_parameter(g, p, M3G_TEXPARAM_WRAP_T, GL_CLAMP_TO_EDGE);
 }
 
 /* Power-of-two storage (ES 1.1 has no NPOT) for a w x h texture, the RGBA
- * pixels in its corner, into the bound texture; nearest sampling at texel
- * centres copies them exactly. */
-static void upload_pixels(const m3g_gl *gl, const uint8_t *rgba, int w, int h)
+ * pixels in its corner, into the texture bound on unit 0 (active), whose
+ * parameter cache is `p` (NULL: none), sampled nearest. */
+static void upload_pixels(m3g_graphics3d *g, m3g_texture_params *p, const uint8_t *rgba, int w,
+                          int h)
 {
+    const m3g_gl *gl = &g->gl;
     gl->glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, pot(w), pot(h), 0, GL_RGBA, GL_UNSIGNED_BYTE,
                      NULL);
     gl->glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba);
-    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    nearest_clamped(g, p);
 }
 
 /* Draws the w x h corner of the bound texture (made by upload_pixels) over
  * the surface rectangle (x, y, w, h); begin_2d must have been called. */
 static void draw_pixels_quad(m3g_graphics3d *g, int x, int y, int w, int h)
 {
-    const m3g_gl *gl = &g->gl;
     GLfloat s1 = (GLfloat)w / (GLfloat)pot(w), t1 = (GLfloat)h / (GLfloat)pot(h);
     GLfloat verts[8], tex[8];
     verts[0] = (GLfloat)x;       verts[1] = (GLfloat)y;       tex[0] = 0;  tex[1] = 0;
     verts[2] = (GLfloat)(x + w); verts[3] = (GLfloat)y;       tex[2] = s1; tex[3] = 0;
     verts[4] = (GLfloat)x;       verts[5] = (GLfloat)(y + h); tex[4] = 0;  tex[5] = t1;
     verts[6] = (GLfloat)(x + w); verts[7] = (GLfloat)(y + h); tex[6] = s1; tex[7] = t1;
-    gl->glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
-    gl->glEnable(GL_TEXTURE_2D);
-    gl->glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    gl->glVertexPointer(2, GL_FLOAT, 0, verts);
-    gl->glTexCoordPointer(2, GL_FLOAT, 0, tex);
-    gl->glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    gl->glDisableClientState(GL_TEXTURE_COORD_ARRAY);
-    gl->glDisable(GL_TEXTURE_2D);
-    gl->glBindTexture(GL_TEXTURE_2D, 0);
+    m3g_gls_tex_env_mode(g, 0, GL_REPLACE);
+    m3g_gls_texture_2d(g, 0, 1);
+    m3g_gls_array(g, M3G_ARRAY_TEXCOORD0, 1);
+    m3g_gls_pointer(g, M3G_ARRAY_VERTEX, 2, verts);
+    m3g_gls_pointer(g, M3G_ARRAY_TEXCOORD0, 2, tex);
+    m3g_gls_draw_arrays(g, GL_TRIANGLE_STRIP, 0, 4);
 }
 
 m3g_status m3g_gl_draw_pixels(m3g_graphics3d *g, const uint8_t *rgba, int x, int y, int w,
@@ -189,10 +194,11 @@ m3g_status m3g_gl_draw_pixels(m3g_graphics3d *g, const uint8_t *rgba, int x, int
         m3g_gl_set_viewport(g);
         return M3G_NO_MEMORY;
     }
-    gl->glBindTexture(GL_TEXTURE_2D, name);
-    upload_pixels(gl, rgba, w, h);
+    m3g_gls_bind_texture(g, 0, name);
+    upload_pixels(g, NULL, rgba, w, h);
     draw_pixels_quad(g, x, y, w, h);
     gl->glDeleteTextures(1, &name);
+    m3g_gls_texture_deleted(g, name);
     m3g_gl_set_viewport(g);
     return M3G_OK;
 }
@@ -202,7 +208,7 @@ m3g_status m3g_gl_read_surface(m3g_graphics3d *g)
     g->gl.glFinish();
     g->gl.glReadPixels(0, 0, g->clip_width, g->clip_height, GL_RGBA, GL_UNSIGNED_BYTE,
                        g->readback);
-    return g->gl.glGetError() == GL_OUT_OF_MEMORY ? M3G_NO_MEMORY : M3G_OK;
+    return m3g_gls_check_error(g);
 }
 
 /* --- texture slots ------------------------------------------------------------------ */
@@ -317,7 +323,6 @@ static m3g_status compose_background(m3g_graphics3d *g, const m3g_background *b,
  * a still background costs one textured quad a frame. */
 static m3g_status draw_background_image(m3g_graphics3d *g, const m3g_background *b)
 {
-    const m3g_gl *gl = &g->gl;
     m3g_texture_slot *slot;
     int x0, y0, x1, y1;
     m3g_status st;
@@ -336,17 +341,15 @@ static m3g_status draw_background_image(m3g_graphics3d *g, const m3g_background 
                 return st;
         }
         begin_2d(g);
-        gl->glBindTexture(GL_TEXTURE_2D, slot->name);
+        m3g_gls_bind_texture(g, 0, slot->name);
         if (slot->version != b->image->version || memcmp(slot->key, key, sizeof key) != 0) {
             st = compose_background(g, b, x0, y0, x1, y1);
             if (st == M3G_OK) {
-                upload_pixels(gl, g->pixels, x1 - x0, y1 - y0);
-                if (gl->glGetError() == GL_OUT_OF_MEMORY)
-                    st = M3G_NO_MEMORY;
+                upload_pixels(g, &slot->params, g->pixels, x1 - x0, y1 - y0);
+                st = m3g_gls_check_error(g);
             }
             if (st != M3G_OK) {
                 slot->version = b->image->version - 1; /* not uploaded */
-                gl->glBindTexture(GL_TEXTURE_2D, 0);
                 m3g_gl_set_viewport(g);
                 return st;
             }
@@ -363,25 +366,24 @@ static m3g_status draw_background_image(m3g_graphics3d *g, const m3g_background 
 
 m3g_status m3g_gl_clear(m3g_graphics3d *g, m3g_background *b)
 {
-    const m3g_gl *gl = &g->gl;
     GLbitfield mask = 0;
     GLfloat c[4] = {0, 0, 0, 0};
     m3g_status st = M3G_OK;
     if (!b || b->color_clear) {
         if (b)
             color4(b->color, 1.0f, c);
-        gl->glClearColor(c[0], c[1], c[2], c[3]);
+        m3g_gls_clear_color(g, c);
         mask |= GL_COLOR_BUFFER_BIT;
     }
     if (g->depth_enabled && (!b || b->depth_clear)) {
-        gl->glClearDepthf(1.0f);
+        m3g_gls_clear_depth(g, 1.0f);
         mask |= GL_DEPTH_BUFFER_BIT;
     }
-    gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    gl->glDepthMask(GL_TRUE);
+    m3g_gls_color_mask(g, GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    m3g_gls_depth_mask(g, GL_TRUE);
     /* the scissor box is the viewport (set when the call entered) */
     if (mask)
-        gl->glClear(mask);
+        g->gl.glClear(mask);
     if (b && b->color_clear && b->image)
         st = draw_background_image(g, b);
     return st;
@@ -400,10 +402,11 @@ static GLenum image_format(int format)
     }
 }
 
-/* Binds the GL texture holding `img`, uploaded (again) when its pixels
- * changed; its slot into *out when out is not NULL. The slot keeps a
+/* Binds the GL texture holding `img` on `unit` (active after), uploaded
+ * (again) when its pixels changed; its slot into *out. The slot keeps a
  * reference, so the address cannot be reused meanwhile. */
-static m3g_status texture_for(m3g_graphics3d *g, m3g_image2d *img, const m3g_texture_slot **out)
+static m3g_status texture_for(m3g_graphics3d *g, int unit, m3g_image2d *img,
+                              m3g_texture_slot **out)
 {
     const m3g_gl *gl = &g->gl;
     m3g_texture_slot *slot = find_slot(g, img, M3G_SLOT_IMAGE);
@@ -413,7 +416,7 @@ static m3g_status texture_for(m3g_graphics3d *g, m3g_image2d *img, const m3g_tex
         if (st != M3G_OK)
             return st;
     }
-    gl->glBindTexture(GL_TEXTURE_2D, slot->name);
+    m3g_gls_bind_texture(g, unit, slot->name);
     if (slot->version != img->version) {
         /* Texture2D images are powers of two already; a sprite's image may
          * not be (ES 1.1 has no NPOT textures): it goes in the corner of
@@ -421,22 +424,21 @@ static m3g_status texture_for(m3g_graphics3d *g, m3g_image2d *img, const m3g_tex
         slot->width = pot(img->width);
         slot->height = pot(img->height);
         if (slot->width == img->width && slot->height == img->height) {
-            gl->glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_TRUE);
+            m3g_gls_tex_parameter(g, &slot->params, M3G_TEXPARAM_GENERATE_MIPMAP, GL_TRUE);
             gl->glTexImage2D(GL_TEXTURE_2D, 0, (GLint)fmt, img->width, img->height, 0, fmt,
                              GL_UNSIGNED_BYTE, img->pixels);
         } else {
-            gl->glTexParameteri(GL_TEXTURE_2D, GL_GENERATE_MIPMAP, GL_FALSE);
+            m3g_gls_tex_parameter(g, &slot->params, M3G_TEXPARAM_GENERATE_MIPMAP, GL_FALSE);
             gl->glTexImage2D(GL_TEXTURE_2D, 0, (GLint)fmt, slot->width, slot->height, 0, fmt,
                              GL_UNSIGNED_BYTE, NULL);
             gl->glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, img->width, img->height, fmt,
                                 GL_UNSIGNED_BYTE, img->pixels);
         }
-        if (gl->glGetError() == GL_OUT_OF_MEMORY)
+        if (m3g_gls_check_error(g) != M3G_OK)
             return M3G_NO_MEMORY;
         slot->version = img->version;
     }
-    if (out)
-        *out = slot;
+    *out = slot;
     return M3G_OK;
 }
 
@@ -447,8 +449,10 @@ void m3g_gl_release_textures(m3g_graphics3d *g, int which)
         m3g_texture_slot *s = &g->textures[i];
         if (which != M3G_TEXTURES_UNUSED ||
             m3g_object_get_ref_count((m3g_object *)s->image) == 1) {
-            if (which != M3G_TEXTURES_FORGET)
+            if (which != M3G_TEXTURES_FORGET) {
                 g->gl.glDeleteTextures(1, &s->name);
+                m3g_gls_texture_deleted(g, s->name);
+            }
             m3g_object_unref((m3g_object *)s->image);
             *s = g->textures[--g->texture_count];
         } else {
@@ -488,36 +492,32 @@ static GLint min_filter(const m3g_texture2d *t)
 static m3g_status set_texture_unit(m3g_graphics3d *g, int u, const m3g_texture2d *t,
                                    const float *coords, int comps)
 {
-    const m3g_gl *gl = &g->gl;
-    gl->glActiveTexture(GL_TEXTURE0 + u);
-    gl->glClientActiveTexture(GL_TEXTURE0 + u);
     if (t && coords) {
         GLfloat blend[4];
         m3g_transform m;
-        m3g_status st = texture_for(g, t->image, NULL);
+        m3g_texture_slot *slot;
+        m3g_status st = texture_for(g, u, t->image, &slot);
         if (st != M3G_OK)
             return st;
-        gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, min_filter(t));
-        gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER,
-                            t->image_filter == M3G_FILTER_LINEAR ? GL_LINEAR : GL_NEAREST);
-        gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S,
-                            t->wrap_s == M3G_WRAP_CLAMP ? GL_CLAMP_TO_EDGE : GL_REPEAT);
-        gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T,
-                            t->wrap_t == M3G_WRAP_CLAMP ? GL_CLAMP_TO_EDGE : GL_REPEAT);
-        gl->glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, (GLint)texture_function(t->blending));
+        m3g_gls_tex_parameter(g, &slot->params, M3G_TEXPARAM_MIN_FILTER, min_filter(t));
+        m3g_gls_tex_parameter(g, &slot->params, M3G_TEXPARAM_MAG_FILTER,
+                              t->image_filter == M3G_FILTER_LINEAR ? GL_LINEAR : GL_NEAREST);
+        m3g_gls_tex_parameter(g, &slot->params, M3G_TEXPARAM_WRAP_S,
+                              t->wrap_s == M3G_WRAP_CLAMP ? GL_CLAMP_TO_EDGE : GL_REPEAT);
+        m3g_gls_tex_parameter(g, &slot->params, M3G_TEXPARAM_WRAP_T,
+                              t->wrap_t == M3G_WRAP_CLAMP ? GL_CLAMP_TO_EDGE : GL_REPEAT);
+        m3g_gls_tex_env_mode(g, u, (GLint)texture_function(t->blending));
         color4(t->blend_color | 0xFF000000u, 1.0f, blend);
-        gl->glTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, blend);
+        m3g_gls_tex_env_color(g, u, blend);
         /* the Texture2D's own transform maps the coordinates (spec) */
         m3g_transformable_composite(&t->transformable, &m);
-        gl->glMatrixMode(GL_TEXTURE);
-        gl->glLoadMatrixf(m.m);
-        gl->glMatrixMode(GL_MODELVIEW);
-        gl->glEnable(GL_TEXTURE_2D);
-        gl->glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-        gl->glTexCoordPointer(comps, GL_FLOAT, 0, coords);
+        m3g_gls_matrix(g, GL_TEXTURE, u, m.m);
+        m3g_gls_texture_2d(g, u, 1);
+        m3g_gls_array(g, M3G_ARRAY_TEXCOORD0 + u, 1);
+        m3g_gls_pointer(g, M3G_ARRAY_TEXCOORD0 + u, comps, coords);
     } else {
-        gl->glDisable(GL_TEXTURE_2D);
-        gl->glDisableClientState(GL_TEXTURE_COORD_ARRAY);
+        m3g_gls_texture_2d(g, u, 0);
+        m3g_gls_array(g, M3G_ARRAY_TEXCOORD0 + u, 0);
     }
     return M3G_OK;
 }
@@ -526,91 +526,88 @@ static m3g_status set_texture_unit(m3g_graphics3d *g, int u, const m3g_texture2d
 
 static void set_compositing(m3g_graphics3d *g, const m3g_compositing_mode *cm)
 {
-    const m3g_gl *gl = &g->gl;
     int blending = cm ? cm->blending : M3G_REPLACE;
     float threshold = cm ? cm->alpha_threshold : 0.0f;
     int depth_test = cm ? cm->depth_test : 1, depth_write = cm ? cm->depth_write : 1;
     int color_write = cm ? cm->color_write : 1, alpha_write = cm ? cm->alpha_write : 1;
     switch (blending) {
     case M3G_COMPOSITING_MODE_ALPHA:
-        gl->glEnable(GL_BLEND);
-        gl->glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        m3g_gls_enable(g, M3G_CAP_BLEND, 1);
+        m3g_gls_blend_func(g, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
         break;
     case M3G_ALPHA_ADD:
-        gl->glEnable(GL_BLEND);
-        gl->glBlendFunc(GL_SRC_ALPHA, GL_ONE);
+        m3g_gls_enable(g, M3G_CAP_BLEND, 1);
+        m3g_gls_blend_func(g, GL_SRC_ALPHA, GL_ONE);
         break;
     case M3G_MODULATE:
-        gl->glEnable(GL_BLEND);
-        gl->glBlendFunc(GL_DST_COLOR, GL_ZERO);
+        m3g_gls_enable(g, M3G_CAP_BLEND, 1);
+        m3g_gls_blend_func(g, GL_DST_COLOR, GL_ZERO);
         break;
     case M3G_MODULATE_X2:
-        gl->glEnable(GL_BLEND);
-        gl->glBlendFunc(GL_DST_COLOR, GL_SRC_COLOR);
+        m3g_gls_enable(g, M3G_CAP_BLEND, 1);
+        m3g_gls_blend_func(g, GL_DST_COLOR, GL_SRC_COLOR);
         break;
     default:
-        gl->glDisable(GL_BLEND);
+        m3g_gls_enable(g, M3G_CAP_BLEND, 0);
         break;
     }
     if (threshold > 0.0f) {
-        gl->glEnable(GL_ALPHA_TEST);
-        gl->glAlphaFunc(GL_GEQUAL, threshold);
+        m3g_gls_enable(g, M3G_CAP_ALPHA_TEST, 1);
+        m3g_gls_alpha_func(g, GL_GEQUAL, threshold);
     } else {
-        gl->glDisable(GL_ALPHA_TEST);
+        m3g_gls_enable(g, M3G_CAP_ALPHA_TEST, 0);
     }
     if (g->depth_enabled) {
         /* a disabled depth test still writes depth in M3G: GL_ALWAYS */
-        gl->glEnable(GL_DEPTH_TEST);
-        gl->glDepthFunc(depth_test ? GL_LEQUAL : GL_ALWAYS);
-        gl->glDepthMask(depth_write ? GL_TRUE : GL_FALSE);
+        m3g_gls_enable(g, M3G_CAP_DEPTH_TEST, 1);
+        m3g_gls_depth_func(g, depth_test ? GL_LEQUAL : GL_ALWAYS);
+        m3g_gls_depth_mask(g, depth_write ? GL_TRUE : GL_FALSE);
     } else {
-        gl->glDisable(GL_DEPTH_TEST);
-        gl->glDepthMask(GL_FALSE);
+        m3g_gls_enable(g, M3G_CAP_DEPTH_TEST, 0);
+        m3g_gls_depth_mask(g, GL_FALSE);
     }
     if (cm && (cm->depth_offset_factor != 0.0f || cm->depth_offset_units != 0.0f)) {
-        gl->glEnable(GL_POLYGON_OFFSET_FILL);
-        gl->glPolygonOffset(cm->depth_offset_factor, cm->depth_offset_units);
+        m3g_gls_enable(g, M3G_CAP_POLYGON_OFFSET_FILL, 1);
+        m3g_gls_polygon_offset(g, cm->depth_offset_factor, cm->depth_offset_units);
     } else {
-        gl->glDisable(GL_POLYGON_OFFSET_FILL);
+        m3g_gls_enable(g, M3G_CAP_POLYGON_OFFSET_FILL, 0);
     }
-    gl->glColorMask(color_write, color_write, color_write, alpha_write);
+    m3g_gls_color_mask(g, (GLboolean)color_write, (GLboolean)color_write,
+                       (GLboolean)color_write, (GLboolean)alpha_write);
 }
 
 static void set_polygon_mode(m3g_graphics3d *g, const m3g_polygon_mode *pm)
 {
-    const m3g_gl *gl = &g->gl;
     int culling = pm ? pm->culling : M3G_CULL_BACK;
     if (culling == M3G_CULL_NONE) {
-        gl->glDisable(GL_CULL_FACE);
+        m3g_gls_enable(g, M3G_CAP_CULL_FACE, 0);
     } else {
-        gl->glEnable(GL_CULL_FACE);
-        gl->glCullFace(culling == M3G_CULL_FRONT ? GL_FRONT : GL_BACK);
+        m3g_gls_enable(g, M3G_CAP_CULL_FACE, 1);
+        m3g_gls_cull_face(g, culling == M3G_CULL_FRONT ? GL_FRONT : GL_BACK);
     }
-    gl->glFrontFace(pm && pm->winding == M3G_WINDING_CW ? GL_CW : GL_CCW);
-    gl->glShadeModel(pm && pm->shading == M3G_SHADE_FLAT ? GL_FLAT : GL_SMOOTH);
-    gl->glLightModelf(GL_LIGHT_MODEL_TWO_SIDE, pm && pm->two_sided_lighting ? 1.0f : 0.0f);
-    gl->glHint(GL_PERSPECTIVE_CORRECTION_HINT,
-               !pm || pm->perspective_correction ? GL_NICEST : GL_FASTEST);
+    m3g_gls_front_face(g, pm && pm->winding == M3G_WINDING_CW ? GL_CW : GL_CCW);
+    m3g_gls_shade_model(g, pm && pm->shading == M3G_SHADE_FLAT ? GL_FLAT : GL_SMOOTH);
+    m3g_gls_light_model_two_side(g, pm && pm->two_sided_lighting ? 1.0f : 0.0f);
+    m3g_gls_perspective_hint(g, !pm || pm->perspective_correction ? GL_NICEST : GL_FASTEST);
 }
 
 static void set_fog(m3g_graphics3d *g, const m3g_fog *f)
 {
-    const m3g_gl *gl = &g->gl;
     GLfloat c[4];
     if (!f) {
-        gl->glDisable(GL_FOG);
+        m3g_gls_enable(g, M3G_CAP_FOG, 0);
         return;
     }
-    gl->glEnable(GL_FOG);
+    m3g_gls_enable(g, M3G_CAP_FOG, 1);
     color4(f->color | 0xFF000000u, 1.0f, c);
-    gl->glFogfv(GL_FOG_COLOR, c);
+    m3g_gls_fog_color(g, c);
     if (f->mode == M3G_FOG_LINEAR) {
-        gl->glFogf(GL_FOG_MODE, (GLfloat)GL_LINEAR);
-        gl->glFogf(GL_FOG_START, f->near_distance);
-        gl->glFogf(GL_FOG_END, f->far_distance);
+        m3g_gls_fog(g, GL_FOG_MODE, (GLfloat)GL_LINEAR);
+        m3g_gls_fog(g, GL_FOG_START, f->near_distance);
+        m3g_gls_fog(g, GL_FOG_END, f->far_distance);
     } else {
-        gl->glFogf(GL_FOG_MODE, (GLfloat)GL_EXP);
-        gl->glFogf(GL_FOG_DENSITY, f->density);
+        m3g_gls_fog(g, GL_FOG_MODE, (GLfloat)GL_EXP);
+        m3g_gls_fog(g, GL_FOG_DENSITY, f->density);
     }
 }
 
@@ -618,72 +615,74 @@ static void set_fog(m3g_graphics3d *g, const m3g_fog *f)
  * are given in world space through the view matrix. */
 static void set_lights(m3g_graphics3d *g, const m3g_render_view *view, int32_t scope)
 {
-    const m3g_gl *gl = &g->gl;
     static const GLfloat black[4] = {0, 0, 0, 1};
     static const GLfloat origin[4] = {0, 0, 0, 1};
     static const GLfloat backward[4] = {0, 0, 1, 0}; /* towards a light shining down -Z */
     static const GLfloat forward[3] = {0, 0, -1};
     int used = 0, i;
-    gl->glMatrixMode(GL_MODELVIEW);
     for (i = 0; i < view->light_count && used < M3G_MAX_LIGHTS; i++) {
         const m3g_light *l = view->lights[i].light;
-        GLenum id = GL_LIGHT0 + (GLenum)used;
+        int id = used;
         GLfloat c[4];
         m3g_transform m = view->view;
         if (!l || (l->node.scope & scope) == 0)
             continue;
         used++;
         m3g_transform_post_multiply(&m, &view->lights[i].transform);
-        gl->glLoadMatrixf(m.m);
         color4(l->color | 0xFF000000u, 1.0f, c);
         c[0] *= l->intensity;
         c[1] *= l->intensity;
         c[2] *= l->intensity;
-        gl->glEnable(id);
+        m3g_gls_enable(g, M3G_CAP_LIGHT0 + id, 1);
         if (l->mode == M3G_LIGHT_AMBIENT) {
-            gl->glLightfv(id, GL_AMBIENT, c);
-            gl->glLightfv(id, GL_DIFFUSE, black);
-            gl->glLightfv(id, GL_SPECULAR, black);
+            m3g_gls_light_color(g, id, GL_AMBIENT, c);
+            m3g_gls_light_color(g, id, GL_DIFFUSE, black);
+            m3g_gls_light_color(g, id, GL_SPECULAR, black);
         } else {
-            gl->glLightfv(id, GL_AMBIENT, black);
-            gl->glLightfv(id, GL_DIFFUSE, c);
-            gl->glLightfv(id, GL_SPECULAR, c);
+            m3g_gls_light_color(g, id, GL_AMBIENT, black);
+            m3g_gls_light_color(g, id, GL_DIFFUSE, c);
+            m3g_gls_light_color(g, id, GL_SPECULAR, c);
         }
-        gl->glLightfv(id, GL_POSITION, l->mode == M3G_DIRECTIONAL ? backward : origin);
-        gl->glLightfv(id, GL_SPOT_DIRECTION, forward);
-        gl->glLightf(id, GL_SPOT_CUTOFF, l->mode == M3G_SPOT ? l->spot_angle : 180.0f);
-        gl->glLightf(id, GL_SPOT_EXPONENT, l->mode == M3G_SPOT ? l->spot_exponent : 0.0f);
+        m3g_gls_light_placement(g, id, m.m, l->mode == M3G_DIRECTIONAL ? backward : origin,
+                                forward);
+        m3g_gls_light_param(g, id, GL_SPOT_CUTOFF, l->mode == M3G_SPOT ? l->spot_angle : 180.0f);
+        m3g_gls_light_param(g, id, GL_SPOT_EXPONENT,
+                            l->mode == M3G_SPOT ? l->spot_exponent : 0.0f);
         if (l->mode == M3G_OMNI || l->mode == M3G_SPOT) {
-            gl->glLightf(id, GL_CONSTANT_ATTENUATION, l->attenuation[0]);
-            gl->glLightf(id, GL_LINEAR_ATTENUATION, l->attenuation[1]);
-            gl->glLightf(id, GL_QUADRATIC_ATTENUATION, l->attenuation[2]);
+            m3g_gls_light_param(g, id, GL_CONSTANT_ATTENUATION, l->attenuation[0]);
+            m3g_gls_light_param(g, id, GL_LINEAR_ATTENUATION, l->attenuation[1]);
+            m3g_gls_light_param(g, id, GL_QUADRATIC_ATTENUATION, l->attenuation[2]);
         } else {
-            gl->glLightf(id, GL_CONSTANT_ATTENUATION, 1.0f);
-            gl->glLightf(id, GL_LINEAR_ATTENUATION, 0.0f);
-            gl->glLightf(id, GL_QUADRATIC_ATTENUATION, 0.0f);
+            m3g_gls_light_param(g, id, GL_CONSTANT_ATTENUATION, 1.0f);
+            m3g_gls_light_param(g, id, GL_LINEAR_ATTENUATION, 0.0f);
+            m3g_gls_light_param(g, id, GL_QUADRATIC_ATTENUATION, 0.0f);
         }
     }
     for (i = used; i < M3G_MAX_LIGHTS; i++)
-        gl->glDisable(GL_LIGHT0 + (GLenum)i);
+        m3g_gls_enable(g, M3G_CAP_LIGHT0 + i, 0);
 }
 
+/* With vertex colour tracking, ambient and diffuse follow the colour (ES
+ * 1.1's COLOR_MATERIAL), given after this: they are not set here. Without
+ * it COLOR_MATERIAL goes off first, so that the colours set are the ones
+ * GL keeps. */
 static void set_material(m3g_graphics3d *g, const m3g_material *m, float alpha)
 {
-    const m3g_gl *gl = &g->gl;
     GLfloat c[4];
-    color4(m->ambient | 0xFF000000u, 1.0f, c);
-    gl->glMaterialfv(GL_FRONT_AND_BACK, GL_AMBIENT, c);
-    color4(m->diffuse, alpha, c);
-    gl->glMaterialfv(GL_FRONT_AND_BACK, GL_DIFFUSE, c);
+    if (m->vertex_color_tracking) {
+        m3g_gls_enable(g, M3G_CAP_COLOR_MATERIAL, 1);
+    } else {
+        m3g_gls_enable(g, M3G_CAP_COLOR_MATERIAL, 0);
+        color4(m->ambient | 0xFF000000u, 1.0f, c);
+        m3g_gls_material_color(g, GL_AMBIENT, c);
+        color4(m->diffuse, alpha, c);
+        m3g_gls_material_color(g, GL_DIFFUSE, c);
+    }
     color4(m->emissive | 0xFF000000u, 1.0f, c);
-    gl->glMaterialfv(GL_FRONT_AND_BACK, GL_EMISSION, c);
+    m3g_gls_material_color(g, GL_EMISSION, c);
     color4(m->specular | 0xFF000000u, 1.0f, c);
-    gl->glMaterialfv(GL_FRONT_AND_BACK, GL_SPECULAR, c);
-    gl->glMaterialf(GL_FRONT_AND_BACK, GL_SHININESS, m->shininess);
-    if (m->vertex_color_tracking)
-        gl->glEnable(GL_COLOR_MATERIAL); /* ES 1.1: ambient and diffuse follow the colour */
-    else
-        gl->glDisable(GL_COLOR_MATERIAL);
+    m3g_gls_material_color(g, GL_SPECULAR, c);
+    m3g_gls_material_shininess(g, m->shininess);
 }
 
 /* --- drawing -------------------------------------------------------------------------- */
@@ -692,21 +691,22 @@ static void set_material(m3g_graphics3d *g, const m3g_material *m, float alpha)
  * buffer's cached joined strip or triangle list (the same pixels, see
  * m3g_index_buffer_draw_list). Without memory for the list, strip by strip:
  * slower, never wrong. */
-static void draw_strips(const m3g_gl *gl, m3g_index_buffer *ib)
+static void draw_strips(m3g_graphics3d *g, m3g_index_buffer *ib)
 {
     m3g_draw_list list;
     int s, offset;
     if (ib->strip_count > 1 && m3g_index_buffer_draw_list(ib, &list) == M3G_OK) {
-        gl->glDrawElements(list.strip ? GL_TRIANGLE_STRIP : GL_TRIANGLES, list.count,
-                           GL_UNSIGNED_SHORT, list.indices);
+        m3g_gls_draw_elements(g, list.strip ? GL_TRIANGLE_STRIP : GL_TRIANGLES, list.count,
+                              list.indices);
         return;
     }
     for (s = 0, offset = 0; s < ib->strip_count; offset += ib->strip_lengths[s++]) {
         if (ib->indices)
-            gl->glDrawElements(GL_TRIANGLE_STRIP, ib->strip_lengths[s], GL_UNSIGNED_SHORT,
-                               ib->indices + offset);
+            m3g_gls_draw_elements(g, GL_TRIANGLE_STRIP, ib->strip_lengths[s],
+                                  ib->indices + offset);
         else
-            gl->glDrawArrays(GL_TRIANGLE_STRIP, ib->first_index + offset, ib->strip_lengths[s]);
+            m3g_gls_draw_arrays(g, GL_TRIANGLE_STRIP, ib->first_index + offset,
+                                ib->strip_lengths[s]);
     }
 }
 
@@ -714,7 +714,6 @@ m3g_status m3g_gl_draw_submesh(m3g_graphics3d *g, const m3g_render_view *view,
                                const m3g_mesh_vertices *v, m3g_index_buffer *ib, const m3g_appearance *ap,
                                const m3g_transform *model, float alpha, int32_t scope)
 {
-    const m3g_gl *gl = &g->gl;
     m3g_transform mv;
     m3g_status st;
     int u;
@@ -728,27 +727,25 @@ m3g_status m3g_gl_draw_submesh(m3g_graphics3d *g, const m3g_render_view *view,
     set_polygon_mode(g, ap->polygon_mode);
     set_fog(g, ap->fog);
 
-    gl->glMatrixMode(GL_PROJECTION);
-    gl->glLoadMatrixf(view->projection.m);
+    m3g_gls_matrix(g, GL_PROJECTION, 0, view->projection.m);
     if (ap->material) {
-        gl->glEnable(GL_LIGHTING);
+        m3g_gls_enable(g, M3G_CAP_LIGHTING, 1);
         set_lights(g, view, scope);
         set_material(g, ap->material, alpha);
     } else {
-        gl->glDisable(GL_LIGHTING);
-        gl->glDisable(GL_COLOR_MATERIAL);
+        m3g_gls_enable(g, M3G_CAP_LIGHTING, 0);
+        m3g_gls_enable(g, M3G_CAP_COLOR_MATERIAL, 0);
     }
     mv = view->view;
     m3g_transform_post_multiply(&mv, model);
-    gl->glMatrixMode(GL_MODELVIEW);
-    gl->glLoadMatrixf(mv.m);
+    m3g_gls_matrix(g, GL_MODELVIEW, 0, mv.m);
 
-    gl->glVertexPointer(3, GL_FLOAT, 0, v->positions);
+    m3g_gls_pointer(g, M3G_ARRAY_VERTEX, 3, v->positions);
     if (v->normals && ap->material) {
-        gl->glEnableClientState(GL_NORMAL_ARRAY);
-        gl->glNormalPointer(GL_FLOAT, 0, v->normals);
+        m3g_gls_array(g, M3G_ARRAY_NORMAL, 1);
+        m3g_gls_pointer(g, M3G_ARRAY_NORMAL, 3, v->normals);
     } else {
-        gl->glDisableClientState(GL_NORMAL_ARRAY);
+        m3g_gls_array(g, M3G_ARRAY_NORMAL, 0);
     }
     if (v->colors) {
         const float *colors = v->colors;
@@ -762,12 +759,16 @@ m3g_status m3g_gl_draw_submesh(m3g_graphics3d *g, const m3g_render_view *view,
                 g->colors[i] = (i & 3) == 3 ? v->colors[i] * alpha : v->colors[i];
             colors = g->colors;
         }
-        gl->glEnableClientState(GL_COLOR_ARRAY);
-        gl->glColorPointer(4, GL_FLOAT, 0, colors);
+        m3g_gls_array(g, M3G_ARRAY_COLOR, 1);
+        m3g_gls_pointer(g, M3G_ARRAY_COLOR, 4, colors);
     } else {
-        gl->glDisableClientState(GL_COLOR_ARRAY);
-        gl->glColor4f(v->default_color[0], v->default_color[1], v->default_color[2],
-                      v->default_color[3] * alpha);
+        GLfloat c[4];
+        c[0] = v->default_color[0];
+        c[1] = v->default_color[1];
+        c[2] = v->default_color[2];
+        c[3] = v->default_color[3] * alpha;
+        m3g_gls_array(g, M3G_ARRAY_COLOR, 0);
+        m3g_gls_color(g, c);
     }
     for (u = 0; u < M3G_NUM_TEXTURE_UNITS; u++) {
         st = set_texture_unit(g, u, ap->textures[u], v->tex_coords[u], v->tex_coord_components[u]);
@@ -775,8 +776,8 @@ m3g_status m3g_gl_draw_submesh(m3g_graphics3d *g, const m3g_render_view *view,
             return st;
     }
 
-    draw_strips(gl, ib);
-    return gl->glGetError() == GL_OUT_OF_MEMORY ? M3G_NO_MEMORY : M3G_OK;
+    draw_strips(g, ib);
+    return m3g_gls_check_error(g);
 }
 
 /* --- sprites ---------------------------------------------------------------------------- */
@@ -798,7 +799,7 @@ static void mat_vec4(const m3g_transform *t, const float v[4], float out[4])
 static m3g_status draw_sprite(m3g_graphics3d *g, const m3g_render_view *view,
                               const m3g_render_item *item)
 {
-    const m3g_gl *gl = &g->gl;
+    static const GLfloat white[3] = {1, 1, 1};
     const m3g_sprite3d *sp = (const m3g_sprite3d *)item->node;
     const m3g_image2d *img = (const m3g_image2d *)sp->image;
     const m3g_appearance *ap = item->appearance;
@@ -813,7 +814,8 @@ static m3g_status draw_sprite(m3g_graphics3d *g, const m3g_render_view *view,
     int iy0 = y0 < 0 ? 0 : y0, iy1 = y1 > img->height ? img->height : y1;
     float fx0, fx1, fy0, fy1; /* the visible part as fractions of the quad, left to right, top down */
     m3g_transform mv = view->view;
-    const m3g_texture_slot *slot;
+    m3g_texture_slot *slot;
+    GLfloat color[4];
     m3g_status st;
     int i;
 
@@ -883,18 +885,18 @@ static m3g_status draw_sprite(m3g_graphics3d *g, const m3g_render_view *view,
 
     set_compositing(g, ap->compositing_mode);
     set_fog(g, ap->fog);
-    gl->glDisable(GL_CULL_FACE);
-    gl->glDisable(GL_LIGHTING);
-    gl->glDisable(GL_COLOR_MATERIAL);
-    gl->glDisableClientState(GL_NORMAL_ARRAY);
-    gl->glDisableClientState(GL_COLOR_ARRAY);
-    gl->glColor4f(1, 1, 1, item->alpha);
-    gl->glMatrixMode(GL_PROJECTION);
-    gl->glLoadIdentity();
-    gl->glMatrixMode(GL_MODELVIEW);
-    gl->glLoadIdentity();
-    single_texture_unit(gl);
-    st = texture_for(g, (m3g_image2d *)img, &slot);
+    m3g_gls_enable(g, M3G_CAP_CULL_FACE, 0);
+    m3g_gls_enable(g, M3G_CAP_LIGHTING, 0);
+    m3g_gls_enable(g, M3G_CAP_COLOR_MATERIAL, 0);
+    m3g_gls_array(g, M3G_ARRAY_NORMAL, 0);
+    m3g_gls_array(g, M3G_ARRAY_COLOR, 0);
+    memcpy(color, white, sizeof white);
+    color[3] = item->alpha;
+    m3g_gls_color(g, color);
+    m3g_gls_matrix(g, GL_PROJECTION, 0, NULL);
+    m3g_gls_matrix(g, GL_MODELVIEW, 0, NULL);
+    single_texture_unit(g);
+    st = texture_for(g, 0, (m3g_image2d *)img, &slot);
     if (st != M3G_OK)
         return st;
     for (i = 0; i < 4; i++) {
@@ -902,20 +904,15 @@ static m3g_status draw_sprite(m3g_graphics3d *g, const m3g_render_view *view,
         tex[2 * i] /= (float)slot->width;
         tex[2 * i + 1] /= (float)slot->height;
     }
-    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    gl->glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    gl->glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_MODULATE);
-    gl->glMatrixMode(GL_TEXTURE);
-    gl->glLoadIdentity();
-    gl->glMatrixMode(GL_MODELVIEW);
-    gl->glEnable(GL_TEXTURE_2D);
-    gl->glEnableClientState(GL_TEXTURE_COORD_ARRAY);
-    gl->glTexCoordPointer(2, GL_FLOAT, 0, tex);
-    gl->glVertexPointer(4, GL_FLOAT, 0, corners);
-    gl->glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    return gl->glGetError() == GL_OUT_OF_MEMORY ? M3G_NO_MEMORY : M3G_OK;
+    nearest_clamped(g, &slot->params);
+    m3g_gls_tex_env_mode(g, 0, GL_MODULATE);
+    m3g_gls_matrix(g, GL_TEXTURE, 0, NULL);
+    m3g_gls_texture_2d(g, 0, 1);
+    m3g_gls_array(g, M3G_ARRAY_TEXCOORD0, 1);
+    m3g_gls_pointer(g, M3G_ARRAY_TEXCOORD0, 2, tex);
+    m3g_gls_pointer(g, M3G_ARRAY_VERTEX, 4, corners);
+    m3g_gls_draw_arrays(g, GL_TRIANGLE_STRIP, 0, 4);
+    return m3g_gls_check_error(g);
 }
 
 m3g_status m3g_gl_draw_item(m3g_graphics3d *g, const m3g_render_view *view,

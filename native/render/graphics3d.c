@@ -114,11 +114,17 @@ static m3g_status enter(m3g_graphics3d *g)
     if (st != M3G_OK)
         return st;
     /* a caller's context may have been used for anything since the last
-     * call: all the state the engine relies on again */
-    if (g->target_kind == M3G_TARGET_EGL)
+     * call: the state shadow cannot be trusted, and all the state the
+     * engine relies on is set again. A context of the engine's own (its
+     * backend's, or one attach made for a caller's surface) is only ever
+     * current inside these calls: its shadow stays right. */
+    if (g->target_kind == M3G_TARGET_EGL) {
+        if (!g->egl_own_context)
+            m3g_gls_forget(g);
         m3g_gl_begin_frame(g);
-    else
+    } else {
         m3g_gl_set_viewport(g); /* it may have changed since the last call */
+    }
     return st;
 }
 
@@ -143,6 +149,13 @@ static void swap_texture_cache(m3g_graphics3d *g)
 
 static void unbind(m3g_graphics3d *g)
 {
+    /* The next target may be drawn with another context (the engine's own
+     * after a caller's EGL surface, or the other way round), and after a
+     * failed bind the shadow may hold what a call never got to set: the
+     * next bind starts from a shadow that knows nothing (bind forgets it
+     * too; this keeps a released context's shadow from being trusted by
+     * anything in between). */
+    m3g_gls_forget(g);
     if (g->target_kind == M3G_TARGET_EGL) {
         /* release_target deleted the GL textures; destroy cannot (the
          * caller's context goes with the caller's display) */
@@ -320,6 +333,11 @@ static m3g_status bind(m3g_graphics3d *g, int depth_buffer, int hints)
         if (p)
             g->pixels = p;
     }
+    /* A new binding: the context may be a caller's that was drawn with
+     * since (an EGL surface's), another one than last time, or the engine's
+     * own re-created surface; whatever the shadow knew is forgotten and
+     * begin_frame sets everything the engine relies on. */
+    m3g_gls_forget(g);
     st = p || direct ? enter(g) : M3G_NO_MEMORY;
     if (st != M3G_OK) {
         unbind(g);
@@ -327,9 +345,7 @@ static m3g_status bind(m3g_graphics3d *g, int depth_buffer, int hints)
     }
     m3g_gl_begin_frame(g);
     /* the depth buffer starts at "far"; the colour starts as the target */
-    g->gl.glDepthMask(GL_TRUE);
-    g->gl.glClearDepthf(1.0f);
-    g->gl.glClear(GL_DEPTH_BUFFER_BIT);
+    m3g_gl_clear_depth(g);
     if (!direct && !(hints & M3G_OVERWRITE)) {
         target_to_rgba(g, g->pixels);
         st = m3g_gl_draw_pixels(g, g->pixels, 0, 0, g->clip_width, g->clip_height);

@@ -16,6 +16,7 @@
 #include "geometry_internal.h"
 #include "nodes_internal.h"
 #include "backend.h"
+#include "gl_state.h"
 #include <GLES/gl.h>
 
 /* --- GL function table ----------------------------------------------------- */
@@ -130,6 +131,7 @@ typedef struct m3g_texture_slot {
     int width, height;  /* of the GL storage (powers of two >= the image's) */
     int kind;           /* M3G_SLOT_* */
     int key[M3G_BACKGROUND_KEY]; /* M3G_SLOT_BACKGROUND: what was composed */
+    m3g_texture_params params;   /* what the GL texture object's parameters are */
 } m3g_texture_slot;
 
 /* EGL: a caller's EGL surface, drawn into directly (no read-back) */
@@ -139,6 +141,8 @@ struct m3g_graphics3d {
     const m3g_backend_ops *backend;
     void *backend_state;
     m3g_gl gl;
+    /* what the current GL context's state is known to be (gl_state.h) */
+    m3g_gl_state gls;
 
     /* target */
     int target_kind;
@@ -219,6 +223,8 @@ m3g_status m3g_render_gather(m3g_graphics3d *g, m3g_node *root, const m3g_transf
 void m3g_gl_set_viewport(m3g_graphics3d *g);
 /* GL state for a fresh surface: viewport, scissor, depth range, defaults. */
 void m3g_gl_begin_frame(m3g_graphics3d *g);
+/* Clears the depth buffer inside the scissor box to "far". */
+void m3g_gl_clear_depth(m3g_graphics3d *g);
 /* Draws RGBA pixels (rows top down) over the surface rectangle (x, y, w, h)
  * in surface coordinates with y down, unlit, unblended, no depth, inside
  * the scissor box (the viewport); the GL viewport is restored after.
