@@ -8,7 +8,7 @@ file(GLOB M3G_C_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_
 set(_needs_LOADER "test_(loader|writer|render_files|deep_graph|gltf_[a-z]+)")
 set(_needs_PNG "test_(loader|writer|render_files|deep_graph|gltf_[a-z]+)")
 set(_needs_WRITER "test_(writer|deep_graph)")
-set(_needs_RENDER "test_(graphics3d|pixel_targets|render_files|backend_loading|egl_target|deep_graph)")
+set(_needs_RENDER "test_(graphics3d|gl_state|pixel_targets|render_files|backend_loading|egl_target|deep_graph)")
 set(_needs_GLTF "test_gltf_[a-z]+")
 foreach(f LOADER PNG WRITER RENDER GLTF)
   string(TOLOWER ${f} _f)
@@ -34,7 +34,7 @@ foreach(t ${M3G_C_TESTS})
   target_link_libraries(${t} PRIVATE m3g_static GTest::gtest_main)
   # Each test case runs in its own process (ctest), so a crash in one case
   # does not hide the others.
-  if(M3G_SANITIZE AND t MATCHES "^test_(graphics3d|pixel_targets|render_files|backend_loading|deep_graph|egl_target|world_framing)$")
+  if(M3G_SANITIZE AND t MATCHES "^test_(graphics3d|gl_state|pixel_targets|render_files|backend_loading|deep_graph|egl_target|world_framing)$")
     # The tests that render: Mesa's OSMesa and EGL drivers leak per context
     # (and are unloaded before LeakSanitizer reports, so no suppression can
     # name them). Our own blocks are still checked: every test's counting
@@ -46,6 +46,12 @@ foreach(t ${M3G_C_TESTS})
     gtest_discover_tests(${t} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "c")
   endif()
 endforeach()
+
+# test_gl_state reads the emitter's GL call counters (native/render/gl_counters.h,
+# an internal header: the static library has the function, libm3g.so hides it).
+if(TARGET test_gl_state)
+  target_include_directories(test_gl_state PRIVATE ${PROJECT_SOURCE_DIR}/native/render)
+endif()
 
 # test_backend_loading reads the NEEDED entries of the libraries the build
 # made: their paths, and they must be built first.

@@ -40,6 +40,12 @@ struct Egl {
     void(GL_APIENTRY *ClearColor)(GLclampf, GLclampf, GLclampf, GLclampf) = nullptr;
     void(GL_APIENTRY *Clear)(GLbitfield) = nullptr;
     void(GL_APIENTRY *Disable)(GLenum) = nullptr;
+    void(GL_APIENTRY *Enable)(GLenum) = nullptr;
+    void(GL_APIENTRY *BlendFunc)(GLenum, GLenum) = nullptr;
+    void(GL_APIENTRY *Viewport)(GLint, GLint, GLsizei, GLsizei) = nullptr;
+    void(GL_APIENTRY *DepthFunc)(GLenum) = nullptr;
+    void(GL_APIENTRY *MatrixMode)(GLenum) = nullptr;
+    void(GL_APIENTRY *Scalef)(GLfloat, GLfloat, GLfloat) = nullptr;
     void(GL_APIENTRY *ReadPixels)(GLint, GLint, GLsizei, GLsizei, GLenum, GLenum,
                                   GLvoid *) = nullptr;
 
@@ -66,6 +72,9 @@ struct Egl {
                sym(GetCurrentSurface, "eglGetCurrentSurface") &&
                sym(QuerySurface, "eglQuerySurface") && proc(ClearColor, "glClearColor") &&
                proc(Clear, "glClear") && proc(Disable, "glDisable") &&
+               proc(Enable, "glEnable") && proc(BlendFunc, "glBlendFunc") &&
+               proc(Viewport, "glViewport") && proc(DepthFunc, "glDepthFunc") &&
+               proc(MatrixMode, "glMatrixMode") && proc(Scalef, "glScalef") &&
                proc(ReadPixels, "glReadPixels");
     }
     /* Mesa's surfaceless platform when the library has it, else the default
@@ -306,6 +315,50 @@ TEST_F(EglTargetTest, TexturesAreUploadedIntoEachBindingsContext) {
         draw(target(own), 0xFF000000u, 0xFFFFFFFFu, [](const char *) {}, tex);
         expect_quad(0xFF000000u, 0xFF30A050u, own ? " (VM's context)" : " (engine's context)");
     }
+}
+
+/* The VM draws with its own context between two of the engine's calls in
+ * one binding, and leaves its state changed: blending that keeps the
+ * destination, a 1 x 1 viewport, a depth test that always fails, a scaled
+ * modelview matrix. The engine's state shadow cannot know: each call sets
+ * again what it needs, and the second quad is drawn as if alone. */
+TEST_F(EglTargetTest, StateTheCallerSetsBetweenCallsIsSetAgain) {
+    const uint8_t rgb[12] = {0x30, 0xA0, 0x50, 0x30, 0xA0, 0x50,
+                             0x30, 0xA0, 0x50, 0x30, 0xA0, 0x50};
+    Ref<m3g_image2d> img;
+    ASSERT_EQ(m3g_image2d_create_from_pixels(M3G_RGB, 2, 2, rgb, 12, img.out()), M3G_OK);
+    Ref<m3g_texture2d> tex;
+    ASSERT_EQ(m3g_texture2d_create(img, tex.out()), M3G_OK);
+    Ref<m3g_mesh> red = quad_mesh(0xFFFF0000u), textured = quad_mesh(0xFFFFFFFFu, tex);
+    Ref<m3g_background> bg = background(0xFF000000u);
+    Ref<m3g_camera> cam;
+    ASSERT_EQ(m3g_camera_create(cam.out()), M3G_OK);
+    ASSERT_EQ(m3g_camera_set_parallel(cam, 2.0f, 1.0f, 1.0f, 10.0f), M3G_OK);
+    m3g_transform at;
+    m3g_transform_set_identity(&at);
+    m3g_transform_post_translate(&at, 0, 0, 5);
+    ASSERT_EQ(m3g_graphics3d_set_camera(g, cam, &at), M3G_OK);
+    m3g_egl_target t = target(true);
+    ASSERT_TRUE(egl.MakeCurrent(dpy, surface, surface, ctx));
+    ASSERT_EQ(m3g_graphics3d_bind_egl_surface(g, &t, 1, 0), M3G_OK);
+    ASSERT_EQ(m3g_graphics3d_clear(g, bg), M3G_OK);
+    /* the red quad, then the same quad textured over it (the depth test is
+     * LEQUAL: equal depth passes) */
+    ASSERT_EQ(m3g_graphics3d_render_node(g, m3g_as_node((m3g_object *)red.get()), nullptr),
+              M3G_OK);
+    egl.Enable(GL_BLEND);
+    egl.BlendFunc(GL_ZERO, GL_ONE);
+    egl.Viewport(0, 0, 1, 1);
+    egl.DepthFunc(GL_NEVER);
+    egl.MatrixMode(GL_MODELVIEW);
+    egl.Scalef(0.25f, 0.25f, 1.0f);
+    ASSERT_EQ(m3g_graphics3d_render_node(g, m3g_as_node((m3g_object *)textured.get()), nullptr),
+              M3G_OK);
+    ASSERT_EQ(m3g_graphics3d_release_target(g), M3G_OK);
+    m3g_graphics3d_set_camera(g, nullptr, nullptr);
+    ASSERT_TRUE(egl.MakeCurrent(dpy, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT));
+    /* MODULATE by the white default colour keeps the texture's colour */
+    expect_quad(0xFF000000u, 0xFF30A050u);
 }
 
 TEST_F(EglTargetTest, DestroyWhileBoundReleasesEverything) {
