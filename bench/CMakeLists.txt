@@ -36,6 +36,8 @@ target_link_libraries(bench_deep PRIVATE m3g_static)
 # same real files, and the per-draw overhead on N unlit quads.
 add_executable(bench_render bench_render.c)
 target_link_libraries(bench_render PRIVATE m3g_static)
+# the emitter's GL call counters (gl_counters.h, internal: in libm3g.a only)
+target_include_directories(bench_render PRIVATE ${PROJECT_SOURCE_DIR}/native/render)
 target_compile_definitions(bench_render PRIVATE
   M3G_BENCH_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data/m3g")
 

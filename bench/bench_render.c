@@ -10,6 +10,8 @@
 
 #include <m3g/m3g.h>
 
+#include "gl_counters.h" /* native/render: the GL calls a frame makes */
+
 #ifndef M3G_BENCH_DATA_DIR
 #error "M3G_BENCH_DATA_DIR names tests/data/m3g"
 #endif
@@ -258,6 +260,21 @@ static cell_result time_cell(const bench_options *o, cell_fn fn, frame_ctx *c)
     return r;
 }
 
+/* --- GL calls ---------------------------------------------------------------------------- */
+
+/* The GL draw and state calls of one call of fn. */
+static m3g_status count_gl(cell_fn fn, frame_ctx *c, m3g_gl_counters *out)
+{
+    m3g_gl_counters before, after;
+    m3g_status st;
+    m3g_graphics3d_get_gl_counters(c->g, &before);
+    st = fn(c);
+    m3g_graphics3d_get_gl_counters(c->g, &after);
+    out->draw_calls = after.draw_calls - before.draw_calls;
+    out->state_calls = after.state_calls - before.state_calls;
+    return st;
+}
+
 /* --- frame check -------------------------------------------------------------------- */
 
 /* Pixels that differ from the top-left one (a rough "something was drawn"). */
@@ -324,18 +341,20 @@ static void bench_files(const bench_options *o, m3g_graphics3d *g, const char *b
     printf("\n[%s] render_world on tests/data/m3g, frame = animate(t += %d ms) + bind_pixels"
            "(OVERWRITE) + render_world + release_target\n",
            backend, TIME_STEP_MS);
-    printf("%-15s %7s %6s %6s | %8s %8s %6s %6s | %-24s | %-42s | %s\n", "", "", "", "", "",
-           "", "", "", "in the frame, ms:", "alone, ms:", "");
-    printf("%-15s %7s %6s %6s | %8s %8s %6s %6s | %7s %8s %7s | %7s %8s %8s %8s %7s | %s\n",
+    printf("%-15s %7s %6s %6s | %8s %8s %6s %6s | %-24s | %-42s | %-11s | %s\n", "", "", "", "",
+           "", "", "", "", "in the frame, ms:", "alone, ms:", "GL calls:", "");
+    printf("%-15s %7s %6s %6s | %8s %8s %6s %6s | %7s %8s %7s | %7s %8s %8s %8s %7s |"
+           " %4s %6s | %s\n",
            "file", "size", "draws", "tris", "ms/frame", "best", "fps", "Mtri/s", "bind",
-           "render", "release", "animate", "vertices", "vtx/mesh", "bind+rel", "clear",
-           "check frame");
+           "render", "release", "animate", "vertices", "vtx/mesh", "bind+rel", "clear", "draw",
+           "state", "check frame");
     for (f = 0; f < FILE_COUNT; f++) {
         if (!worlds[f])
             continue;
         for (s = 0; s < SIZE_COUNT; s++) {
             frame_ctx c;
             cell_result fr, an, vx, vm, br, bcr;
+            m3g_gl_counters calls;
             char draws[16];
             char size_s[16], note[96];
             double frame_ms;
@@ -357,6 +376,10 @@ static void bench_files(const bench_options *o, m3g_graphics3d *g, const char *b
                 free(c.pixels);
                 continue;
             }
+            if (!check(count_gl(do_frame, &c, &calls), "frame")) {
+                free(c.pixels);
+                continue;
+            }
             an = time_cell(o, do_animate, &c);
             vx = time_cell(o, do_vertices, &c);
             vm = time_cell(o, do_vertices_per_mesh, &c);
@@ -371,14 +394,15 @@ static void bench_files(const bench_options *o, m3g_graphics3d *g, const char *b
             snprintf(draws, sizeof draws, "%d/%d", drawn[f].count + drawn[f].sprites,
                      drawn[f].meshes);
             printf("%-15s %7s %6s %6lld | %8.2f %8.2f %6.0f %6.2f | %7.3f %8.3f %7.3f |"
-                   " %7.3f %8.3f %8.3f %8.3f %7.3f | %s\n",
+                   " %7.3f %8.3f %8.3f %8.3f %7.3f | %4u %6u | %s\n",
                    files[f], size_s, draws, (long long)drawn[f].triangles, frame_ms,
                    fr.best_ns / 1e6, 1e3 / frame_ms,
                    (double)drawn[f].triangles / (fr.median_ns * 1e-9) / 1e6,
                    fr.seg_ns[SEG_BIND] / 1e6, fr.seg_ns[SEG_RENDER] / 1e6,
                    fr.seg_ns[SEG_RELEASE] / 1e6, an.median_ns / 1e6, vx.median_ns / 1e6,
                    vm.median_ns / 1e6, br.median_ns / 1e6,
-                   (bcr.median_ns - br.median_ns) / 1e6, note);
+                   (bcr.median_ns - br.median_ns) / 1e6, (unsigned)calls.draw_calls,
+                   (unsigned)calls.state_calls, note);
         }
     }
 }
@@ -461,6 +485,7 @@ static void bench_quads(const bench_options *o, m3g_graphics3d *g, const char *b
                         m3g_world **worlds)
 {
     cell_result r[QUAD_CASES];
+    m3g_gl_counters calls[QUAD_CASES];
     uint32_t *pixels = calloc(256 * 256, sizeof *pixels);
     int q;
     if (!pixels) {
@@ -470,8 +495,9 @@ static void bench_quads(const bench_options *o, m3g_graphics3d *g, const char *b
     printf("\n[%s] N unlit quads (one submesh each, ~%dx%d px, shared VertexBuffer and "
            "Appearance), 256x256, frame = bind + render_world + release\n",
            backend, QUAD_PX, QUAD_PX);
-    printf("%-6s %9s %11s %11s %12s %14s %14s\n", "N", "ms/frame", "render us", "release us",
-           "us/frame/N", "ns/submesh", "render ns/sub");
+    printf("%-6s %9s %11s %11s %12s %14s %14s %6s %7s %8s\n", "N", "ms/frame", "render us",
+           "release us", "us/frame/N", "ns/submesh", "render ns/sub", "draws", "state",
+           "state/N");
     for (q = 0; q < QUAD_CASES; q++) {
         frame_ctx c;
         drawn_list d;
@@ -483,7 +509,8 @@ static void bench_quads(const bench_options *o, m3g_graphics3d *g, const char *b
         c.pixels = pixels;
         c.drawn = &d;
         r[q] = time_cell(o, do_frame, &c);
-        if (!check(r[q].status, "quads frame"))
+        if (!check(r[q].status, "quads frame") ||
+            !check(count_gl(do_frame, &c, &calls[q]), "quads frame"))
             break;
         if (quad_counts[q] > 0 && drawn_pixels(pixels, 256 * 256) == 0) {
             printf("  ERROR: the quads frame is blank\n");
@@ -495,11 +522,14 @@ static void bench_quads(const bench_options *o, m3g_graphics3d *g, const char *b
             /* slopes against the empty World: fixed costs (bind, clear,
              * read-back) cancel out */
             int dn = quad_counts[q] - quad_counts[0];
-            printf(" %12.2f %14.0f %14.0f\n", r[q].median_ns / 1e3 / quad_counts[q],
+            printf(" %12.2f %14.0f %14.0f %6u %7u %8.2f\n", r[q].median_ns / 1e3 / quad_counts[q],
                    (r[q].median_ns - r[0].median_ns) / dn,
-                   (r[q].seg_ns[SEG_RENDER] - r[0].seg_ns[SEG_RENDER]) / dn);
+                   (r[q].seg_ns[SEG_RENDER] - r[0].seg_ns[SEG_RENDER]) / dn,
+                   (unsigned)calls[q].draw_calls, (unsigned)calls[q].state_calls,
+                   (double)(calls[q].state_calls - calls[0].state_calls) / dn);
         } else {
-            printf(" %12s %14s %14s\n", "-", "-", "-");
+            printf(" %12s %14s %14s %6u %7u %8s\n", "-", "-", "-", (unsigned)calls[q].draw_calls,
+                   (unsigned)calls[q].state_calls, "-");
         }
     }
     free(pixels);
@@ -656,10 +686,13 @@ int main(int argc, char **argv)
            "              distinct mesh, what the renderer does (the core's CPU share of render)\n"
            "bind+rel      bind_pixels + release_target with nothing drawn (pixel transfer, w*h)\n"
            "clear         (bind + clear + release) - bind+rel, with the World's Background\n"
+           "GL calls      draw = glDrawArrays/glDrawElements, state = GL calls that set state"
+           " (the emitter's counters), in one frame\n"
            "check frame   the frame at t=%d ms: pixels unlike the corner one, and pixels"
            " unlike the first backend's\n"
            "quads         ns/submesh = (frame(N) - frame(0)) / N; render ns/sub = the same for"
-           " the render_world call\n",
+           " the render_world call;\n"
+           "              state/N = (state(N) - state(0)) / N, the GL state calls per submesh\n",
            CHECK_TIME_MS);
     if (!started)
         printf("no backend started: nothing measured\n");

@@ -45,10 +45,13 @@ void m3g_gls_forget(m3g_graphics3d *g)
 
 m3g_status m3g_gls_check_error(m3g_graphics3d *g)
 {
-    if (g->gl.glGetError() != GL_OUT_OF_MEMORY)
+    GLenum e = g->gl.glGetError();
+    if (e == GL_NO_ERROR)
         return M3G_OK;
-    m3g_gls_forget(g); /* GL: "the state of the GL is undefined" */
-    return M3G_NO_MEMORY;
+    /* A call that failed changed nothing, so the shadow may hold a value
+     * GL never took; after GL_OUT_OF_MEMORY all GL state is undefined. */
+    m3g_gls_forget(g);
+    return e == GL_OUT_OF_MEMORY ? M3G_NO_MEMORY : M3G_OK;
 }
 
 void m3g_graphics3d_get_gl_counters(const m3g_graphics3d *g, m3g_gl_counters *out)

@@ -16,7 +16,8 @@
  * with the colour array enabled leaves the current colour undefined; with
  * COLOR_MATERIAL enabled, glColor and every vertex colour drawn rewrite
  * the material's ambient and diffuse; deleting a bound texture unbinds it;
- * GL_OUT_OF_MEMORY leaves all state undefined (m3g_gls_check_error).
+ * a call GL refuses changes nothing, and GL_OUT_OF_MEMORY leaves all state
+ * undefined (m3g_gls_check_error forgets the shadow on any GL error).
  */
 #ifndef M3G_GL_STATE_H
 #define M3G_GL_STATE_H
@@ -188,8 +189,8 @@ typedef struct m3g_texture_params {
 /* The shadow knows nothing: every next write reaches GL. The texture
  * objects' parameters of g's texture slots are forgotten too. */
 void m3g_gls_forget(m3g_graphics3d *g);
-/* glGetError; on GL_OUT_OF_MEMORY (GL state undefined) the shadow is
- * forgotten and M3G_NO_MEMORY returned, else M3G_OK. */
+/* glGetError: on any error the shadow is forgotten; M3G_NO_MEMORY for
+ * GL_OUT_OF_MEMORY, else M3G_OK. */
 m3g_status m3g_gls_check_error(m3g_graphics3d *g);
 
 void m3g_gls_enable(m3g_graphics3d *g, int cap, int on);
