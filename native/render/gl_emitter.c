@@ -111,7 +111,10 @@ static void single_texture_unit(m3g_graphics3d *g)
 /* Loads an orthographic projection mapping surface pixels (y down) to clip
  * space over a viewport of the whole surface (the scissor box, the M3G
  * viewport, still limits what is drawn), identity modelview, and neutral
- * state for a 2D copy. m3g_gl_set_viewport undoes the viewport. */
+ * state for a 2D copy. m3g_gl_set_viewport undoes the viewport. Like every
+ * other state here it goes through the shadow, so the draws after a 2D
+ * copy (a Background image, a target's pixels) know what it left: nothing
+ * is forgotten for it. */
 static void begin_2d(m3g_graphics3d *g)
 {
     static const GLfloat white[4] = {1, 1, 1, 1};
@@ -198,7 +201,7 @@ m3g_status m3g_gl_draw_pixels(m3g_graphics3d *g, const uint8_t *rgba, int x, int
     upload_pixels(g, NULL, rgba, w, h);
     draw_pixels_quad(g, x, y, w, h);
     gl->glDeleteTextures(1, &name);
-    m3g_gls_texture_deleted(g, name);
+    m3g_gls_texture_deleted(g, name); /* GL unbound it: the name may come back */
     m3g_gl_set_viewport(g);
     return M3G_OK;
 }
@@ -451,6 +454,8 @@ void m3g_gl_release_textures(m3g_graphics3d *g, int which)
             m3g_object_get_ref_count((m3g_object *)s->image) == 1) {
             if (which != M3G_TEXTURES_FORGET) {
                 g->gl.glDeleteTextures(1, &s->name);
+                /* GL unbound it; a later glGenTextures may give the name to
+                 * another image, which the shadow must not take as bound */
                 m3g_gls_texture_deleted(g, s->name);
             }
             m3g_object_unref((m3g_object *)s->image);

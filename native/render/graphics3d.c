@@ -149,12 +149,10 @@ static void swap_texture_cache(m3g_graphics3d *g)
 
 static void unbind(m3g_graphics3d *g)
 {
-    /* The next target may be drawn with another context (the engine's own
-     * after a caller's EGL surface, or the other way round), and after a
-     * failed bind the shadow may hold what a call never got to set: the
-     * next bind starts from a shadow that knows nothing (bind forgets it
-     * too; this keeps a released context's shadow from being trusted by
-     * anything in between). */
+    /* Released (or a bind failed): the next binding may draw with another
+     * context (the engine's own after a caller's EGL surface, a caller's
+     * after the engine's), so nothing the shadow knows outlives the
+     * binding it was learnt in. */
     m3g_gls_forget(g);
     if (g->target_kind == M3G_TARGET_EGL) {
         /* release_target deleted the GL textures; destroy cannot (the
