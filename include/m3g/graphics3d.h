@@ -266,7 +266,10 @@ typedef struct m3g_egl_target {
  * A surface without a depth buffer: depth_buffer is still reported as
  * given, but GL's depth test then always passes (drawn in order).
  * The caller's own context: the engine sets the GL state it uses at each
- * call and leaves it changed; it uses client-side vertex arrays, so no
+ * call and leaves it changed; the caller may change any of it between the
+ * engine's calls (each call trusts nothing it set before: within one call
+ * the engine sets a state only when it changes); it uses client-side
+ * vertex arrays, so no
  * buffer object may be bound to GL_ARRAY_BUFFER / GL_ELEMENT_ARRAY_BUFFER
  * (the engine unbinds them), and the textures it uploads live in that
  * context until release_target deletes them.
