@@ -47,12 +47,19 @@ void m3g_deform_colors(const void *raw, int comps, int vertex_count, float *out)
 #define P_AT(c, r) (4 * (c) + (r))
 #define N_AT(c, r) (16 + 4 * (c) + (r))
 
-/* Unrolls the short constant loops of the kernel completely, so the blend
- * stays in vector registers (GCC and Clang; others ignore it). */
-#if defined(__GNUC__)
-#define UNROLL_ALL _Pragma("GCC unroll 8")
-#else
-#define UNROLL_ALL
+/* The kernel is written with GCC/Clang generic vectors (both compilers the
+ * project builds with have them; others get no skinning kernel below), which
+ * each target lowers to what it has: SSE on x86-64 (AVX in the AVX2 clone),
+ * NEON on aarch64, scalar code on ARMv5TE. Loads and stores go through
+ * memcpy: the matrix scratch and the outputs come from the allocator hooks,
+ * which promise no more than float alignment. */
+typedef float m3g_v4 __attribute__((vector_size(16)));
+typedef float m3g_v8 __attribute__((vector_size(32)));
+
+/* Clang contracts a * b + c into an FMA within an expression by default;
+ * that would change the bits (GCC does not in the ISO C mode we build in). */
+#if defined(__clang__)
+#pragma STDC FP_CONTRACT OFF
 #endif
 
 void m3g_deform_bone_matrices(const float mb[16], float scale, const float bias[3], float *out)
@@ -102,68 +109,128 @@ void m3g_deform_fixed_matrices(float scale, const float bias[3], float *zero, fl
     }
 }
 
-/* The skinning loop for one layout: has_p / has_n say whether positions /
- * normals are computed, ps / ns their component sizes. Called with
- * constants, so each layout gets its own loop. Per vertex the four slots'
- * matrices are blended (unused slots point at the zero matrix with weight
- * 0, so there is no branch on the influence count), then the blend is
- * applied once, 4 lanes wide. Every loop has a constant trip count of 8 or
- * 4 lanes, which the compiler turns into vector operations; stores are 4
- * lanes wide, the 4th overwritten by the next vertex (the last vertex is
- * stored as 3). */
-#if defined(__GNUC__)
-__attribute__((always_inline))
-#endif
-static inline void skin_layout(const m3g_skin_job *job, int has_p, int ps, int has_n, int ns)
+/* The halves of an 8-lane row: two 4-lane columns. */
+#define LO4(v8) __builtin_shufflevector((v8), (v8), 0, 1, 2, 3)
+#define HI4(v8) __builtin_shufflevector((v8), (v8), 4, 5, 6, 7)
+
+/* Lanes [at, at + 8) of the weighted sum w0 m0 + w1 m1 + w2 m2 + w3 m3,
+ * summed left to right. A macro, not a function: an 8-lane vector passed by
+ * value would change the ABI of the non-AVX build (GCC warns about it). */
+#define BLEND8(at)                                                                       \
+    __extension__({                                                                      \
+        m3g_v8 a_, b_, c_, d_;                                                           \
+        memcpy(&a_, m0 + (at), sizeof a_);                                               \
+        memcpy(&b_, m1 + (at), sizeof b_);                                               \
+        memcpy(&c_, m2 + (at), sizeof c_);                                               \
+        memcpy(&d_, m3 + (at), sizeof d_);                                               \
+        w0 * a_ + w1 * b_ + w2 * c_ + w3 * d_;                                           \
+    })
+
+/* Stores the 3 lanes of a vertex, and a 4th (overwritten by the next vertex)
+ * unless it is the last one: one 4-lane store instead of three. */
+static inline void store3(float *out, m3g_v4 o, int last)
 {
+    if (last)
+        memcpy(out, &o, 3 * sizeof(float));
+    else
+        memcpy(out, &o, sizeof o);
+}
+
+/* Each layout gets its own loop (the sizes and has_* are constants in it),
+ * except when optimising for size: without vector registers (ARMv5TE) every
+ * vector operation is a row of scalar ones, and eight inlined copies of the
+ * vertex would multiply the code. */
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+#define ALWAYS_INLINE __attribute__((always_inline)) inline
+#else
+#define ALWAYS_INLINE inline
+#endif
+
+/* The raw x, y, z of vertex v as floats in lanes 0-2 (lane 3: the next
+ * vertex's x, or 0 for the last vertex, whose array ends at its z). The four
+ * 8- or 16-bit values are widened by repeating each across its 32-bit lane
+ * (the same whatever the byte order) and shifting it down arithmetically:
+ * GCC 12 lowers a direct 4 x 16 -> 4 x 32 conversion piecewise. */
+typedef int8_t m3g_b4 __attribute__((vector_size(4)));
+typedef int8_t m3g_b16 __attribute__((vector_size(16)));
+typedef int16_t m3g_s4 __attribute__((vector_size(8)));
+typedef int16_t m3g_s8 __attribute__((vector_size(16)));
+typedef int32_t m3g_i4 __attribute__((vector_size(16)));
+static ALWAYS_INLINE m3g_v4 raw_xyz(const void *raw, int size, size_t i, int last)
+{
+    if (!last && size == 2) {
+        m3g_s4 s;
+        m3g_s8 wide;
+        memcpy(&s, (const int16_t *)raw + i, sizeof s);
+        wide = __builtin_shufflevector(s, s, 0, 0, 1, 1, 2, 2, 3, 3);
+        return __builtin_convertvector((m3g_i4)wide >> 16, m3g_v4);
+    }
+    if (!last) {
+        m3g_b4 b;
+        m3g_b16 wide;
+        memcpy(&b, (const int8_t *)raw + i, sizeof b);
+        wide = __builtin_shufflevector(b, b, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+        return __builtin_convertvector((m3g_i4)wide >> 24, m3g_v4);
+    }
+    return (m3g_v4){raw_at(raw, size, i), raw_at(raw, size, i + 1), raw_at(raw, size, i + 2),
+                    0.0f};
+}
+
+/* Lane k of a in every lane. */
+#define SPLAT(a, k) __builtin_shufflevector((a), (a), k, k, k, k)
+
+/* Skins vertex v (< weighted_count) of one layout: has_p / has_n say whether
+ * positions / normals are computed, ps / ns their component sizes; `last`:
+ * v is the mesh's last vertex. The four slots' matrices are blended (unused
+ * slots point at the zero matrix with weight 0, so there is no branch on the
+ * influence count), 8 lanes at a time, then the blend is applied once, 4
+ * lanes wide:
+ *   position = c0 x + c1 y + c2 z + t,  normal = c0 x + c1 y + c2 z,
+ * left to right, each lane as the scalar expression would be (no FMA). */
+static ALWAYS_INLINE void skin_vertex(const m3g_skin_job *job, int v, int has_p, int ps,
+                                      int has_n, int ns, int last)
+{
+    const uint32_t *off = job->offsets + 4 * (size_t)v;
+    const float *w = job->weights + 4 * (size_t)v;
+    const float *m0 = job->matrices + off[0], *m1 = job->matrices + off[1],
+                *m2 = job->matrices + off[2], *m3 = job->matrices + off[3];
+    const float w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3];
+    const size_t i = (size_t)v * 3;
+    if (has_p) {
+        const m3g_v8 c01 = BLEND8(P_AT(0, 0)), c2t = BLEND8(P_AT(2, 0));
+        const m3g_v4 r = raw_xyz(job->raw_positions, ps, i, last);
+        store3(job->out_positions + i,
+               LO4(c01) * SPLAT(r, 0) + HI4(c01) * SPLAT(r, 1) + LO4(c2t) * SPLAT(r, 2) + HI4(c2t),
+               last);
+    }
+    if (has_n) {
+        /* Lanes 28-31 are 0: blended 8 wide all the same, one register op. */
+        const m3g_v8 c01 = BLEND8(N_AT(0, 0)), c2 = BLEND8(N_AT(2, 0));
+        const m3g_v4 r = raw_xyz(job->raw_normals, ns, i, last);
+        store3(job->out_normals + i,
+               LO4(c01) * SPLAT(r, 0) + HI4(c01) * SPLAT(r, 1) + LO4(c2) * SPLAT(r, 2), last);
+    }
+}
+
+/* The skinning loop for one layout (see skin_vertex). Called with constants,
+ * so each layout gets its own loop; the last vertex is skinned outside it, so
+ * the loop's stores are all 4 lanes wide. */
+static ALWAYS_INLINE void skin_layout(const m3g_skin_job *job_in, int has_p, int ps,
+                                      int has_n, int ns)
+{
+    /* A local copy: the stores through the outputs cannot change it, so its
+     * fields stay in registers. */
+    const m3g_skin_job local = *job_in, *job = &local;
     const int n = job->vertex_count;
     const int weighted = job->weighted_count < n ? job->weighted_count : n;
-    const int lo = has_p ? 0 : 16, hi = has_n ? M3G_SKIN_MATRIX_FLOATS : 16;
-    const float *mats = job->matrices;
+    const int body = weighted < n ? weighted : n - 1;
     const void *rp = job->raw_positions, *rn = job->raw_normals;
     float *op = job->out_positions, *on = job->out_normals;
-    int v, e, r;
-    for (v = 0; v < weighted; v++) {
-        const uint32_t *sl = job->slots + 4 * (size_t)v;
-        const float *w = job->weights + 4 * (size_t)v;
-        const float *m0 = mats + M3G_SKIN_MATRIX_FLOATS * (size_t)sl[0];
-        const float *m1 = mats + M3G_SKIN_MATRIX_FLOATS * (size_t)sl[1];
-        const float *m2 = mats + M3G_SKIN_MATRIX_FLOATS * (size_t)sl[2];
-        const float *m3 = mats + M3G_SKIN_MATRIX_FLOATS * (size_t)sl[3];
-        const float w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3];
-        const size_t i = (size_t)v * 3;
-        const int last = v == n - 1;
-        float acc[M3G_SKIN_MATRIX_FLOATS], o[4];
-        UNROLL_ALL
-        for (e = lo; e < hi; e += 8)
-            for (r = e; r < e + 8; r++)
-                acc[r] = w0 * m0[r] + w1 * m1[r] + w2 * m2[r] + w3 * m3[r];
-        if (has_p) {
-            const float x = raw_at(rp, ps, i), y = raw_at(rp, ps, i + 1),
-                        z = raw_at(rp, ps, i + 2);
-            for (r = 0; r < 4; r++)
-                o[r] = acc[P_AT(0, r)] * x + acc[P_AT(1, r)] * y + acc[P_AT(2, r)] * z +
-                       acc[P_AT(3, r)];
-            if (!last)
-                for (r = 0; r < 4; r++)
-                    op[i + r] = o[r];
-            else
-                for (r = 0; r < 3; r++)
-                    op[i + r] = o[r];
-        }
-        if (has_n) {
-            const float x = raw_at(rn, ns, i), y = raw_at(rn, ns, i + 1),
-                        z = raw_at(rn, ns, i + 2);
-            for (r = 0; r < 4; r++)
-                o[r] = acc[N_AT(0, r)] * x + acc[N_AT(1, r)] * y + acc[N_AT(2, r)] * z;
-            if (!last)
-                for (r = 0; r < 4; r++)
-                    on[i + r] = o[r];
-            else
-                for (r = 0; r < 3; r++)
-                    on[i + r] = o[r];
-        }
-    }
+    int v, r;
+    for (v = 0; v < body; v++)
+        skin_vertex(job, v, has_p, ps, has_n, ns, 0);
+    if (v < weighted)
+        skin_vertex(job, v++, has_p, ps, has_n, ns, 1);
     /* The vertices past the influence data are not skinned. */
     for (; v < n; v++) {
         const size_t i = (size_t)v * 3;

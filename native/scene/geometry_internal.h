@@ -222,9 +222,10 @@ struct m3g_skinned_mesh {
     uint16_t *influence_bone;
     uint32_t *influence_weight; /* summed addTransform weights, saturating */
     /* Derived from the above when weights_dirty, for m3g_deform_skin: the
-     * matrix slot of each influence slot and the normalised weights
+     * matrix slot of each influence slot, as its offset in bone_matrices
+     * (M3G_SKIN_MATRIX_FLOATS * slot), and the normalised weights
      * W / sum W (unused: the zero slot, 0; none: the identity slot, 1). */
-    uint32_t *influence_slot; /* up to bone_count + 1 = 65536 */
+    uint32_t *influence_offset; /* up to 32 * (bone_count + 1) = 2^21 */
     float *influence_norm;
     int weights_dirty;
     /* scratch: M3G_SKIN_MATRIX_FLOATS floats per bone, then the zero and the
@@ -334,9 +335,10 @@ void m3g_deform_bone_matrices(const float mb[16], float scale, const float bias[
 void m3g_deform_fixed_matrices(float scale, const float bias[3], float *zero, float *identity);
 
 /*
- * Skinning: for each vertex v < weighted_count, with matrix slots
- * slots[4v+j] and weights weights[4v+j] (unused slots: the zero matrix,
- * weight 0; no influence: the identity slot, weight 1):
+ * Skinning: for each vertex v < weighted_count, with the matrices at
+ * matrices + offsets[4v+j] (M3G_SKIN_MATRIX_FLOATS * the slot) and weights
+ * weights[4v+j] (unused slots: the zero matrix, weight 0; no influence: the
+ * identity slot, weight 1), the used slots first:
  *   position = (sum_j w_j P_j) raw, normal = (sum_j w_j N_j) raw;
  * for the vertices past weighted_count: position = scale * raw + bias,
  * normal = raw normal.
@@ -348,7 +350,7 @@ typedef struct m3g_skin_job {
     const void *raw_positions; int position_size; /* 3 components */
     float scale; const float *bias;
     const void *raw_normals; int normal_size;     /* 3 components */
-    const uint32_t *slots;
+    const uint32_t *offsets;
     const float *weights;
     int weighted_count;                           /* vertices with influence data */
     const float *matrices;                        /* M3G_SKIN_MATRIX_FLOATS per slot */

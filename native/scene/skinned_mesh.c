@@ -21,11 +21,11 @@ static void free_vertex_data(m3g_skinned_mesh *sm)
     m3g_free_array(sm->influence_bone, cap * SLOTS, sizeof *sm->influence_bone);
     m3g_free_array(sm->influence_weight, cap * SLOTS, sizeof *sm->influence_weight);
     m3g_free_array(sm->influence_norm, cap * SLOTS, sizeof *sm->influence_norm);
-    m3g_free_array(sm->influence_slot, cap * SLOTS, sizeof *sm->influence_slot);
+    m3g_free_array(sm->influence_offset, cap * SLOTS, sizeof *sm->influence_offset);
     sm->influence_bone = NULL;
     sm->influence_weight = NULL;
     sm->influence_norm = NULL;
-    sm->influence_slot = NULL;
+    sm->influence_offset = NULL;
     sm->weighted_capacity = sm->weighted_count = 0;
 }
 
@@ -71,7 +71,7 @@ static m3g_status grow_vertex_data(m3g_skinned_mesh *sm, int cap)
         memcpy(bones, sm->influence_bone, keep * SLOTS * sizeof *bones);
         memcpy(weights, sm->influence_weight, keep * SLOTS * sizeof *weights);
         memcpy(norm, sm->influence_norm, keep * SLOTS * sizeof *norm);
-        memcpy(slots, sm->influence_slot, keep * SLOTS * sizeof *slots);
+        memcpy(slots, sm->influence_offset, keep * SLOTS * sizeof *slots);
     }
     {
         int count = sm->weighted_count;
@@ -81,7 +81,7 @@ static m3g_status grow_vertex_data(m3g_skinned_mesh *sm, int cap)
     sm->influence_bone = bones;
     sm->influence_weight = weights;
     sm->influence_norm = norm;
-    sm->influence_slot = slots;
+    sm->influence_offset = slots;
     sm->weighted_capacity = cap;
     return M3G_OK;
 }
@@ -111,7 +111,7 @@ static m3g_status skinned_mesh_duplicate(m3g_object *src_obj, m3g_object *dst_ob
     dst->influence_bone = NULL;
     dst->influence_weight = NULL;
     dst->influence_norm = NULL;
-    dst->influence_slot = NULL;
+    dst->influence_offset = NULL;
     dst->weighted_count = dst->weighted_capacity = 0;
     dst->bone_matrices = NULL;
     dst->bone_matrices_cap = 0;
@@ -472,18 +472,18 @@ static void normalize_weights(m3g_skinned_mesh *sm)
         const uint32_t *wt = sm->influence_weight + (size_t)v * SLOTS;
         const uint16_t *b = sm->influence_bone + (size_t)v * SLOTS;
         float *nw = sm->influence_norm + (size_t)v * SLOTS;
-        uint32_t *sl = sm->influence_slot + (size_t)v * SLOTS;
+        uint32_t *sl = sm->influence_offset + (size_t)v * SLOTS;
         double sum = 0.0;
         int k = 0;
         for (j = 0; j < SLOTS && wt[j] > 0; j++, k++)
             sum += wt[j];
         for (j = 0; j < SLOTS; j++) {
             nw[j] = j < k ? (float)(wt[j] / sum) : 0.0f;
-            sl[j] = j < k ? b[j] : zero;
+            sl[j] = M3G_SKIN_MATRIX_FLOATS * (j < k ? b[j] : zero);
         }
         if (k == 0) {
             nw[0] = 1.0f;
-            sl[0] = identity;
+            sl[0] = M3G_SKIN_MATRIX_FLOATS * identity;
         }
     }
     sm->weights_dirty = 0;
@@ -552,7 +552,7 @@ static m3g_status skin(m3g_skinned_mesh *sm, int positions, int normals, float *
     job.bias = bias;
     job.raw_normals = na ? na->data : NULL;
     job.normal_size = na ? na->component_size : 1;
-    job.slots = sm->influence_slot;
+    job.offsets = sm->influence_offset;
     job.weights = sm->influence_norm;
     job.weighted_count = sm->weighted_count;
     job.matrices = sm->bone_matrices;
