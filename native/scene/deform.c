@@ -39,13 +39,13 @@ void m3g_deform_colors(const void *raw, int comps, int vertex_count, float *out)
 
 /* --- skinning ---------------------------------------------------------------- */
 
-/* Layout of one matrix slot (M3G_SKIN_MATRIX_FLOATS floats): 4-lane
- * columns (lane 3 is 0) paired into 8-lane rows, so that the blend and the
- * transform are 8- or 4-wide vector operations:
- *   [0..7]   P columns 0 | 1        [8..15]  P column 2 | the translation
- *   [16..23] N columns 0 | 1        [24..31] N column 2 | 0 */
-#define P_AT(c, r) (4 * (c) + (r))
-#define N_AT(c, r) (16 + 4 * (c) + (r))
+/* Layout of one matrix slot (M3G_SKIN_MATRIX_FLOATS floats): four 8-lane
+ * rows, row c holding column c of P and column c of N, 4 lanes each (lane 3
+ * is 0), so that one 8-lane operation blends or applies a column of both:
+ *   [0..7]   P column 0 | N column 0      [8..15]  P column 1 | N column 1
+ *   [16..23] P column 2 | N column 2      [24..31] the translation | 0 */
+#define P_AT(c, r) (8 * (c) + (r))
+#define N_AT(c, r) (8 * (c) + 4 + (r))
 
 /* The kernel is written with GCC/Clang generic vectors (both compilers the
  * project builds with have them; others get no skinning kernel below), which
@@ -113,18 +113,21 @@ void m3g_deform_fixed_matrices(float scale, const float bias[3], float *zero, fl
 #define LO4(v8) __builtin_shufflevector((v8), (v8), 0, 1, 2, 3)
 #define HI4(v8) __builtin_shufflevector((v8), (v8), 4, 5, 6, 7)
 
-/* Lanes [at, at + 8) of the weighted sum w0 m0 + w1 m1 + w2 m2 + w3 m3,
- * summed left to right. A macro, not a function: an 8-lane vector passed by
- * value would change the ABI of the non-AVX build (GCC warns about it). */
-#define BLEND8(at)                                                                       \
+/* Lanes [at, at + 8) (BLEND8) or [at, at + 4) (BLEND4) of the weighted sum
+ * w0 m0 + w1 m1 + w2 m2 + w3 m3, summed left to right. Macros, not
+ * functions: an 8-lane vector passed by value would change the ABI of the
+ * non-AVX build (GCC warns about it). */
+#define BLEND(type, at)                                                                  \
     __extension__({                                                                      \
-        m3g_v8 a_, b_, c_, d_;                                                           \
+        type a_, b_, c_, d_;                                                             \
         memcpy(&a_, m0 + (at), sizeof a_);                                               \
         memcpy(&b_, m1 + (at), sizeof b_);                                               \
         memcpy(&c_, m2 + (at), sizeof c_);                                               \
         memcpy(&d_, m3 + (at), sizeof d_);                                               \
         w0 * a_ + w1 * b_ + w2 * c_ + w3 * d_;                                           \
     })
+#define BLEND8(at) BLEND(m3g_v8, at)
+#define BLEND4(at) BLEND(m3g_v4, at)
 
 /* Stores the 3 lanes of a vertex, and a 4th (overwritten by the next vertex)
  * unless it is the last one: one 4-lane store instead of three. */
@@ -176,17 +179,18 @@ static ALWAYS_INLINE m3g_v4 raw_xyz(const void *raw, int size, size_t i, int las
                     0.0f};
 }
 
-/* Lane k of a in every lane. */
+/* Lane k of a in every lane; SPLAT8: lane k of each half in that half. */
 #define SPLAT(a, k) __builtin_shufflevector((a), (a), k, k, k, k)
+#define SPLAT8(a, k) __builtin_shufflevector((a), (a), k, k, k, k, 4 + k, 4 + k, 4 + k, 4 + k)
 
 /* Skins vertex v (< weighted_count) of one layout: has_p / has_n say whether
  * positions / normals are computed, ps / ns their component sizes; `last`:
  * v is the mesh's last vertex. The four slots' matrices are blended (unused
  * slots point at the zero matrix with weight 0, so there is no branch on the
- * influence count), 8 lanes at a time, then the blend is applied once, 4
- * lanes wide:
+ * influence count), then the blend is applied once:
  *   position = c0 x + c1 y + c2 z + t,  normal = c0 x + c1 y + c2 z,
- * left to right, each lane as the scalar expression would be (no FMA). */
+ * left to right, each lane as the scalar expression would be (no FMA). With
+ * both, a row and the applies are 8 lanes wide (position | normal). */
 static ALWAYS_INLINE void skin_vertex(const m3g_skin_job *job, int v, int has_p, int ps,
                                       int has_n, int ns, int last)
 {
@@ -196,19 +200,32 @@ static ALWAYS_INLINE void skin_vertex(const m3g_skin_job *job, int v, int has_p,
                 *m2 = job->matrices + off[2], *m3 = job->matrices + off[3];
     const float w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3];
     const size_t i = (size_t)v * 3;
-    if (has_p) {
-        const m3g_v8 c01 = BLEND8(P_AT(0, 0)), c2t = BLEND8(P_AT(2, 0));
-        const m3g_v4 r = raw_xyz(job->raw_positions, ps, i, last);
-        store3(job->out_positions + i,
-               LO4(c01) * SPLAT(r, 0) + HI4(c01) * SPLAT(r, 1) + LO4(c2t) * SPLAT(r, 2) + HI4(c2t),
-               last);
-    }
-    if (has_n) {
-        /* Lanes 28-31 are 0: blended 8 wide all the same, one register op. */
-        const m3g_v8 c01 = BLEND8(N_AT(0, 0)), c2 = BLEND8(N_AT(2, 0));
-        const m3g_v4 r = raw_xyz(job->raw_normals, ns, i, last);
-        store3(job->out_normals + i,
-               LO4(c01) * SPLAT(r, 0) + HI4(c01) * SPLAT(r, 1) + LO4(c2) * SPLAT(r, 2), last);
+    int c;
+    if (has_p && has_n) {
+        /* Row 3 (the translation | 0) 8 wide too: the weights are already
+         * spread over 8 lanes, and an AVX operation costs what an SSE one
+         * does. */
+        m3g_v8 row[4], o;
+        m3g_v4 p = raw_xyz(job->raw_positions, ps, i, last);
+        m3g_v4 q = raw_xyz(job->raw_normals, ns, i, last);
+        m3g_v8 pq = __builtin_shufflevector(p, q, 0, 1, 2, 3, 4, 5, 6, 7);
+        for (c = 0; c < 4; c++)
+            row[c] = BLEND8(8 * c);
+        o = row[0] * SPLAT8(pq, 0) + row[1] * SPLAT8(pq, 1) + row[2] * SPLAT8(pq, 2);
+        store3(job->out_positions + i, LO4(o) + LO4(row[3]), last);
+        store3(job->out_normals + i, HI4(o), last);
+    } else if (has_p || has_n) {
+        /* One of them: the 4-lane halves of the rows (P's or N's). */
+        const int at = has_p ? P_AT(0, 0) : N_AT(0, 0);
+        m3g_v4 row[4], o;
+        m3g_v4 r = has_p ? raw_xyz(job->raw_positions, ps, i, last)
+                         : raw_xyz(job->raw_normals, ns, i, last);
+        for (c = 0; c < 3 + has_p; c++)
+            row[c] = BLEND4(at + 8 * c);
+        o = row[0] * SPLAT(r, 0) + row[1] * SPLAT(r, 1) + row[2] * SPLAT(r, 2);
+        if (has_p)
+            o = o + row[3];
+        store3(has_p ? job->out_positions + i : job->out_normals + i, o, last);
     }
 }
 

@@ -195,6 +195,101 @@ TEST_F(DeformTest, VerticesWithoutBonesKeepTheirPosition) {
     EXPECT_VEC_NEAR(s.normals(), 1e-5f, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12);
 }
 
+/* Raw component c of vertex k in the tail tests below, for component size 1
+ * or 2: extremes and negative values, distinct per vertex. */
+int tail_raw(int k, int c, int size) {
+    const int big[3] = {-32768 + 8191 * k, 32767 - 4099 * k, (k % 2 ? -1 : 1) * (k + 1)};
+    const int small[3] = {-128 + 31 * k, 127 - 29 * k, (k % 2 ? -1 : 1) * (k + 1)};
+    return size == 2 ? big[c] : small[c];
+}
+
+Ref<m3g_vertex_array> tail_array(int n, int size) {
+    Ref<m3g_vertex_array> a = make_va(n, 3, size);
+    std::vector<int16_t> s16;
+    std::vector<int8_t> s8;
+    for (int k = 0; k < n; k++)
+        for (int c = 0; c < 3; c++) {
+            s16.push_back((int16_t)tail_raw(k, c, size));
+            s8.push_back((int8_t)tail_raw(k, c, size));
+        }
+    if (size == 2)
+        EXPECT_EQ(m3g_vertex_array_set_shorts(a, 0, n, s16.data(), 3 * n), M3G_OK);
+    else
+        EXPECT_EQ(m3g_vertex_array_set_bytes(a, 0, n, s8.data(), 3 * n), M3G_OK);
+    return a;
+}
+
+TEST_F(DeformTest, EveryVertexCountAndTailIsSkinnedExactly) {
+    // n = 1..9 vertices (the kernel treats the last one apart), the first m of
+    // them with influences (m = n, n - 1, 1: the rest are past the weighted
+    // range), 8- and 16-bit positions and normals, asked for together and
+    // apart. Position scale 0.5, bias (1, 2, 3): v = 0.5 raw + (1, 2, 3).
+    // Even vertices: bone a, now S(2, -1, 4) then T(10, 20, 30):
+    //   (2 (0.5x + 1) + 10, -(0.5y + 2) + 20, 4 (0.5z + 3) + 30)
+    //   = (x + 12, -0.5y + 18, 2z + 42);
+    //   normals by S(2, -1, 4)^-T = S(0.5, -1, 0.25): (0.5x, -y, 0.25z).
+    // Odd vertices: bone b, now T(-4, 8, 0): (0.5x - 3, 0.5y + 10, 0.5z + 3),
+    //   normals unchanged.
+    // Past the weighted range: (0.5x + 1, 0.5y + 2, 0.5z + 3), raw normals.
+    // Every value is exact in float (halves of integers below 2^16).
+    for (int n = 1; n <= 9; n++)
+        for (int m : {n, n - 1, 1}) {
+            if (m < 1)
+                continue;
+            for (int ps = 1; ps <= 2; ps++)
+                for (int ns = 1; ns <= 2; ns++) {
+                    SCOPED_TRACE(testing::Message() << "n " << n << " m " << m << " ps " << ps
+                                                    << " ns " << ns);
+                    Ref<m3g_vertex_array> pa = tail_array(n, ps), na = tail_array(n, ns);
+                    Ref<m3g_vertex_buffer> vb = vb_with_positions(pa, 0.5f, {1, 2, 3});
+                    ASSERT_EQ(m3g_vertex_buffer_set_normals(vb, na), M3G_OK);
+                    Ref<m3g_triangle_strip_array> ib = make_tsa(0, {3});
+                    Ref<m3g_group> skeleton = make_group(), a = make_group(), b = make_group();
+                    ASSERT_EQ(m3g_group_add_child(skeleton, nd(a)), M3G_OK);
+                    ASSERT_EQ(m3g_group_add_child(skeleton, nd(b)), M3G_OK);
+                    m3g_index_buffer *i = ibuf(ib);
+                    Ref<m3g_skinned_mesh> mesh;
+                    ASSERT_EQ(m3g_skinned_mesh_create(vb, &i, 1, nullptr, 0, skeleton, mesh.out()),
+                              M3G_OK);
+                    for (int k = 0; k < m; k++)
+                        ASSERT_EQ(m3g_skinned_mesh_add_transform(mesh, nd(k % 2 ? b : a), 1, k, 1),
+                                  M3G_OK);
+                    m3g_transformable_set_scale(tf(a), 2, -1, 4);
+                    m3g_transformable_set_translation(tf(a), 10, 20, 30);
+                    m3g_transformable_set_translation(tf(b), -4, 8, 0);
+                    std::vector<float> want_p, want_n;
+                    for (int k = 0; k < n; k++) {
+                        const float x = (float)tail_raw(k, 0, ps), y = (float)tail_raw(k, 1, ps),
+                                    z = (float)tail_raw(k, 2, ps);
+                        const float nx = (float)tail_raw(k, 0, ns), ny = (float)tail_raw(k, 1, ns),
+                                    nz = (float)tail_raw(k, 2, ns);
+                        if (k >= m) {
+                            want_p.insert(want_p.end(), {0.5f * x + 1, 0.5f * y + 2, 0.5f * z + 3});
+                            want_n.insert(want_n.end(), {nx, ny, nz});
+                        } else if (k % 2) {
+                            want_p.insert(want_p.end(), {0.5f * x - 3, 0.5f * y + 10, 0.5f * z + 3});
+                            want_n.insert(want_n.end(), {nx, ny, nz});
+                        } else {
+                            want_p.insert(want_p.end(), {x + 12, -0.5f * y + 18, 2 * z + 42});
+                            want_n.insert(want_n.end(), {0.5f * nx, -ny, 0.25f * nz});
+                        }
+                    }
+                    for (unsigned what : {M3G_MESH_POSITIONS | M3G_MESH_NORMALS,
+                                          (unsigned)M3G_MESH_POSITIONS, (unsigned)M3G_MESH_NORMALS}) {
+                        m3g_mesh_vertices v;
+                        ASSERT_EQ(m3g_mesh_get_vertices(M3G_MESH(mesh.get()), what, &v), M3G_OK);
+                        ASSERT_EQ(v.vertex_count, n);
+                        if (what & M3G_MESH_POSITIONS) {
+                            EXPECT_EQ(vec(v.positions, 3 * n), want_p) << "positions, what " << what;
+                        }
+                        if (what & M3G_MESH_NORMALS) {
+                            EXPECT_EQ(vec(v.normals, 3 * n), want_n) << "normals, what " << what;
+                        }
+                    }
+                }
+        }
+}
+
 TEST_F(DeformTest, NoBonesAtAll) {
     Skin s({1, 2, 3}, 3.0f, {1, 1, 1});
     // (3 + 1, 6 + 1, 9 + 1)
