@@ -155,7 +155,7 @@ static inline void store3(float *out, m3g_v4 o, int last)
  * (the same whatever the byte order) and shifting it down arithmetically:
  * GCC 12 lowers a direct 4 x 16 -> 4 x 32 conversion piecewise. */
 typedef int8_t m3g_b4 __attribute__((vector_size(4)));
-typedef int8_t m3g_b16 __attribute__((vector_size(16)));
+typedef int8_t m3g_b8 __attribute__((vector_size(8)));
 typedef int16_t m3g_s4 __attribute__((vector_size(8)));
 typedef int16_t m3g_s8 __attribute__((vector_size(16)));
 typedef int32_t m3g_i4 __attribute__((vector_size(16)));
@@ -169,10 +169,13 @@ static ALWAYS_INLINE m3g_v4 raw_xyz(const void *raw, int size, size_t i, int las
         return __builtin_convertvector((m3g_i4)wide >> 16, m3g_v4);
     }
     if (!last) {
+        /* Two pairings (bytes, then the 16-bit pairs): plain unpacks on SSE2. */
         m3g_b4 b;
-        m3g_b16 wide;
+        m3g_b8 pairs;
+        m3g_s8 wide;
         memcpy(&b, (const int8_t *)raw + i, sizeof b);
-        wide = __builtin_shufflevector(b, b, 0, 0, 0, 0, 1, 1, 1, 1, 2, 2, 2, 2, 3, 3, 3, 3);
+        pairs = __builtin_shufflevector(b, b, 0, 0, 1, 1, 2, 2, 3, 3);
+        wide = __builtin_shufflevector((m3g_s4)pairs, (m3g_s4)pairs, 0, 0, 1, 1, 2, 2, 3, 3);
         return __builtin_convertvector((m3g_i4)wide >> 24, m3g_v4);
     }
     return (m3g_v4){raw_at(raw, size, i), raw_at(raw, size, i + 1), raw_at(raw, size, i + 2),
@@ -185,14 +188,16 @@ static ALWAYS_INLINE m3g_v4 raw_xyz(const void *raw, int size, size_t i, int las
 
 /* Skins vertex v (< weighted_count) of one layout: has_p / has_n say whether
  * positions / normals are computed, ps / ns their component sizes; `last`:
- * v is the mesh's last vertex. The four slots' matrices are blended (unused
- * slots point at the zero matrix with weight 0, so there is no branch on the
- * influence count), then the blend is applied once:
+ * v is the mesh's last vertex; `wide`: the target has 8-lane registers. The
+ * four slots' matrices are blended (unused slots point at the zero matrix
+ * with weight 0, so there is no branch on the influence count), then the
+ * blend is applied once:
  *   position = c0 x + c1 y + c2 z + t,  normal = c0 x + c1 y + c2 z,
  * left to right, each lane as the scalar expression would be (no FMA). With
- * both, a row and the applies are 8 lanes wide (position | normal). */
+ * both and `wide`, rows and applies are 8 lanes (position | normal);
+ * otherwise each is done on the 4-lane halves of the rows (P's, then N's). */
 static ALWAYS_INLINE void skin_vertex(const m3g_skin_job *job, int v, int has_p, int ps,
-                                      int has_n, int ns, int last)
+                                      int has_n, int ns, int last, int wide)
 {
     const uint32_t *off = job->offsets + 4 * (size_t)v;
     const float *w = job->weights + 4 * (size_t)v;
@@ -200,8 +205,8 @@ static ALWAYS_INLINE void skin_vertex(const m3g_skin_job *job, int v, int has_p,
                 *m2 = job->matrices + off[2], *m3 = job->matrices + off[3];
     const float w0 = w[0], w1 = w[1], w2 = w[2], w3 = w[3];
     const size_t i = (size_t)v * 3;
-    int c;
-    if (has_p && has_n) {
+    int c, k;
+    if (has_p && has_n && wide) {
         /* Row 3 (the translation | 0) 8 wide too: the weights are already
          * spread over 8 lanes, and an AVX operation costs what an SSE one
          * does. */
@@ -214,18 +219,20 @@ static ALWAYS_INLINE void skin_vertex(const m3g_skin_job *job, int v, int has_p,
         o = row[0] * SPLAT8(pq, 0) + row[1] * SPLAT8(pq, 1) + row[2] * SPLAT8(pq, 2);
         store3(job->out_positions + i, LO4(o) + LO4(row[3]), last);
         store3(job->out_normals + i, HI4(o), last);
-    } else if (has_p || has_n) {
-        /* One of them: the 4-lane halves of the rows (P's or N's). */
-        const int at = has_p ? P_AT(0, 0) : N_AT(0, 0);
+        return;
+    }
+    /* k = 0: the position, k = 1: the normal. */
+    for (k = !has_p; k < 1 + has_n; k++) {
+        const int at = k ? N_AT(0, 0) : P_AT(0, 0);
         m3g_v4 row[4], o;
-        m3g_v4 r = has_p ? raw_xyz(job->raw_positions, ps, i, last)
-                         : raw_xyz(job->raw_normals, ns, i, last);
-        for (c = 0; c < 3 + has_p; c++)
+        m3g_v4 r = k ? raw_xyz(job->raw_normals, ns, i, last)
+                     : raw_xyz(job->raw_positions, ps, i, last);
+        for (c = 0; c < 4 - k; c++)
             row[c] = BLEND4(at + 8 * c);
         o = row[0] * SPLAT(r, 0) + row[1] * SPLAT(r, 1) + row[2] * SPLAT(r, 2);
-        if (has_p)
+        if (!k)
             o = o + row[3];
-        store3(has_p ? job->out_positions + i : job->out_normals + i, o, last);
+        store3((k ? job->out_normals : job->out_positions) + i, o, last);
     }
 }
 
@@ -233,7 +240,7 @@ static ALWAYS_INLINE void skin_vertex(const m3g_skin_job *job, int v, int has_p,
  * so each layout gets its own loop; the last vertex is skinned outside it, so
  * the loop's stores are all 4 lanes wide. */
 static ALWAYS_INLINE void skin_layout(const m3g_skin_job *job_in, int has_p, int ps,
-                                      int has_n, int ns)
+                                      int has_n, int ns, int wide)
 {
     /* A local copy: the stores through the outputs cannot change it, so its
      * fields stay in registers. */
@@ -245,9 +252,9 @@ static ALWAYS_INLINE void skin_layout(const m3g_skin_job *job_in, int has_p, int
     float *op = job->out_positions, *on = job->out_normals;
     int v, r;
     for (v = 0; v < body; v++)
-        skin_vertex(job, v, has_p, ps, has_n, ns, 0);
+        skin_vertex(job, v, has_p, ps, has_n, ns, 0, wide);
     if (v < weighted)
-        skin_vertex(job, v++, has_p, ps, has_n, ns, 1);
+        skin_vertex(job, v++, has_p, ps, has_n, ns, 1, wide);
     /* The vertices past the influence data are not skinned. */
     for (; v < n; v++) {
         const size_t i = (size_t)v * 3;
@@ -260,26 +267,46 @@ static ALWAYS_INLINE void skin_layout(const m3g_skin_job *job_in, int has_p, int
     }
 }
 
-/* On x86-64 glibc an AVX2 copy of the kernel is picked at load time (8-lane
- * rows in one register); the arithmetic is the same C, without FMA, so both
- * copies give the same bits. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__GLIBC__)
-__attribute__((target_clones("avx2", "default")))
-#endif
-void m3g_deform_skin(const m3g_skin_job *job)
+/* The common layouts get their own loops; the rest share a generic one. */
+static ALWAYS_INLINE void skin_layouts(const m3g_skin_job *job, int wide)
 {
     const int has_p = job->out_positions != NULL, has_n = job->raw_normals != NULL;
     const int ps = job->position_size, ns = job->normal_size;
-    /* The common layouts get their own loops; the rest share a generic one. */
     if (has_p && has_n && ps == 2 && ns == 2)
-        skin_layout(job, 1, 2, 1, 2);
+        skin_layout(job, 1, 2, 1, 2, wide);
     else if (has_p && has_n && ps == 2 && ns == 1)
-        skin_layout(job, 1, 2, 1, 1);
+        skin_layout(job, 1, 2, 1, 1, wide);
     else if (has_p && !has_n && ps == 2)
-        skin_layout(job, 1, 2, 0, 1);
+        skin_layout(job, 1, 2, 0, 1, wide);
     else
-        skin_layout(job, has_p, ps, has_n, ns);
+        skin_layout(job, has_p, ps, has_n, ns, wide);
 }
+
+/* On x86-64 an AVX2 copy of the kernel (8-lane rows in one register) is used
+ * when the CPU has AVX2; the arithmetic is the same C, without FMA (not
+ * enabled by target("avx2")), so both copies give the same bits. Elsewhere
+ * (SSE2, NEON, scalar) the registers hold 4 lanes: 8-lane operations would be
+ * split, with their weight broadcasts built through memory, so that copy uses
+ * 4-lane rows only. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+__attribute__((target("avx2"))) static void skin_avx2(const m3g_skin_job *job)
+{
+    skin_layouts(job, 1);
+}
+
+void m3g_deform_skin(const m3g_skin_job *job)
+{
+    if (__builtin_cpu_supports("avx2"))
+        skin_avx2(job);
+    else
+        skin_layouts(job, 0);
+}
+#else
+void m3g_deform_skin(const m3g_skin_job *job)
+{
+    skin_layouts(job, 0);
+}
+#endif
 
 /* --- morphing ------------------------------------------------------------------ */
 
