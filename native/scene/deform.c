@@ -47,12 +47,13 @@ void m3g_deform_colors(const void *raw, int comps, int vertex_count, float *out)
 #define P_AT(c, r) (8 * (c) + (r))
 #define N_AT(c, r) (8 * (c) + 4 + (r))
 
-/* The kernel is written with GCC/Clang generic vectors (both compilers the
- * project builds with have them; others get no skinning kernel below), which
- * each target lowers to what it has: SSE on x86-64 (AVX in the AVX2 clone),
- * NEON on aarch64, scalar code on ARMv5TE. Loads and stores go through
- * memcpy: the matrix scratch and the outputs come from the allocator hooks,
- * which promise no more than float alignment. */
+/* The kernel is written with GCC/Clang generic vectors, which each target
+ * lowers to what it has: SSE on x86-64 (AVX in the AVX2 copy), NEON on
+ * aarch64, scalar code on ARMv5TE. The project's compilers (GCC 12 for the
+ * host and the cross targets, Clang for the fuzz build) all have them and
+ * __builtin_shufflevector, so there is no plain-C copy. Loads and stores go
+ * through memcpy: the matrix scratch and the outputs come from the allocator
+ * hooks, which promise no more than float alignment. */
 typedef float m3g_v4 __attribute__((vector_size(16)));
 typedef float m3g_v8 __attribute__((vector_size(32)));
 
@@ -148,6 +149,13 @@ static inline void store3(float *out, m3g_v4 o, int last)
 #else
 #define ALWAYS_INLINE inline
 #endif
+/* The same for the short loops over the rows and outputs: unrolled (-O2
+ * would keep the rows in memory), except when optimising for size. */
+#if defined(__GNUC__) && !defined(__OPTIMIZE_SIZE__)
+#define UNROLL_ROWS _Pragma("GCC unroll 4")
+#else
+#define UNROLL_ROWS
+#endif
 
 /* The raw x, y, z of vertex v as floats in lanes 0-2 (lane 3: the next
  * vertex's x, or 0 for the last vertex, whose array ends at its z). The four
@@ -214,6 +222,7 @@ static ALWAYS_INLINE void skin_vertex(const m3g_skin_job *job, int v, int has_p,
         m3g_v4 p = raw_xyz(job->raw_positions, ps, i, last);
         m3g_v4 q = raw_xyz(job->raw_normals, ns, i, last);
         m3g_v8 pq = __builtin_shufflevector(p, q, 0, 1, 2, 3, 4, 5, 6, 7);
+        UNROLL_ROWS
         for (c = 0; c < 4; c++)
             row[c] = BLEND8(8 * c);
         o = row[0] * SPLAT8(pq, 0) + row[1] * SPLAT8(pq, 1) + row[2] * SPLAT8(pq, 2);
@@ -222,16 +231,18 @@ static ALWAYS_INLINE void skin_vertex(const m3g_skin_job *job, int v, int has_p,
         return;
     }
     /* k = 0: the position, k = 1: the normal. */
+    UNROLL_ROWS
     for (k = !has_p; k < 1 + has_n; k++) {
         const int at = k ? N_AT(0, 0) : P_AT(0, 0);
-        m3g_v4 row[4], o;
+        m3g_v4 row[3], o;
         m3g_v4 r = k ? raw_xyz(job->raw_normals, ns, i, last)
                      : raw_xyz(job->raw_positions, ps, i, last);
-        for (c = 0; c < 4 - k; c++)
+        UNROLL_ROWS
+        for (c = 0; c < 3; c++)
             row[c] = BLEND4(at + 8 * c);
         o = row[0] * SPLAT(r, 0) + row[1] * SPLAT(r, 1) + row[2] * SPLAT(r, 2);
         if (!k)
-            o = o + row[3];
+            o = o + BLEND4(P_AT(3, 0));
         store3((k ? job->out_normals : job->out_positions) + i, o, last);
     }
 }
