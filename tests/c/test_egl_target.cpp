@@ -103,6 +103,19 @@ Ref<m3g_background> background(uint32_t argb) {
 /* The quad (-0.5,-0.5)..(0.5,0.5) at z = 0, one strip, unlit (no
  * Material): drawn in its vertex buffer's default colour, modulated by
  * `texture` when it is not NULL. */
+/* A texture of a 2 x 2 RGB image of one colour, 0x30A050, so the sampling
+ * does not matter (MODULATE by a white colour keeps it); null on failure. */
+Ref<m3g_texture2d> texture_30a050() {
+    const uint8_t rgb[12] = {0x30, 0xA0, 0x50, 0x30, 0xA0, 0x50,
+                             0x30, 0xA0, 0x50, 0x30, 0xA0, 0x50};
+    Ref<m3g_image2d> img;
+    Ref<m3g_texture2d> tex;
+    EXPECT_EQ(m3g_image2d_create_from_pixels(M3G_RGB, 2, 2, rgb, 12, img.out()), M3G_OK);
+    if (img)
+        EXPECT_EQ(m3g_texture2d_create(img, tex.out()), M3G_OK);
+    return tex;
+}
+
 Ref<m3g_mesh> quad_mesh(uint32_t color, m3g_texture2d *texture = nullptr) {
     Ref<m3g_vertex_buffer> vb;
     EXPECT_EQ(m3g_vertex_buffer_create(vb.out()), M3G_OK);
@@ -279,14 +292,8 @@ TEST_F(EglTargetTest, DrawsWithAContextOfItsOwnWhenGivenNone) {
 }
 
 TEST_F(EglTargetTest, TexturesAreUploadedIntoEachBindingsContext) {
-    /* a 2 x 2 RGB image of one colour, so the sampling does not matter;
-     * MODULATE by the white default colour keeps it: 0x30A050, alpha 1 */
-    const uint8_t rgb[12] = {0x30, 0xA0, 0x50, 0x30, 0xA0, 0x50,
-                             0x30, 0xA0, 0x50, 0x30, 0xA0, 0x50};
-    Ref<m3g_image2d> img;
-    ASSERT_EQ(m3g_image2d_create_from_pixels(M3G_RGB, 2, 2, rgb, 12, img.out()), M3G_OK);
-    Ref<m3g_texture2d> tex;
-    ASSERT_EQ(m3g_texture2d_create(img, tex.out()), M3G_OK);
+    Ref<m3g_texture2d> tex = texture_30a050();
+    ASSERT_TRUE(tex);
     /* first into the engine's own pbuffer (a pixel target): the texture is
      * in the engine's context's cache then, and that name means nothing in
      * the contexts below */
@@ -306,7 +313,7 @@ TEST_F(EglTargetTest, TexturesAreUploadedIntoEachBindingsContext) {
         ASSERT_EQ(m3g_graphics3d_release_target(g), M3G_OK);
         ASSERT_EQ(px[8 * W + 8], 0xFF30A050u);
         m3g_graphics3d_set_camera(g, nullptr, nullptr);
-        /* img and tex still hold the image: release kept it in the
+        /* tex still holds the image: release kept it in the
          * engine's context's cache */
     }
     /* the VM's context, then one of the engine's: each binding uploads the
@@ -323,12 +330,8 @@ TEST_F(EglTargetTest, TexturesAreUploadedIntoEachBindingsContext) {
  * modelview matrix. The engine's state shadow cannot know: each call sets
  * again what it needs, and the second quad is drawn as if alone. */
 TEST_F(EglTargetTest, StateTheCallerSetsBetweenCallsIsSetAgain) {
-    const uint8_t rgb[12] = {0x30, 0xA0, 0x50, 0x30, 0xA0, 0x50,
-                             0x30, 0xA0, 0x50, 0x30, 0xA0, 0x50};
-    Ref<m3g_image2d> img;
-    ASSERT_EQ(m3g_image2d_create_from_pixels(M3G_RGB, 2, 2, rgb, 12, img.out()), M3G_OK);
-    Ref<m3g_texture2d> tex;
-    ASSERT_EQ(m3g_texture2d_create(img, tex.out()), M3G_OK);
+    Ref<m3g_texture2d> tex = texture_30a050();
+    ASSERT_TRUE(tex);
     Ref<m3g_mesh> red = quad_mesh(0xFFFF0000u), textured = quad_mesh(0xFFFFFFFFu, tex);
     Ref<m3g_background> bg = background(0xFF000000u);
     Ref<m3g_camera> cam;
