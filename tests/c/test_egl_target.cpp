@@ -226,21 +226,30 @@ protected:
         EXPECT_EQ(egl.GetCurrentContext(), EGL_NO_CONTEXT) << after;
         EXPECT_EQ(egl.GetCurrentSurface(EGL_DRAW), EGL_NO_SURFACE) << after;
     }
-    /* Binds t, clears with bg and draws the quad in `quad` seen by a
-     * parallel camera at z = 5 (height 2, aspect 1: x and y in [-1, 1] fill
-     * the viewport); check() after each call. */
+    /* A parallel camera at z = 5 (height 2, aspect 1: x and y in [-1, 1]
+     * fill the viewport), set on g; the caller keeps it alive. */
+    Ref<m3g_camera> set_camera() {
+        Ref<m3g_camera> cam;
+        EXPECT_EQ(m3g_camera_create(cam.out()), M3G_OK);
+        if (!cam)
+            return cam;
+        EXPECT_EQ(m3g_camera_set_parallel(cam, 2.0f, 1.0f, 1.0f, 10.0f), M3G_OK);
+        m3g_transform at;
+        m3g_transform_set_identity(&at);
+        m3g_transform_post_translate(&at, 0, 0, 5);
+        EXPECT_EQ(m3g_graphics3d_set_camera(g, cam, &at), M3G_OK);
+        return cam;
+    }
+
+    /* Binds t, clears with bg and draws the quad in `quad` seen by
+     * set_camera()'s camera; check() after each call. */
     template <typename Check>
     void draw(const m3g_egl_target &t, uint32_t bg, uint32_t quad, Check check,
               m3g_texture2d *texture = nullptr) {
         Ref<m3g_background> b = background(bg);
         Ref<m3g_mesh> mesh = quad_mesh(quad, texture);
-        Ref<m3g_camera> cam;
-        ASSERT_EQ(m3g_camera_create(cam.out()), M3G_OK);
-        ASSERT_EQ(m3g_camera_set_parallel(cam, 2.0f, 1.0f, 1.0f, 10.0f), M3G_OK);
-        m3g_transform at;
-        m3g_transform_set_identity(&at);
-        m3g_transform_post_translate(&at, 0, 0, 5);
-        ASSERT_EQ(m3g_graphics3d_set_camera(g, cam, &at), M3G_OK);
+        Ref<m3g_camera> cam = set_camera();
+        ASSERT_FALSE(HasFailure());
         ASSERT_EQ(m3g_graphics3d_bind_egl_surface(g, &t, 1, 0), M3G_OK);
         check("bind");
         ASSERT_EQ(m3g_graphics3d_clear(g, b), M3G_OK);
@@ -300,13 +309,8 @@ TEST_F(EglTargetTest, TexturesAreUploadedIntoEachBindingsContext) {
     {
         std::vector<uint32_t> px(W * H, 0);
         Ref<m3g_mesh> mesh = quad_mesh(0xFFFFFFFFu, tex);
-        Ref<m3g_camera> cam;
-        ASSERT_EQ(m3g_camera_create(cam.out()), M3G_OK);
-        ASSERT_EQ(m3g_camera_set_parallel(cam, 2.0f, 1.0f, 1.0f, 10.0f), M3G_OK);
-        m3g_transform at;
-        m3g_transform_set_identity(&at);
-        m3g_transform_post_translate(&at, 0, 0, 5);
-        ASSERT_EQ(m3g_graphics3d_set_camera(g, cam, &at), M3G_OK);
+        Ref<m3g_camera> cam = set_camera();
+        ASSERT_FALSE(HasFailure());
         ASSERT_EQ(m3g_graphics3d_bind_pixels(g, px.data(), W, H, W, 0, 0, W, H, 1, 0), M3G_OK);
         ASSERT_EQ(m3g_graphics3d_render_node(g, m3g_as_node((m3g_object *)mesh.get()), nullptr),
                   M3G_OK);
@@ -334,13 +338,8 @@ TEST_F(EglTargetTest, StateTheCallerSetsBetweenCallsIsSetAgain) {
     ASSERT_TRUE(tex);
     Ref<m3g_mesh> red = quad_mesh(0xFFFF0000u), textured = quad_mesh(0xFFFFFFFFu, tex);
     Ref<m3g_background> bg = background(0xFF000000u);
-    Ref<m3g_camera> cam;
-    ASSERT_EQ(m3g_camera_create(cam.out()), M3G_OK);
-    ASSERT_EQ(m3g_camera_set_parallel(cam, 2.0f, 1.0f, 1.0f, 10.0f), M3G_OK);
-    m3g_transform at;
-    m3g_transform_set_identity(&at);
-    m3g_transform_post_translate(&at, 0, 0, 5);
-    ASSERT_EQ(m3g_graphics3d_set_camera(g, cam, &at), M3G_OK);
+    Ref<m3g_camera> cam = set_camera();
+    ASSERT_FALSE(HasFailure());
     m3g_egl_target t = target(true);
     ASSERT_TRUE(egl.MakeCurrent(dpy, surface, surface, ctx));
     ASSERT_EQ(m3g_graphics3d_bind_egl_surface(g, &t, 1, 0), M3G_OK);
