@@ -373,6 +373,12 @@ static m3g_status map_controllers(build_ctx *b)
     return M3G_OK;
 }
 
+/* A property whose only track writes the class's storage itself. */
+static int slot_is_direct(const plan_slot *s)
+{
+    return s->tracks == 1 && s->store;
+}
+
 /* The groups, their hot data with no window yet (the first call fills it). */
 static m3g_status make_groups(build_ctx *b)
 {
@@ -419,7 +425,7 @@ static m3g_status make_groups(build_ctx *b)
         s->acc = p->slots[t->slot].acc;
         s->ctl = t->ctl;
         s->slot = t->slot;
-        s->direct = p->slots[t->slot].tracks == 1 ? p->slots[t->slot].store : NULL;
+        s->direct = slot_is_direct(&p->slots[t->slot]) ? p->slots[t->slot].store : NULL;
         s->how = p->slots[t->slot].how;
         grp->cold[grp->n].ks = t->track->sequence;
         grp->n++;
@@ -433,14 +439,14 @@ static m3g_status list_blended(plan *p)
 {
     int i, n = 0;
     for (i = 0; i < p->slot_count; i++)
-        n += !(p->slots[i].tracks == 1 && p->slots[i].store);
+        n += !slot_is_direct(&p->slots[i]);
     if (n == 0)
         return M3G_OK;
     p->blended = (int32_t *)m3g_alloc_array((size_t)n, sizeof *p->blended);
     if (!p->blended)
         return M3G_NO_MEMORY;
     for (i = 0; i < p->slot_count; i++)
-        if (!(p->slots[i].tracks == 1 && p->slots[i].store))
+        if (!slot_is_direct(&p->slots[i]))
             p->blended[p->blended_count++] = i;
     return M3G_OK;
 }
